@@ -35,7 +35,15 @@ pub(crate) fn inscribed_step(r: f64, tau: f64) -> f64 {
 /// Angles `from = φ₀ < … < φ_k = to`: gaps at most `fine_step` inside
 /// `fine` (all of `[from, to]` when `None`), at most the coarse step outside.
 pub(crate) fn partition(from: f64, to: f64, fine: Option<(f64, f64)>, fine_step: f64) -> Vec<f64> {
-    let mut out = vec![from];
+    let pieces =
+        |lo: f64, hi: f64, step: f64| ((hi - lo) / step).ceil().clamp(1.0, MAX_PIECES) as usize;
+    let mut out = Vec::with_capacity(
+        match fine {
+            None => pieces(from, to, fine_step),
+            Some((lo, hi)) => pieces(lo.clamp(from, to), hi.clamp(from, to), fine_step) + 8,
+        } + 1,
+    );
+    out.push(from);
     let push_span = |lo: f64, hi: f64, step: f64, out: &mut Vec<f64>| {
         if hi <= lo {
             return;
@@ -80,6 +88,7 @@ pub(crate) fn circumscribed(c: [f64; 2], r: f64, angles: &[f64], out: &mut Vec<[
     let Some((&first, rest)) = angles.split_first() else {
         return;
     };
+    out.reserve(angles.len() + 1);
     out.push(at(c, r, first));
     let mut prev = first;
     for &phi in rest {

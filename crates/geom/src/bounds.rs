@@ -77,26 +77,27 @@ impl DistanceBounds {
             }
         }
         let max = max2.sqrt() + slack;
-        let min = (min_distance(a, b) - slack).max(0.0);
+        let min = (min_distance(a, b, slack) - slack).max(0.0);
         Some(DistanceBounds { min, max })
     }
 }
 
-/// Least distance between the two polygon sets: 0 when they meet.
-fn min_distance(a: &Region, b: &Region) -> f64 {
+/// Least distance between the two polygon sets: 0 when they meet. Any
+/// value `≤ slack` may come back as 0 (the caller subtracts `slack`).
+fn min_distance(a: &Region, b: &Region, slack: f64) -> f64 {
     let (Some((amin, amax)), Some((bmin, bmax))) = (a.bounding_box(), b.bounding_box()) else {
         return f64::INFINITY;
     };
     let boxes_overlap =
         amin[0] <= bmax[0] && bmin[0] <= amax[0] && amin[1] <= bmax[1] && bmin[1] <= amax[1];
-    // Any vertex pair bounds the minimum from above: start pruning from it.
-    let mut best2 = f64::INFINITY;
-    for sa in a.segments() {
-        for sb in b.segments() {
-            best2 = best2.min((sa[0][0] - sb[0][0]).powi(2) + (sa[0][1] - sb[0][1]).powi(2));
-        }
-    }
-    let mut best = best2.sqrt();
+    // Any vertex pair bounds the minimum from above: start pruning from a
+    // near pair found in linear time (a's vertex nearest b's box, b's
+    // vertex nearest it, and back).
+    let centre = [0.5 * (bmin[0] + bmax[0]), 0.5 * (bmin[1] + bmax[1])];
+    let u = nearest_start(a.segments(), centre);
+    let v = nearest_start(b.segments(), u);
+    let u = nearest_start(a.segments(), v);
+    let mut best = (u[0] - v[0]).hypot(u[1] - v[1]);
     // Only segments whose box comes closer than `best` to the other region's
     // box can hold the minimum.
     let near = |segs: &[Seg], lo: [f64; 2], hi: [f64; 2], best: f64| -> Vec<(Aabb, Seg)> {
@@ -128,30 +129,53 @@ fn min_distance(a: &Region, b: &Region) -> f64 {
             );
             if d < best {
                 best = d;
-                if best == 0.0 {
+                if best <= 2.0 * slack {
                     return 0.0;
                 }
             }
         }
     }
-    // The boundaries do not meet. Then every connected piece of one region
-    // lies wholly inside or wholly outside the other, and every piece has
-    // a boundary segment: testing one endpoint of every segment finds any
-    // piece inside the other region.
+    // The boundaries do not meet (they are more than 2·slack apart). Then
+    // every connected piece of one boundary lies wholly inside or wholly
+    // outside the other region, and no boundary point of one lies on the
+    // other's boundary: testing the interior of the other with the first
+    // point of every chain of segments finds any piece inside it.
     if boxes_overlap && (inside_any(a, b) || inside_any(b, a)) {
         return 0.0;
     }
     best
 }
 
-/// True when some segment start of `a` lies in `b`.
+/// The segment start nearest to `z` (`z` itself when there are none).
+fn nearest_start(segs: &[Seg], z: [f64; 2]) -> [f64; 2] {
+    let mut best = (f64::INFINITY, z);
+    for s in segs {
+        let d2 = (s[0][0] - z[0]).powi(2) + (s[0][1] - z[1]).powi(2);
+        if d2 < best.0 {
+            best = (d2, s[0]);
+        }
+    }
+    best.1
+}
+
+/// True when the first point of some chain of `a`'s segments (a segment
+/// that does not start where the previous one ended) lies inside `b`.
+/// Every connected piece of `a`'s boundary holds such a point: the first
+/// of its segments in list order either opens the list or follows a
+/// segment of another piece, which cannot end on this one.
 fn inside_any(a: &Region, b: &Region) -> bool {
     let Some((lo, hi)) = b.bounding_box() else {
         return false;
     };
-    a.segments().iter().any(|s| {
-        let p = s[0];
-        p[0] >= lo[0] && p[0] <= hi[0] && p[1] >= lo[1] && p[1] <= hi[1] && b.contains(p)
+    let segs = a.segments();
+    (0..segs.len()).any(|k| {
+        let p = segs[k][0];
+        (k == 0 || segs[k - 1][1] != p)
+            && p[0] >= lo[0]
+            && p[0] <= hi[0]
+            && p[1] >= lo[1]
+            && p[1] <= hi[1]
+            && b.contains_off_boundary(p)
     })
 }
 

@@ -52,6 +52,9 @@ pub(crate) fn clip_convex_to_box(poly: &[[f64; 2]], min: [f64; 2], max: [f64; 2]
 pub(crate) fn clip_to_convex(subject: &[[f64; 2]], clip: &[[f64; 2]]) -> Vec<[f64; 2]> {
     let mut cur: Vec<[f64; 2]> = subject.to_vec();
     let mut next = Vec::with_capacity(subject.len() + 8);
+    let (lo, hi) = bbox(subject);
+    let corners = [lo, [hi[0], lo[1]], hi, [lo[0], hi[1]]];
+    let mut sides = Vec::with_capacity(subject.len() + 8);
     for k in 0..clip.len() {
         if cur.is_empty() {
             break;
@@ -64,15 +67,21 @@ pub(crate) fn clip_to_convex(subject: &[[f64; 2]], clip: &[[f64; 2]]) -> Vec<[f6
         }
         let side = |p: &[f64; 2]| e[0] * (p[1] - a[1]) - e[1] * (p[0] - a[0]);
         // Most capsule edges are far from the subject: skip those whose
-        // half-plane holds every subject vertex (then it holds the subject).
-        if cur.iter().all(|p| side(p) >= 0.0) {
+        // half-plane holds the subject's bounding box (four points) or
+        // every current vertex (then it holds the subject).
+        if corners.iter().all(|p| side(p) >= 0.0) {
+            continue;
+        }
+        sides.clear();
+        sides.extend(cur.iter().map(side));
+        if sides.iter().all(|&v| v >= 0.0) {
             continue;
         }
         next.clear();
         for j in 0..cur.len() {
-            let p = cur[j];
-            let q = cur[(j + 1) % cur.len()];
-            let (sp, sq) = (side(&p), side(&q));
+            let j1 = if j + 1 == cur.len() { 0 } else { j + 1 };
+            let (p, q) = (cur[j], cur[j1]);
+            let (sp, sq) = (sides[j], sides[j1]);
             if sp >= 0.0 {
                 next.push(p);
             }
@@ -84,6 +93,16 @@ pub(crate) fn clip_to_convex(subject: &[[f64; 2]], clip: &[[f64; 2]]) -> Vec<[f6
         std::mem::swap(&mut cur, &mut next);
     }
     cur
+}
+
+fn bbox(v: &[[f64; 2]]) -> ([f64; 2], [f64; 2]) {
+    let mut lo = [f64::INFINITY; 2];
+    let mut hi = [f64::NEG_INFINITY; 2];
+    for p in v {
+        lo = [lo[0].min(p[0]), lo[1].min(p[1])];
+        hi = [hi[0].max(p[0]), hi[1].max(p[1])];
+    }
+    (lo, hi)
 }
 
 fn cross(o: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
@@ -166,6 +185,7 @@ pub(crate) fn segment_inside_polygon(
     b: [f64; 2],
     poly: &[[f64; 2]],
     boxes: &[([f64; 2], [f64; 2])],
+    ts: &mut Vec<f64>,
     out: &mut Vec<[[f64; 2]; 2]>,
 ) {
     let d = [b[0] - a[0], b[1] - a[1]];
@@ -173,7 +193,8 @@ pub(crate) fn segment_inside_polygon(
         [a[0].min(b[0]), a[1].min(b[1])],
         [a[0].max(b[0]), a[1].max(b[1])],
     );
-    let mut ts = vec![0.0, 1.0];
+    ts.clear();
+    ts.extend([0.0, 1.0]);
     for (j, (bl, bh)) in boxes.iter().enumerate() {
         if bh[0] < lo[0] || bl[0] > hi[0] || bh[1] < lo[1] || bl[1] > hi[1] {
             continue;
@@ -191,7 +212,7 @@ pub(crate) fn segment_inside_polygon(
             ts.push(t);
         }
     }
-    ts.sort_by(f64::total_cmp);
+    ts.sort_unstable_by(f64::total_cmp);
     let at = |t: f64| [a[0] + t * d[0], a[1] + t * d[1]];
     for w in ts.windows(2) {
         if w[1] > w[0] && winding(poly, at(0.5 * (w[0] + w[1]))) != 0 {

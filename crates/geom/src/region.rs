@@ -257,15 +257,24 @@ impl Region {
     /// region's vertices are among these segments' endpoints, so their hull
     /// is the region's hull.
     fn from_difference(outer: Vec<[f64; 2]>, hole: Vec<[f64; 2]>, scale: f64) -> Self {
-        let mut segments = Vec::new();
+        let mut segments = Vec::with_capacity(outer.len() + hole.len() + 4);
+        let (hmin, hmax) = bbox_of(&hole);
         for k in 0..outer.len() {
             let (p, q) = (outer[k], outer[(k + 1) % outer.len()]);
-            if p != q {
+            // An edge whose box misses the hole's box lies wholly outside it.
+            let misses = p[0].max(q[0]) < hmin[0]
+                || p[0].min(q[0]) > hmax[0]
+                || p[1].max(q[1]) < hmin[1]
+                || p[1].min(q[1]) > hmax[1];
+            if misses {
+                segments.push([p, q]);
+            } else if p != q {
                 segment_outside_convex(p, q, &hole, &mut segments);
             }
         }
         let (omin, omax) = bbox_of(&outer);
         let boxes = edge_boxes(&outer);
+        let mut scratch = Vec::with_capacity(8);
         for k in 0..hole.len() {
             let (a, b) = (hole[k], hole[(k + 1) % hole.len()]);
             let misses = a[0].max(b[0]) < omin[0]
@@ -273,7 +282,7 @@ impl Region {
                 || a[1].max(b[1]) < omin[1]
                 || a[1].min(b[1]) > omax[1];
             if a != b && !misses {
-                segment_inside_polygon(a, b, &outer, &boxes, &mut segments);
+                segment_inside_polygon(a, b, &outer, &boxes, &mut scratch, &mut segments);
             }
         }
         segments.retain(|[p, q]| p != q);
@@ -301,7 +310,16 @@ impl Region {
                 }
             }
         }
-        let hull = convex_hull(segments.iter().flat_map(|s| s.iter().copied()));
+        // Every vertex starts a segment, except where a chain of segments
+        // ends without closing: those ends are added once.
+        let mut points = Vec::with_capacity(segments.len() + 8);
+        for (k, s) in segments.iter().enumerate() {
+            points.push(s[0]);
+            if segments[(k + 1) % segments.len()][0] != s[1] {
+                points.push(s[1]);
+            }
+        }
+        let hull = convex_hull(points);
         let bbox = (!segments.is_empty()).then_some((min, max));
         let shape = if segments.is_empty() {
             Shape::Empty
@@ -415,6 +433,16 @@ impl Region {
         inside || self.on_boundary(z)
     }
 
+    /// Membership for a point known to lie off the boundary (farther than
+    /// rounding from every segment), where the winding test alone decides.
+    pub(crate) fn contains_off_boundary(&self, z: [f64; 2]) -> bool {
+        match &self.shape {
+            Shape::Empty => false,
+            Shape::Polygon(v) => winding(v, z) != 0,
+            Shape::Minus(outer, hole) => winding(outer, z) != 0 && !inside_convex(hole, z),
+        }
+    }
+
     fn on_boundary(&self, z: [f64; 2]) -> bool {
         let tol = 1e-12 * self.scale.max(1.0);
         self.segments
@@ -425,9 +453,8 @@ impl Region {
 
 /// Vertices of the convex hull (Andrew's monotone chain). Collinear points
 /// are dropped; they never carry a maximum distance alone.
-fn convex_hull(points: impl Iterator<Item = [f64; 2]>) -> Vec<[f64; 2]> {
-    let mut pts: Vec<[f64; 2]> = points.collect();
-    pts.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+fn convex_hull(mut pts: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
+    pts.sort_unstable_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
     pts.dedup();
     if pts.len() < 3 {
         return pts;
@@ -506,11 +533,13 @@ fn window_polygon(a: [f64; 2], window: Window, m: f64, tau: f64) -> Vec<[f64; 2]
         let inner = a[0] - m;
         if inner > 0.5 * a[0] {
             let widen = (m / a[0]).asin() * (1.0 + 1e-9) + 4.0 * U;
-            let step = circumscribed_step(outer, tau).min(inscribed_step(inner, tau));
-            let angles = partition(lo - widen, hi + widen, None, step);
+            // Each arc gets its own step: the inner one, on the smaller
+            // circle, needs fewer pieces for the same sagitta.
+            let angles = partition(lo - widen, hi + widen, None, circumscribed_step(outer, tau));
             circumscribed(o, outer, &angles, &mut out);
-            let rev: Vec<f64> = angles.iter().rev().copied().collect();
-            inscribed(o, inner, &rev, &mut out);
+            let mut angles = partition(lo - widen, hi + widen, None, inscribed_step(inner, tau));
+            angles.reverse();
+            inscribed(o, inner, &angles, &mut out);
             return out;
         }
     }
