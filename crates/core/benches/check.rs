@@ -62,16 +62,13 @@ fn bench(c: &mut Bench) {
                 black_box(exact.decide(black_box(&inputs[k])).ok())
             })
         });
-        if eps >= 0.2 {
-            // The grid test at ε = 0.02 takes tens of milliseconds per check.
-            group.bench_with_input(BenchmarkId::new("grid", eps), &inputs, |b, inputs| {
-                let mut k = 0;
-                b.iter(|| {
-                    k = (k + 1) % inputs.len();
-                    black_box(grid.decide(black_box(&inputs[k])).ok())
-                })
-            });
-        }
+        group.bench_with_input(BenchmarkId::new("grid", eps), &inputs, |b, inputs| {
+            let mut k = 0;
+            b.iter(|| {
+                k = (k + 1) % inputs.len();
+                black_box(grid.decide(black_box(&inputs[k])).ok())
+            })
+        });
     }
     group.finish();
 }

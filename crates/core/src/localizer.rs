@@ -345,6 +345,19 @@ impl<C: Criterion> Localizer<C> {
         &self.options
     }
 
+    /// The criterion (for instance to read what an instrumented criterion
+    /// recorded during [`Localizer::localize`]).
+    ///
+    /// ```
+    /// use afala_core::criterion::{Criterion, Exact};
+    /// use afala_core::localizer::{Localizer, LocalizerOptions};
+    /// let loc = Localizer::with_criterion(Exact::default(), LocalizerOptions::default());
+    /// assert_eq!(loc.criterion().name(), "exact");
+    /// ```
+    pub fn criterion(&self) -> &C {
+        &self.criterion
+    }
+
     /// Localizes `net` from the initial triangle `initial`.
     ///
     /// Deterministic: the same network, options and seed give the same

@@ -35,6 +35,18 @@ pub(crate) fn inscribed_step(r: f64, tau: f64) -> f64 {
 /// Angles `from = φ₀ < … < φ_k = to`: gaps at most `fine_step` inside
 /// `fine` (all of `[from, to]` when `None`), at most the coarse step outside.
 pub(crate) fn partition(from: f64, to: f64, fine: Option<(f64, f64)>, fine_step: f64) -> Vec<f64> {
+    partition_with(from, to, fine, fine_step, COARSE)
+}
+
+/// [`partition`] with gaps at most `other_step` outside `fine`.
+pub(crate) fn partition_with(
+    from: f64,
+    to: f64,
+    fine: Option<(f64, f64)>,
+    fine_step: f64,
+    other_step: f64,
+) -> Vec<f64> {
+    let other_step = other_step.clamp(fine_step, COARSE);
     let pieces =
         |lo: f64, hi: f64, step: f64| ((hi - lo) / step).ceil().clamp(1.0, MAX_PIECES) as usize;
     let mut out = Vec::with_capacity(
@@ -63,11 +75,11 @@ pub(crate) fn partition(from: f64, to: f64, fine: Option<(f64, f64)>, fine_step:
             let lo = lo.clamp(from, to);
             let hi = hi.clamp(from, to);
             if hi <= lo {
-                push_span(from, to, COARSE, &mut out);
+                push_span(from, to, other_step, &mut out);
             } else {
-                push_span(from, lo, COARSE, &mut out);
+                push_span(from, lo, other_step, &mut out);
                 push_span(lo, hi, fine_step, &mut out);
-                push_span(hi, to, COARSE, &mut out);
+                push_span(hi, to, other_step, &mut out);
             }
         }
     }

@@ -8,7 +8,8 @@ use std::sync::OnceLock;
 use geo::{BooleanOps, Coord, LineString, MultiPolygon, Polygon};
 
 use crate::arc::{
-    circumscribed, circumscribed_step, inscribed, inscribed_step, partition, seen_angles,
+    circumscribed, circumscribed_step, inscribed, inscribed_step, partition, partition_with,
+    seen_angles,
 };
 use crate::clip::{
     clip_convex_to_box, clip_to_convex, edge_boxes, inside_convex, segment_inside_polygon,
@@ -155,7 +156,7 @@ impl Region {
         let mut half_bound = estimate_half_extent(a, window) + 2.0 * tau + 1e-9 * scale;
         loop {
             let m = inflation(half_bound, scale);
-            let sector = window_polygon(a, window, m, tau);
+            let sector = window_polygon(a, s, b, window, m, tau, scale);
             let (min, max) = bbox_of(&sector);
             let half = 0.5 * (max[0] - min[0]).max(max[1] - min[1]);
             if half > half_bound {
@@ -525,7 +526,15 @@ fn estimate_half_extent(a: [f64; 2], window: Window) -> f64 {
 
 /// The annular sector (or half disk) containing the region grown by `m`:
 /// radii `[a⁻ − m, a⁺ + m]`, angles widened by `asin(m / a⁻)`.
-fn window_polygon(a: [f64; 2], window: Window, m: f64, tau: f64) -> Vec<[f64; 2]> {
+fn window_polygon(
+    a: [f64; 2],
+    s: [f64; 2],
+    b: [f64; 2],
+    window: Window,
+    m: f64,
+    tau: f64,
+    scale: f64,
+) -> Vec<[f64; 2]> {
     let o = [0.0, 0.0];
     let outer = a[1] + m;
     let mut out = Vec::new();
@@ -533,11 +542,34 @@ fn window_polygon(a: [f64; 2], window: Window, m: f64, tau: f64) -> Vec<[f64; 2]
         let inner = a[0] - m;
         if inner > 0.5 * a[0] {
             let widen = (m / a[0]).asin() * (1.0 + 1e-9) + 4.0 * U;
-            // Each arc gets its own step: the inner one, on the smaller
-            // circle, needs fewer pieces for the same sagitta.
-            let angles = partition(lo - widen, hi + widen, None, circumscribed_step(outer, tau));
+            let (from, to) = (lo - widen, hi + widen);
+            // Each arc is fine (sagitta τ) only over the angles where it
+            // can bound the region, and 4× coarser (sagitta 16τ) elsewhere:
+            // there the capsule or the lens polygon cuts it away, because
+            // the band between the circle and its coarse pieces misses
+            // SR(S, b) grown by more than those polygons' own sagitta and
+            // margin (`arc_window`). Coarse pieces are sound anyway; this
+            // only keeps them from showing in the result.
+            let coarse = 16.0 * tau;
+            let slack = 2.0 * tau + 2.0 * m;
+            let grown = [b[0] - slack, b[1] + slack];
+            let band = [a[1] - slack, outer + coarse + slack];
+            let angles = partition_with(
+                from,
+                to,
+                arc_window(band, s, grown, scale),
+                circumscribed_step(outer, tau),
+                circumscribed_step(outer, coarse),
+            );
             circumscribed(o, outer, &angles, &mut out);
-            let mut angles = partition(lo - widen, hi + widen, None, inscribed_step(inner, tau));
+            let band = [inner - coarse - slack, a[0] + slack];
+            let mut angles = partition_with(
+                from,
+                to,
+                arc_window(band, s, grown, scale),
+                inscribed_step(inner, tau),
+                inscribed_step(inner, coarse),
+            );
             angles.reverse();
             inscribed(o, inner, &angles, &mut out);
             return out;
@@ -550,6 +582,17 @@ fn window_polygon(a: [f64; 2], window: Window, m: f64, tau: f64) -> Vec<[f64; 2]
     out.push([-outer, -m]);
     out.push([outer, -m]);
     out
+}
+
+/// The angles where the band of radii `band` around o meets `SR(s, b)` in
+/// the upper half-plane: `None` (everywhere) when no window is claimed, an
+/// empty range when they cannot meet.
+fn arc_window(band: [f64; 2], s: [f64; 2], b: [f64; 2], scale: f64) -> Option<(f64, f64)> {
+    match angular_window(band, s, [b[0].max(0.0), b[1]], WHOLE_RADIUS * scale) {
+        Window::Empty => Some((0.0, 0.0)),
+        Window::Sector { lo, hi } => Some((lo, hi)),
+        Window::Whole => None,
+    }
 }
 
 /// The capsule `Capsule(S, radius)` circumscribed, clipped to the box;
