@@ -60,12 +60,12 @@
 //! plus at most `max_checks_per_visit` criterion calls; scratch buffers are
 //! reused across visits, so the whole run allocates `O(n + edges)`.
 //!
-//! Measured (one core of a shared, loaded 2-core machine; r = 30, ε = 0.2,
-//! 200 nodes per 100 × 100, `scaling` test in this module): 200 nodes in
-//! 42 ms, 2,000 in 0.51 s, 20,000 in 5.5 s, 100,000 in 29 s (208 → 293 µs
-//! per node), all localized, about one criterion call per node, which is
-//! where nearly all of the time goes. The `localize` criterion benchmark
-//! (n = 200) has a median of 20–23 ms.
+//! Measured (one core, idle machine; r = 30, ε = 0.2, 200 nodes per
+//! 100 × 100; `crates/cli/benches/scaling.sh`, docs/performance.md):
+//! 1,000 nodes in 0.068 s, 10,000 in 0.83 s, 100,000 in 10.7 s (68 → 107 µs
+//! per node), all localized, about one criterion call per node; the
+//! criterion is 57 % of the instructions and the refinement 32 %. The
+//! `localize` criterion benchmark (n = 200) has a median of 10.7 ms.
 //!
 //! ```
 //! use afala_core::localizer::{Localizer, NodeStatus};
