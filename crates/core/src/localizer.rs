@@ -48,6 +48,11 @@
 //!   [`LocalizerOptions::early_score`] is checked at once, without waiting
 //!   for the ranking: in dense networks the first such reference decides
 //!   and the visit ends.
+//! * **Region cache.** R_q depends only on the reference (o, p, q) and ε,
+//!   and nodes checked against the same reference tend to come in quick
+//!   succession: the last 16 R_q are kept ([`RegionCache`]) and reused,
+//!   bit-identically (on a 2,000-node network, 602 of 2,013 checks reuse
+//!   one; `LocalizeStats::reused_regions` counts them).
 //! * **Caps** (documented losses, both tunable): at most
 //!   [`LocalizerOptions::max_checks_per_visit`] criterion calls per visit, on
 //!   the best-ranked new references; references beyond the cap are not tried
@@ -64,7 +69,7 @@
 //! 100 × 100; `crates/cli/benches/scaling.sh`, docs/performance.md):
 //! 1,000 nodes in 0.068 s, 10,000 in 0.83 s, 100,000 in 10.7 s (68 → 107 µs
 //! per node), all localized, about one criterion call per node; the
-//! criterion is 57 % of the instructions and the refinement 32 %. The
+//! criterion is 55 % of the instructions and the refinement 34 %. The
 //! `localize` criterion benchmark (n = 200) has a median of 10.7 ms.
 //!
 //! ```
@@ -103,7 +108,7 @@ use std::collections::BinaryHeap;
 use serde::{Deserialize, Serialize};
 
 use crate::bi_boundary::d_qi;
-use crate::criterion::{Criterion, Exact};
+use crate::criterion::{Criterion, Exact, RegionCache};
 use crate::estimate::{local_coordinates, orient, place, refine};
 use crate::methods::{InitialTriangle, MethodError, Outcome, Point};
 use crate::network::{Network, NodeId};
@@ -242,6 +247,10 @@ pub struct LocalizeStats {
     pub errors: u64,
     /// Sweeps run after the worklist ran dry.
     pub sweeps: u64,
+    /// Criterion calls that reused R_q of a recent call with the same
+    /// reference instead of rebuilding it ([`RegionCache`]).
+    #[serde(default)]
+    pub reused_regions: u64,
 }
 
 /// The result of [`Localizer::localize`].
@@ -425,6 +434,9 @@ struct Run<'a, C> {
     mark: Vec<u64>,
     mark_d: Vec<f64>,
     stamp: u64,
+    /// R_q of recent references (many nodes are checked against the same
+    /// one in quick succession).
+    cache: RegionCache,
 }
 
 impl<'a, C: Criterion> Run<'a, C> {
@@ -453,6 +465,7 @@ impl<'a, C: Criterion> Run<'a, C> {
             mark: vec![0; n],
             mark_d: vec![0.0; n],
             stamp: 0,
+            cache: RegionCache::default(),
         };
         for (&v, &z) in tri.iter().zip(placed.iter()) {
             run.est[v] = Some(z);
@@ -691,7 +704,7 @@ impl<'a, C: Criterion> Run<'a, C> {
             return None;
         };
         self.stats.checks += 1;
-        match self.loc.criterion.decide(&cfg) {
+        match self.loc.criterion.decide_cached(&cfg, &mut self.cache) {
             Ok(decision) => match decision.verdict {
                 Verdict::Same | Verdict::Opposite => match self.estimate(i, cand, decision.verdict)
                 {
@@ -893,11 +906,15 @@ impl<'a, C: Criterion> Run<'a, C> {
                 }
             })
             .collect();
+        let stats = LocalizeStats {
+            reused_regions: self.cache.hits(),
+            ..self.stats
+        };
         Localization {
             initial: self.tri,
             estimates: self.est,
             status,
-            stats: self.stats,
+            stats,
         }
     }
 }
@@ -1117,6 +1134,46 @@ pub(crate) mod tests {
         let a = Localizer::default().localize(&net, tri).unwrap();
         let b = Localizer::default().localize(&net, tri).unwrap();
         assert_eq!(a, b);
+    }
+
+    /// The exact criterion without the region cache (only `decide`).
+    struct Uncached(Exact);
+
+    impl Criterion for Uncached {
+        fn name(&self) -> &'static str {
+            "exact, uncached"
+        }
+
+        fn decide(&self, cfg: &LocalConfig) -> Result<crate::Decision, crate::ConfigError> {
+            self.0.decide(cfg)
+        }
+    }
+
+    #[test]
+    fn region_cache_changes_nothing_but_the_work() {
+        for (seed, eps) in [(3, 0.2), (5, 1.0), (8, 0.02)] {
+            let (_, net) = random_network(150, 30.0, eps, Errors::ClippedNormal, seed);
+            let tri = InitialTriangle::Choose {
+                choice: crate::methods::TriangleChoice::Special,
+                seed,
+                range: Some(30.0),
+            };
+            let cached = Localizer::default().localize(&net, tri).unwrap();
+            let plain = Localizer::with_criterion(Uncached(Exact::default()), Default::default())
+                .localize(&net, tri)
+                .unwrap();
+            assert_eq!(plain.stats.reused_regions, 0);
+            assert!(cached.stats.reused_regions > 0, "{:?}", cached.stats);
+            assert_eq!(cached.estimates, plain.estimates);
+            assert_eq!(cached.status, plain.status);
+            assert_eq!(
+                LocalizeStats {
+                    reused_regions: 0,
+                    ..cached.stats
+                },
+                plain.stats
+            );
+        }
     }
 
     #[test]

@@ -8,8 +8,10 @@
 //! cargo run --release -p afala-sim --example check_workload -- [NODES] [DELTA] [SEED] [ROUNDS]
 //! ```
 //! Defaults: 2,000 nodes at the density of n = 200, r = 30 in the 100 × 100
-//! square (side 316.228), δ = 0.2, seed 1, 5 rounds. Prints the median and
-//! mean time per check for each criterion, and their ratio.
+//! square (side 316.228), δ = 0.2, seed 1, 5 rounds. Prints how often a
+//! reference (o, p, q) repeats (what a region cache of each size would
+//! reuse), the median and mean time per check for each criterion, and
+//! their ratio.
 
 use std::cell::RefCell;
 use std::time::Instant;
@@ -83,6 +85,35 @@ fn main() {
         "n = {nodes}, δ = {delta}, seed {seed}: {} localized, {} criterion calls",
         result.localized(),
         cfgs.len()
+    );
+    let mut triples: Vec<[u64; 3]> = cfgs
+        .iter()
+        .map(|c| [c.op.to_bits(), c.oq.to_bits(), c.pq.to_bits()])
+        .collect();
+    triples.sort_unstable();
+    triples.dedup();
+    println!("distinct (o, p, q) references: {}", triples.len());
+    for cap in [8usize, 32, 128, 1024] {
+        let mut lru: Vec<[u64; 3]> = Vec::new();
+        let mut hits = 0;
+        for c in &cfgs {
+            let k = [c.op.to_bits(), c.oq.to_bits(), c.pq.to_bits()];
+            if let Some(pos) = lru.iter().position(|e| *e == k) {
+                hits += 1;
+                lru.remove(pos);
+            } else if lru.len() == cap {
+                lru.remove(0);
+            }
+            lru.push(k);
+        }
+        println!("LRU {cap}: {hits} hits");
+    }
+    let cached = Localizer::default()
+        .localize(&inst.network, inst.initial(TriangleChoice::Special, seed))
+        .expect("localization");
+    println!(
+        "the localizer's own RegionCache (16 entries): {} reuses",
+        cached.stats.reused_regions
     );
     let (exact, grid) = (Exact::default(), Grid);
     let mut te = Vec::new();

@@ -3,7 +3,7 @@
 
 use afala_geom::{DistanceBounds, Region, Ring, Side, SweptRing, Tolerance};
 
-use super::Criterion;
+use super::{Criterion, RegionCache};
 use crate::{ConfigError, Decision, LocalConfig, ThirdConstraint, Verdict};
 
 /// The certified side test.
@@ -50,21 +50,43 @@ impl Exact {
     /// [`ConfigError`] when `cfg` is invalid.
     pub fn regions(&self, cfg: &LocalConfig) -> Result<(Region, Region), ConfigError> {
         cfg.validate()?;
+        Ok((
+            self.region(cfg, cfg.oq, cfg.pq)?,
+            self.region(cfg, cfg.oi, cfg.pi)?,
+        ))
+    }
+
+    /// `Ring(o, d_o) ∩ SR(S, d_p) ∩ H⁺` for the configuration's base and ε.
+    fn region(&self, cfg: &LocalConfig, d_o: f64, d_p: f64) -> Result<Region, ConfigError> {
         let eps = cfg.eps;
-        let (s_lo, s_hi) = (cfg.op - eps, cfg.op + eps);
-        let rq = Region::new(
-            &Ring::new([0.0, 0.0], cfg.oq, eps)?,
-            &SweptRing::new(s_lo, s_hi, cfg.pq, eps)?,
+        Ok(Region::new(
+            &Ring::new([0.0, 0.0], d_o, eps)?,
+            &SweptRing::new(cfg.op - eps, cfg.op + eps, d_p, eps)?,
             Side::Upper,
             self.tolerance,
-        )?;
-        let ri = Region::new(
-            &Ring::new([0.0, 0.0], cfg.oi, eps)?,
-            &SweptRing::new(s_lo, s_hi, cfg.pi, eps)?,
-            Side::Upper,
-            self.tolerance,
-        )?;
-        Ok((rq, ri))
+        )?)
+    }
+
+    /// Theorems 1 and 2 on built regions.
+    fn decide_regions(cfg: &LocalConfig, rq: &Region, ri: &Region) -> Decision {
+        if rq.is_empty() {
+            return Decision {
+                verdict: Verdict::Inconsistent,
+                same: None,
+                opposite: None,
+            };
+        }
+        let same = DistanceBounds::between(rq, ri);
+        let opposite = DistanceBounds::between(rq, &ri.mirrored());
+        let verdict = Verdict::from_exclusions(
+            excluded(same, cfg.third, cfg.eps),
+            excluded(opposite, cfg.third, cfg.eps),
+        );
+        Decision {
+            verdict,
+            same,
+            opposite,
+        }
     }
 }
 
@@ -86,24 +108,20 @@ impl Criterion for Exact {
 
     fn decide(&self, cfg: &LocalConfig) -> Result<Decision, ConfigError> {
         let (rq, ri) = self.regions(cfg)?;
-        if rq.is_empty() {
-            return Ok(Decision {
-                verdict: Verdict::Inconsistent,
-                same: None,
-                opposite: None,
-            });
-        }
-        let same = DistanceBounds::between(&rq, &ri);
-        let opposite = DistanceBounds::between(&rq, &ri.mirrored());
-        let verdict = Verdict::from_exclusions(
-            excluded(same, cfg.third, cfg.eps),
-            excluded(opposite, cfg.third, cfg.eps),
-        );
-        Ok(Decision {
-            verdict,
-            same,
-            opposite,
-        })
+        Ok(Self::decide_regions(cfg, &rq, &ri))
+    }
+
+    /// R_q comes from (and goes to) `cache`; R_i is always built.
+    fn decide_cached(
+        &self,
+        cfg: &LocalConfig,
+        cache: &mut RegionCache,
+    ) -> Result<Decision, ConfigError> {
+        cfg.validate()?;
+        let key = RegionCache::key(cfg.eps, cfg.op, cfg.oq, cfg.pq, self.tolerance);
+        let rq = cache.get_or_build(key, || self.region(cfg, cfg.oq, cfg.pq))?;
+        let ri = self.region(cfg, cfg.oi, cfg.pi)?;
+        Ok(Self::decide_regions(cfg, rq, &ri))
     }
 }
 

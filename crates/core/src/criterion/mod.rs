@@ -1,9 +1,11 @@
 //! Side-decision criteria behind one trait: the certified [`Exact`] test and
 //! the paper's sampled [`Grid`] test.
 
+mod cache;
 mod exact;
 mod grid;
 
+pub use cache::RegionCache;
 pub use exact::Exact;
 pub use grid::Grid;
 
@@ -28,4 +30,21 @@ pub trait Criterion {
     /// [`ConfigError`] when `cfg` is invalid (it is validated again here, so
     /// configurations built by hand cannot bypass the checks).
     fn decide(&self, cfg: &LocalConfig) -> Result<Decision, ConfigError>;
+
+    /// Decides the configuration, reusing what `cache` holds for its
+    /// reference (o, p, q) and leaving there what the next check of that
+    /// reference can reuse. Always the same decision as
+    /// [`Criterion::decide`]; criteria with nothing to reuse keep this
+    /// default, which ignores the cache.
+    ///
+    /// # Errors
+    /// As [`Criterion::decide`].
+    fn decide_cached(
+        &self,
+        cfg: &LocalConfig,
+        cache: &mut RegionCache,
+    ) -> Result<Decision, ConfigError> {
+        let _ = cache;
+        self.decide(cfg)
+    }
 }

@@ -1,0 +1,162 @@
+//! [`RegionCache`]: the regions R_q of recent references, kept for checks
+//! that share the reference (o, p, q).
+//!
+//! In a localization many nodes are decided against the same reference in
+//! quick succession (on a 2,000-node network a third of all checks repeat
+//! a reference that was checked a few calls before; `examples/check_workload`
+//! in `afala-sim` counts them). R_q depends only on ε, d̂_op, d̂_oq, d̂_pq and
+//! the tolerance, so it need not be rebuilt.
+
+use afala_geom::{Region, Tolerance};
+
+/// Everything R_q depends on, as bits (so equal keys mean equal inputs,
+/// and a cached region is exactly the one that would be rebuilt).
+type Key = [u64; 6];
+
+/// A small least-recently-used store of R_q regions.
+///
+/// Results never depend on it: a region is a deterministic function of its
+/// key, so a check decided through the cache is bit-identical to one
+/// decided without.
+///
+/// ```
+/// use afala_core::criterion::{Criterion, Exact, RegionCache};
+/// use afala_core::{LocalConfig, ThirdConstraint};
+/// let exact = Exact::default();
+/// let mut cache = RegionCache::new(16);
+/// // Two nodes i checked against the same reference (o, p, q).
+/// let a = LocalConfig::new(0.2, 20.1, 18.0, 15.2, 17.3, 12.0, ThirdConstraint::Measured(10.4))?;
+/// let b = LocalConfig::new(0.2, 20.1, 18.0, 15.2, 25.0, 9.0, ThirdConstraint::Measured(12.0))?;
+/// let da = exact.decide_cached(&a, &mut cache)?;
+/// let db = exact.decide_cached(&b, &mut cache)?;
+/// assert_eq!((cache.hits(), cache.misses()), (1, 1));
+/// assert_eq!(da, exact.decide(&a)?);
+/// assert_eq!(db, exact.decide(&b)?);
+/// # Ok::<(), afala_core::ConfigError>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct RegionCache {
+    /// Oldest first.
+    entries: Vec<(Key, Region)>,
+    capacity: usize,
+    hits: u64,
+    misses: u64,
+}
+
+impl Default for RegionCache {
+    /// Room for 16 regions: enough for nine in ten of the repeats a
+    /// localization makes (the repeats come within a few checks).
+    fn default() -> Self {
+        Self::new(16)
+    }
+}
+
+impl RegionCache {
+    /// A cache holding at most `capacity` regions (at least one: the last
+    /// one built).
+    pub fn new(capacity: usize) -> Self {
+        let capacity = capacity.max(1);
+        Self {
+            entries: Vec::with_capacity(capacity),
+            capacity,
+            hits: 0,
+            misses: 0,
+        }
+    }
+
+    /// Lookups answered from the cache.
+    pub fn hits(&self) -> u64 {
+        self.hits
+    }
+
+    /// Lookups that built the region.
+    pub fn misses(&self) -> u64 {
+        self.misses
+    }
+
+    /// The key of R_q for these inputs.
+    pub(crate) fn key(eps: f64, op: f64, oq: f64, pq: f64, tolerance: Tolerance) -> Key {
+        let (tag, value) = match tolerance {
+            Tolerance::RelativeToEps(f) => (0, f),
+            Tolerance::Absolute(t) => (1, t),
+        };
+        [
+            eps.to_bits(),
+            op.to_bits(),
+            oq.to_bits(),
+            pq.to_bits(),
+            tag,
+            value.to_bits(),
+        ]
+    }
+
+    /// The region under `key`, built by `build` when it is not cached.
+    pub(crate) fn get_or_build<E>(
+        &mut self,
+        key: Key,
+        build: impl FnOnce() -> Result<Region, E>,
+    ) -> Result<&Region, E> {
+        if let Some(pos) = self.entries.iter().rposition(|(k, _)| *k == key) {
+            self.hits += 1;
+            // Most recently used goes last.
+            let entry = self.entries.remove(pos);
+            self.entries.push(entry);
+        } else {
+            self.misses += 1;
+            let region = build()?;
+            if self.entries.len() >= self.capacity {
+                self.entries.remove(0);
+            }
+            self.entries.push((key, region));
+        }
+        Ok(&self.entries.last().expect("just pushed").1)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn key(k: u64) -> Key {
+        [k; 6]
+    }
+
+    #[test]
+    fn keeps_the_most_recently_used() {
+        let mut cache = RegionCache::new(2);
+        let builds = std::cell::Cell::new(0);
+        let get = |cache: &mut RegionCache, k: u64| {
+            cache
+                .get_or_build(key(k), || {
+                    builds.set(builds.get() + 1);
+                    Ok::<_, ()>(Region::empty())
+                })
+                .map(|_| ())
+                .unwrap();
+        };
+        get(&mut cache, 1);
+        get(&mut cache, 2);
+        get(&mut cache, 1); // hit; 2 is now the oldest
+        get(&mut cache, 3); // evicts 2
+        get(&mut cache, 1); // hit
+        get(&mut cache, 2); // rebuilt
+        assert_eq!((cache.hits(), cache.misses()), (2, 4));
+        assert_eq!(builds.get(), 4);
+    }
+
+    #[test]
+    fn a_failed_build_is_not_cached() {
+        let mut cache = RegionCache::new(4);
+        assert!(cache.get_or_build(key(1), || Err("bad")).is_err());
+        let ok = cache.get_or_build(key(1), || Ok::<_, &str>(Region::empty()));
+        assert!(ok.is_ok());
+        assert_eq!((cache.hits(), cache.misses()), (0, 2));
+    }
+
+    #[test]
+    fn keys_tell_tolerances_apart() {
+        let a = RegionCache::key(0.2, 20.0, 18.0, 15.0, Tolerance::RelativeToEps(0.01));
+        let b = RegionCache::key(0.2, 20.0, 18.0, 15.0, Tolerance::Absolute(0.01));
+        assert_ne!(a, b);
+    }
+}
