@@ -102,11 +102,17 @@ pub fn refine(
     if !on_side(start) {
         return start;
     }
+    // Plain √(dx² + dy²) rather than `hypot` in the two inner loops (most
+    // of the refinement's time went to hypot's overflow guard): inputs are
+    // validated to at most 1e150, so the squares stay below 1e303, far from
+    // overflow, and the refinement only moves an estimate, it certifies
+    // nothing.
+    let norm = |dx: f64, dy: f64| (dx * dx + dy * dy).sqrt();
     let cost = |z: Point| -> f64 {
         anchors
             .iter()
             .map(|&(c, d)| {
-                let r = (z[0] - c[0]).hypot(z[1] - c[1]) - d;
+                let r = norm(z[0] - c[0], z[1] - c[1]) - d;
                 r * r
             })
             .sum()
@@ -118,7 +124,7 @@ pub fn refine(
         let mut jtr = Vector2::<f64>::zeros();
         for &(c, d) in anchors {
             let (dx, dy) = (z[0] - c[0], z[1] - c[1]);
-            let dist = dx.hypot(dy);
+            let dist = norm(dx, dy);
             if dist <= margin {
                 continue; // gradient undefined at the anchor itself
             }

@@ -69,7 +69,7 @@
 //! 100 × 100; `crates/cli/benches/scaling.sh`, docs/performance.md):
 //! 1,000 nodes in 0.068 s, 10,000 in 0.83 s, 100,000 in 10.7 s (68 → 107 µs
 //! per node), all localized, about one criterion call per node; the
-//! criterion is 55 % of the instructions and the refinement 34 %. The
+//! criterion is 73 % of the instructions and the refinement 11 %. The
 //! `localize` criterion benchmark (n = 200) has a median of 10.7 ms.
 //!
 //! ```
