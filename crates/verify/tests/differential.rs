@@ -14,7 +14,11 @@
 //! 2. geo's `BooleanOps` (i_overlay) against `geo-booleanop`
 //!    (Martinez–Rueda, on geo-types 0.6) on the region polygons and on
 //!    annulus/capsule/lens polygons like those the regions are built from:
-//!    the areas of intersection, difference and union agree to tolerance.
+//!    the areas of intersection, difference and union agree to tolerance,
+//!    or, where they do not, an independent referee (the area from the
+//!    result's boundary by Green's theorem, no overlay) agrees with geo.
+//!    geo-booleanop loses area on nearly coincident polygons
+//!    (`booleanop_is_the_one_that_errs`); geo has not been wrong yet.
 
 mod common;
 
@@ -255,8 +259,185 @@ fn perimeter(polys: &[Rings]) -> f64 {
         .sum()
 }
 
+/// Rings with exteriors counter-clockwise and holes clockwise, closing
+/// vertices dropped (so Green's theorem over the rings gives the area).
+fn oriented(polys: &[Rings]) -> Vec<Vec<[f64; 2]>> {
+    let mut out = Vec::new();
+    for p in polys {
+        for (k, r) in p.iter().enumerate() {
+            let mut r = r.clone();
+            if r.len() > 1 && r.first() == r.last() {
+                r.pop();
+            }
+            let ccw = shoelace(&r) > 0.0;
+            if ccw != (k == 0) {
+                r.reverse();
+            }
+            out.push(r);
+        }
+    }
+    out
+}
+
+/// Even–odd membership in a set of rings (valid polygons: holes inside
+/// their exteriors, exteriors disjoint).
+fn inside_rings(rings: &[Vec<[f64; 2]>], z: [f64; 2]) -> bool {
+    let mut inside = false;
+    for r in rings {
+        for k in 0..r.len() {
+            let (a, b) = (r[k], r[(k + 1) % r.len()]);
+            if (a[1] > z[1]) != (b[1] > z[1]) {
+                let x = a[0] + (z[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
+                if z[0] < x {
+                    inside = !inside;
+                }
+            }
+        }
+    }
+    inside
+}
+
+/// Where a piece of one operand's boundary lies relative to the other.
+#[derive(Clone, Copy, PartialEq, Debug)]
+enum Place {
+    Inside,
+    Outside,
+    /// On an edge of the other running the same way (both sets on the
+    /// same side of it).
+    SharedSame,
+    /// On an edge of the other running the opposite way.
+    SharedOpposite,
+}
+
+/// ½∮(x dy − y dx) over the parts of `from`'s edges that `keep` accepts:
+/// each edge is split where it crosses an edge of `other`, and each piece
+/// placed by its midpoint (on a collinear edge of `other`, or inside, or
+/// outside).
+fn boundary_integral(
+    from: &[Vec<[f64; 2]>],
+    other: &[Vec<[f64; 2]>],
+    keep: impl Fn(Place) -> bool,
+) -> f64 {
+    let scale = from
+        .iter()
+        .chain(other)
+        .flatten()
+        .fold(1.0f64, |m, c| m.max(c[0].abs()).max(c[1].abs()));
+    let on_edge = 1e-12 * scale;
+    let mut sum = 0.0;
+    for r in from {
+        for k in 0..r.len() {
+            let (a, b) = (r[k], r[(k + 1) % r.len()]);
+            let d = [b[0] - a[0], b[1] - a[1]];
+            let mut ts = vec![0.0, 1.0];
+            for o in other {
+                for j in 0..o.len() {
+                    let (p, q) = (o[j], o[(j + 1) % o.len()]);
+                    let e = [q[0] - p[0], q[1] - p[1]];
+                    let den = d[0] * e[1] - d[1] * e[0];
+                    if den == 0.0 {
+                        // Collinear overlaps split where the other edge ends.
+                        let len2 = d[0] * d[0] + d[1] * d[1];
+                        if len2 > 0.0 {
+                            for z in [p, q] {
+                                let t = ((z[0] - a[0]) * d[0] + (z[1] - a[1]) * d[1]) / len2;
+                                if t > 0.0 && t < 1.0 {
+                                    ts.push(t);
+                                }
+                            }
+                        }
+                        continue;
+                    }
+                    let w = [p[0] - a[0], p[1] - a[1]];
+                    let t = (w[0] * e[1] - w[1] * e[0]) / den;
+                    let u = (w[0] * d[1] - w[1] * d[0]) / den;
+                    if (0.0..=1.0).contains(&t) && (0.0..=1.0).contains(&u) {
+                        ts.push(t);
+                    }
+                }
+            }
+            ts.sort_by(f64::total_cmp);
+            let at = |t: f64| [a[0] + t * d[0], a[1] + t * d[1]];
+            for w in ts.windows(2) {
+                if w[1] <= w[0] {
+                    continue;
+                }
+                let z = at(0.5 * (w[0] + w[1]));
+                let mut place = None;
+                'find: for o in other {
+                    for j in 0..o.len() {
+                        let (p, q) = (o[j], o[(j + 1) % o.len()]);
+                        let e = [q[0] - p[0], q[1] - p[1]];
+                        if point_segment_distance(z, p, q) <= on_edge
+                            && (d[0] * e[1] - d[1] * e[0]).abs()
+                                <= 1e-9 * d[0].hypot(d[1]) * e[0].hypot(e[1])
+                        {
+                            place = Some(if d[0] * e[0] + d[1] * e[1] > 0.0 {
+                                Place::SharedSame
+                            } else {
+                                Place::SharedOpposite
+                            });
+                            break 'find;
+                        }
+                    }
+                }
+                let place = place.unwrap_or(if inside_rings(other, z) {
+                    Place::Inside
+                } else {
+                    Place::Outside
+                });
+                if keep(place) {
+                    let (u, v) = (at(w[0]), at(w[1]));
+                    sum += 0.5 * (u[0] * v[1] - u[1] * v[0]);
+                }
+            }
+        }
+    }
+    sum
+}
+
+fn point_segment_distance(z: [f64; 2], p: [f64; 2], q: [f64; 2]) -> f64 {
+    let d = [q[0] - p[0], q[1] - p[1]];
+    let len2 = d[0] * d[0] + d[1] * d[1];
+    let t = if len2 > 0.0 {
+        (((z[0] - p[0]) * d[0] + (z[1] - p[1]) * d[1]) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (z[0] - p[0] - t * d[0]).hypot(z[1] - p[1] - t * d[1])
+}
+
+/// An independent referee for the area of `a op b`, from the boundary of
+/// the result by Green's theorem (no overlay): ∂(A∩B) = ∂A inside B plus
+/// ∂B inside A; ∂(A∖B) = ∂A outside B plus ∂B inside A, reversed;
+/// ∂(A∪B) = ∂A outside B plus ∂B outside A. A boundary piece shared by
+/// both, running the same way, bounds the intersection and the union
+/// (counted once, from A) but not the difference; running opposite ways,
+/// it bounds only the difference (from A).
+fn referee_area(a: &[Rings], b: &[Rings], op: Op) -> f64 {
+    use Place::*;
+    let (ra, rb) = (oriented(a), oriented(b));
+    match op {
+        Op::Intersection => {
+            boundary_integral(&ra, &rb, |p| matches!(p, Inside | SharedSame))
+                + boundary_integral(&rb, &ra, |p| p == Inside)
+        }
+        Op::Difference => {
+            boundary_integral(&ra, &rb, |p| matches!(p, Outside | SharedOpposite))
+                - boundary_integral(&rb, &ra, |p| p == Inside)
+        }
+        Op::Union => {
+            boundary_integral(&ra, &rb, |p| matches!(p, Outside | SharedSame))
+                + boundary_integral(&rb, &ra, |p| p == Outside)
+        }
+    }
+}
+
 /// Compares the two libraries on `a op b`; `Ok(false)` when geo-booleanop
-/// panicked.
+/// panicked. When they disagree, the boundary-integral referee decides:
+/// geo (i_overlay, which afala uses) must agree with it; a geo-booleanop
+/// error is counted, not failed (it is not ours: on nearly coincident
+/// polygons it loses area, see `booleanop_is_the_one_that_errs`).
 fn compare(a: &[Rings], b: &[Rings], op: Op) -> Result<bool, TestCaseError> {
     let g = with_geo(a, b, op);
     let Some(m) = with_booleanop(a, b, op) else {
@@ -268,11 +449,44 @@ fn compare(a: &[Rings], b: &[Rings], op: Op) -> Result<bool, TestCaseError> {
     let h = extent(a).max(extent(b)).max(1e-300);
     let grid = h * 2f64.powi(-29);
     let tol = 8.0 * grid * (perimeter(a) + perimeter(b)) + 1e-12 * h * h;
-    prop_assert!(
-        (ag - am).abs() <= tol,
-        "{op:?}: geo area {ag} vs geo-booleanop {am} (tolerance {tol})"
-    );
+    if (ag - am).abs() > tol {
+        let r = referee_area(a, b, op);
+        prop_assert!(
+            (ag - r).abs() <= tol,
+            "{op:?}: geo area {ag} vs referee {r} (geo-booleanop {am}, tolerance {tol})"
+        );
+        eprintln!("{op:?}: geo-booleanop {am} wrong; geo {ag}, referee {r}");
+    }
     Ok(true)
+}
+
+/// The case proptest found (eps = 0.01, op_len = 5, d_o = d_p = 2, n = 26):
+/// two inscribed 26-gons of radius 1.99 whose centres are 0.02 apart.
+/// Their intersection, clipped exactly (convex against convex), has area
+/// 12.2412618815; geo gives that up to its snapping (1.2·10⁻⁹, within the
+/// tolerance of `compare`, 2.6·10⁻⁶), geo-booleanop 12.2401.
+#[test]
+fn booleanop_is_the_one_that_errs() {
+    let disk = |x: f64| -> Vec<Rings> { vec![vec![circle([x, 0.0], 1.99, 26, false)]] };
+    let (a, b) = (disk(4.99), disk(5.01));
+    let g = area(&with_geo(&a, &b, Op::Intersection));
+    let r = referee_area(&a, &b, Op::Intersection);
+    assert!((r - 12.241_261_881_5).abs() < 1e-10, "referee {r}");
+    assert!((r - g).abs() < 1e-6, "referee {r} vs geo {g}");
+    if let Some(m) = with_booleanop(&a, &b, Op::Intersection) {
+        let m = area(&m);
+        assert!(
+            (m - g).abs() > 1e-4,
+            "geo-booleanop {m} now agrees: drop this note"
+        );
+    }
+    // The referee on the other operations of the same pair.
+    let (ua, da) = (
+        area(&with_geo(&a, &b, Op::Union)),
+        area(&with_geo(&a, &b, Op::Difference)),
+    );
+    assert!((referee_area(&a, &b, Op::Union) - ua).abs() < 1e-6);
+    assert!((referee_area(&a, &b, Op::Difference) - da).abs() < 1e-6);
 }
 
 fn region_rings(r: &afala_geom::Region) -> Vec<Rings> {
