@@ -4,8 +4,8 @@
 use std::io::{BufRead, BufWriter, Write};
 use std::process::ExitCode;
 
-use afala_core::check::answer_line;
-use afala_core::criterion::{Criterion, Exact, Grid};
+use afala_core::check::answer_line_cached;
+use afala_core::criterion::{Criterion, Exact, Grid, RegionCache};
 use afala_geom::Tolerance;
 use rayon::prelude::*;
 
@@ -32,6 +32,9 @@ pub struct Args {
     #[arg(long, default_value_t = 4096, hide = true)]
     batch: usize,
 }
+
+/// Lines decided in order by one thread, sharing a region cache.
+const CHUNK: usize = 64;
 
 /// Runs `afala check`: exit status 0 when every line was answered, 1 when
 /// any line was an error (its output line says why).
@@ -69,11 +72,19 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         if batch.is_empty() {
             break;
         }
-        let answers: Vec<_> = batch
-            .par_iter()
-            .map(|l| answer_line(l, criterion.as_ref()))
+        // Consecutive lines often share a reference (o, p, q): each chunk
+        // keeps its own region cache, and chunks run in parallel.
+        let answers: Vec<Vec<_>> = batch
+            .par_chunks(CHUNK)
+            .map(|chunk| {
+                let mut cache = RegionCache::default();
+                chunk
+                    .iter()
+                    .map(|l| answer_line_cached(l, criterion.as_ref(), &mut cache))
+                    .collect()
+            })
             .collect();
-        for a in answers {
+        for a in answers.into_iter().flatten() {
             failed |= !a.ok;
             writeln!(out, "{}", a.json)
                 .map_err(|e| format!("cannot write standard output: {e}"))?;

@@ -81,3 +81,29 @@ fn many_lines_keep_their_order_across_batches() {
         assert_eq!(o["verdict"], if k % 2 == 0 { "same" } else { "opposite" });
     }
 }
+
+#[test]
+fn chunks_with_shared_references_answer_as_single_lines() {
+    // Five configurations over two references, 500 lines: several
+    // parallel chunks in one batch, each with its own region cache.
+    let distinct = [
+        T2,
+        T1,
+        r#"{"eps":0.2,"op":20.1,"oq":18.0,"pq":15.2,"oi":25.0,"pi":9.0,"qi":12.0}"#,
+        r#"{"eps":0.5,"op":30.0,"oq":22.0,"pq":19.0,"oi":21.0,"pi":28.0,"qi":30.0}"#,
+        r#"{"eps":0.5,"op":30.0,"oq":22.0,"pq":19.0,"oi":35.0,"pi":12.0,"range_lower":25.0}"#,
+    ];
+    let alone: Vec<serde_json::Value> = distinct
+        .iter()
+        .map(|l| check(&[], &format!("{l}\n")).0.remove(0))
+        .collect();
+    let input: String = (0..500)
+        .map(|k| format!("{}\n", distinct[(k / 3) % distinct.len()]))
+        .collect();
+    let (out, code) = check(&[], &input);
+    assert_eq!(code, 0);
+    assert_eq!(out.len(), 500);
+    for (k, o) in out.iter().enumerate() {
+        assert_eq!(o, &alone[(k / 3) % distinct.len()], "line {k}");
+    }
+}

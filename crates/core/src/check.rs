@@ -14,7 +14,7 @@
 use afala_geom::DistanceBounds;
 use serde::{Deserialize, Serialize};
 
-use crate::criterion::Criterion;
+use crate::criterion::{Criterion, RegionCache};
 use crate::{Decision, LocalConfig, ThirdConstraint, Verdict};
 
 /// One input line. Exactly one of `qi` (Theorem 2) and `range_lower`
@@ -98,10 +98,41 @@ pub struct Answer {
 /// Answers one input line with `criterion`; never panics. A line that cannot
 /// be parsed or decided gives `{"error":"…"}`.
 pub fn answer_line(line: &str, criterion: &dyn Criterion) -> Answer {
+    answer(line, |cfg| criterion.decide(cfg))
+}
+
+/// [`answer_line`] through a [`RegionCache`]: lines that share a reference
+/// (o, p, q) with a recent one reuse its R_q. The answer is the same.
+///
+/// ```
+/// use afala_core::check::{answer_line, answer_line_cached};
+/// use afala_core::criterion::{Exact, RegionCache};
+/// let (exact, mut cache) = (Exact::default(), RegionCache::default());
+/// // Two nodes i against one reference.
+/// for line in [
+///     r#"{"eps":0.2,"op":20.1,"oq":18.0,"pq":15.2,"oi":17.3,"pi":12.0,"qi":23.4}"#,
+///     r#"{"eps":0.2,"op":20.1,"oq":18.0,"pq":15.2,"oi":25.0,"pi":9.0,"range_lower":30.0}"#,
+/// ] {
+///     assert_eq!(answer_line_cached(line, &exact, &mut cache), answer_line(line, &exact));
+/// }
+/// assert_eq!(cache.hits(), 1);
+/// ```
+pub fn answer_line_cached(
+    line: &str,
+    criterion: &dyn Criterion,
+    cache: &mut RegionCache,
+) -> Answer {
+    answer(line, |cfg| criterion.decide_cached(cfg, cache))
+}
+
+fn answer(
+    line: &str,
+    decide: impl FnOnce(&LocalConfig) -> Result<Decision, crate::ConfigError>,
+) -> Answer {
     let result = serde_json::from_str::<Request>(line)
         .map_err(|e| format!("invalid input line: {e}"))
         .and_then(|r| r.config())
-        .and_then(|cfg| criterion.decide(&cfg).map_err(|e| e.to_string()));
+        .and_then(|cfg| decide(&cfg).map_err(|e| e.to_string()));
     match result {
         Ok(decision) => match serde_json::to_string(&Response::from(decision)) {
             Ok(json) => Answer { json, ok: true },
