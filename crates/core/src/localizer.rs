@@ -734,6 +734,18 @@ impl<'a, C: Criterion> Run<'a, C> {
     /// The estimate of `i` from a decided reference: bilateration placed on
     /// the decided side, then (optionally) refined. `None` when it is not
     /// finite (absurdly large inputs); the reference is then not used.
+    /// The placed neighbours of `i` with their measured distances: the
+    /// anchors of its refinement.
+    fn anchors_of(&self, i: NodeId, anchors: &mut Vec<(Point, f64)>) {
+        anchors.clear();
+        anchors.extend(
+            self.net
+                .neighbors(i)
+                .iter()
+                .filter_map(|&(j, d)| self.est[j].map(|c| (c, d))),
+        );
+    }
+
     fn estimate(&mut self, i: NodeId, cand: &Candidate, verdict: Verdict) -> Option<Point> {
         let (oh, ph, qh) = (self.est[cand.o]?, self.est[cand.p]?, self.est[cand.q]?);
         let q_side = orient(oh, ph, qh).signum();
@@ -748,13 +760,7 @@ impl<'a, C: Criterion> Run<'a, C> {
         }
         if self.loc.options.refine {
             let mut anchors = std::mem::take(&mut self.anchors);
-            anchors.clear();
-            anchors.extend(
-                self.net
-                    .neighbors(i)
-                    .iter()
-                    .filter_map(|&(j, d)| self.est[j].map(|c| (c, d))),
-            );
+            self.anchors_of(i, &mut anchors);
             let refined = refine(
                 z,
                 &anchors,
@@ -838,13 +844,7 @@ impl<'a, C: Criterion> Run<'a, C> {
                     continue;
                 };
                 let side = orient(oh, ph, zi).signum();
-                anchors.clear();
-                anchors.extend(
-                    self.net
-                        .neighbors(i)
-                        .iter()
-                        .filter_map(|&(j, d)| self.est[j].map(|c| (c, d))),
-                );
+                self.anchors_of(i, &mut anchors);
                 let moved = refine(zi, &anchors, oh, ph, side, opts.refine_iterations);
                 if moved == zi || !(moved[0].is_finite() && moved[1].is_finite()) {
                     continue;
