@@ -25,7 +25,8 @@
 
 use rayon::prelude::*;
 
-use crate::methods::{InitialTriangle, Method, MethodError, Outcome};
+use crate::methods::Method;
+use crate::{InitialTriangle, MethodError, Outcome};
 use crate::network::Network;
 
 /// Localizes every `(network, initial triangle)` job with `method`, in

@@ -11,7 +11,8 @@
 //! of DESIGN.md §1 equals the certified true one.
 //!
 //! ```
-//! use afala_core::estimate::{local_coordinates, place, orient};
+//! use afala_core::estimate::{local_coordinates, place};
+//! use afala_core::point::orient;
 //! // o = (0,0), p = (10,0); i at distance 5√2 from both: (5, ±5).
 //! let (x, y) = local_coordinates(10.0, 50f64.sqrt(), 50f64.sqrt());
 //! assert!((x - 5.0).abs() < 1e-12 && (y - 5.0).abs() < 1e-9);
@@ -24,13 +25,7 @@
 
 use nalgebra::{Matrix2, Vector2};
 
-use crate::methods::Point;
-
-/// Twice the signed area of triangle (a, b, c): positive when c is to the
-/// left of the directed line a → b.
-pub fn orient(a: Point, b: Point, c: Point) -> f64 {
-    (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
-}
+use crate::point::{Point, orient};
 
 /// Local coordinates of `i` from d̂_op, d̂_oi, d̂_pi in the frame o = origin,
 /// p on +x: `x = (d̂_oi² − d̂_pi² + d̂_op²) / (2 d̂_op)` and
@@ -169,10 +164,7 @@ pub fn refine(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn dist(a: Point, b: Point) -> f64 {
-        (a[0] - b[0]).hypot(a[1] - b[1])
-    }
+    use crate::point::dist;
 
     #[test]
     fn tangent_circles_still_land_off_the_line() {

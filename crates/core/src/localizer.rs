@@ -109,8 +109,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::bi_boundary::d_qi;
 use crate::criterion::{Criterion, Exact, RegionCache};
-use crate::estimate::{local_coordinates, orient, place, refine};
-use crate::methods::{InitialTriangle, MethodError, Outcome, Point};
+use crate::estimate::{local_coordinates, place, refine};
+use crate::point::{Point, orient};
+use crate::{InitialTriangle, MethodError, Outcome};
 use crate::network::{Network, NodeId};
 use crate::provenance::{Provenance, Theorem};
 use crate::triangle::{choose_triangle, frame};

@@ -21,15 +21,14 @@
 //! no allocation beyond the result.
 //!
 //! ```
-//! use afala_core::methods::{InitialTriangle, TriangleChoice};
 //! use afala_core::network::{Edge, Network};
-//! use afala_core::triangle::choose_triangle;
+//! use afala_core::triangle::{choose_triangle, InitialTriangle};
 //! let net = Network::new(3, 0.1, &[
 //!     Edge { a: 0, b: 1, distance: 10.0 },
 //!     Edge { a: 1, b: 2, distance: 9.0 },
 //!     Edge { a: 0, b: 2, distance: 9.5 },
 //! ])?;
-//! let rule = InitialTriangle::Choose { choice: TriangleChoice::Special, seed: 7, range: Some(10.0) };
+//! let rule = InitialTriangle::special(Some(10.0)).with_seed(7);
 //! assert_eq!(choose_triangle(&net, rule)?, [0, 1, 2]); // longest edge 0–1 is the base
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
@@ -37,11 +36,134 @@
 // Negated float comparisons are deliberate: they reject NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+use std::fmt;
+use std::str::FromStr;
+
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
 
-use crate::methods::{InitialTriangle, MethodError, Point, TriangleChoice};
+use crate::error::MethodError;
 use crate::network::{Network, NodeId};
+use crate::point::Point;
+
+/// How the initial triangle is chosen. Spelled `special` / `random` in JSON,
+/// on the command line and in CSV files ([`TriangleChoice::as_str`]).
+///
+/// ```
+/// use afala_core::TriangleChoice;
+/// assert_eq!("random".parse::<TriangleChoice>(), Ok(TriangleChoice::Random));
+/// assert_eq!(TriangleChoice::Special.to_string(), "special");
+/// assert!("acute".parse::<TriangleChoice>().is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+#[serde(rename_all = "lowercase")]
+pub enum TriangleChoice {
+    /// Acute, mutually connected, every edge longer than 4/5 of the range
+    /// (the given range, or else the largest measured distance).
+    Special,
+    /// Any mutually connected triple, drawn with the seed.
+    Random,
+}
+
+impl TriangleChoice {
+    /// Both rules, in the order the paper's Fig. 5 shows them.
+    pub const ALL: [TriangleChoice; 2] = [TriangleChoice::Special, TriangleChoice::Random];
+
+    /// The rule's name: `special` or `random`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            TriangleChoice::Special => "special",
+            TriangleChoice::Random => "random",
+        }
+    }
+}
+
+impl fmt::Display for TriangleChoice {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// A name that is not `special` or `random`.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown triangle rule {0:?} (expected special or random)")]
+pub struct UnknownTriangleChoice(pub String);
+
+impl FromStr for TriangleChoice {
+    type Err = UnknownTriangleChoice;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        TriangleChoice::ALL
+            .into_iter()
+            .find(|c| c.as_str() == s)
+            .ok_or_else(|| UnknownTriangleChoice(s.to_owned()))
+    }
+}
+
+/// The initial triangle: chosen by rule, or given by the caller.
+///
+/// ```
+/// use afala_core::{InitialTriangle, TriangleChoice};
+/// let rule = InitialTriangle::random(42);
+/// assert_eq!(rule, InitialTriangle::Choose { choice: TriangleChoice::Random, seed: 42, range: None });
+/// let special = InitialTriangle::special(Some(30.0)).with_seed(5);
+/// assert!(matches!(special, InitialTriangle::Choose { seed: 5, .. }));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum InitialTriangle {
+    /// Chosen by rule; `seed` drives any random choice.
+    Choose {
+        /// The rule.
+        choice: TriangleChoice,
+        /// Seed for random choices.
+        seed: u64,
+        /// Communication range for the `special` rule; `None` uses the
+        /// largest measured distance.
+        range: Option<f64>,
+    },
+    /// Given: o, p, q, mutually adjacent.
+    Given([NodeId; 3]),
+}
+
+impl InitialTriangle {
+    /// The paper's special triangle for communication range `range` (`None`:
+    /// the largest measured distance), seed 0.
+    pub fn special(range: Option<f64>) -> Self {
+        InitialTriangle::Choose {
+            choice: TriangleChoice::Special,
+            seed: 0,
+            range,
+        }
+    }
+
+    /// Any mutually connected triple, drawn with `seed`.
+    pub fn random(seed: u64) -> Self {
+        InitialTriangle::Choose {
+            choice: TriangleChoice::Random,
+            seed,
+            range: None,
+        }
+    }
+
+    /// The triangle (o, p, q), checked and used in this order.
+    pub fn given(o: NodeId, p: NodeId, q: NodeId) -> Self {
+        InitialTriangle::Given([o, p, q])
+    }
+
+    /// The same rule with another seed (no effect on a given triangle).
+    pub fn with_seed(self, seed: u64) -> Self {
+        match self {
+            InitialTriangle::Choose { choice, range, .. } => InitialTriangle::Choose {
+                choice,
+                seed,
+                range,
+            },
+            given => given,
+        }
+    }
+}
 
 /// Chooses (or checks) the initial triangle, returned as `[o, p, q]`.
 ///
@@ -69,16 +191,12 @@ pub fn choose_triangle(
                 TriangleChoice::Special => {
                     let r = match range {
                         Some(r) if r.is_finite() && r > 0.0 => r,
-                        Some(_) => return Err(MethodError::NoTriangle("special")),
+                        Some(_) => return Err(MethodError::NoTriangle(choice)),
                         None => net.max_distance().unwrap_or(0.0),
                     };
                     Some(0.8 * r)
                 }
                 TriangleChoice::Random => None,
-            };
-            let name = match choice {
-                TriangleChoice::Special => "special",
-                TriangleChoice::Random => "random",
             };
             let mut chosen: Option<[NodeId; 3]> = None;
             let mut count: u64 = 0;
@@ -99,7 +217,7 @@ pub fn choose_triangle(
                     chosen = Some(t);
                 }
             });
-            chosen.ok_or(MethodError::NoTriangle(name))
+            chosen.ok_or(MethodError::NoTriangle(choice))
         }
     }
 }
@@ -271,7 +389,7 @@ mod tests {
         // Right triangles are not acute.
         assert_eq!(
             choose_triangle(&square(), choose(TriangleChoice::Special, 0, None)),
-            Err(MethodError::NoTriangle("special"))
+            Err(MethodError::NoTriangle(TriangleChoice::Special))
         );
         let net = Network::new(
             4,

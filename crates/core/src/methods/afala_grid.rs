@@ -50,6 +50,7 @@ use std::collections::HashMap;
 
 use crate::criterion::{Criterion, Grid};
 use crate::methods::{InitialTriangle, Method, MethodError, Outcome, Point};
+use crate::point::dist;
 use crate::network::{Network, NodeId};
 use crate::triangle::{choose_triangle, frame};
 use crate::{LocalConfig, ThirdConstraint, Verdict};
@@ -234,10 +235,6 @@ fn place(o: Point, p: Point, q: Point, cfg: &LocalConfig, verdict: Verdict) -> O
     let y = sign * (cfg.oi * cfg.oi - x * x).max(0.0).sqrt();
     let out = [o[0] + x * u[0] + y * v[0], o[1] + x * u[1] + y * v[1]];
     (out[0].is_finite() && out[1].is_finite()).then_some(out)
-}
-
-fn dist(a: Point, b: Point) -> f64 {
-    (a[0] - b[0]).hypot(a[1] - b[1])
 }
 
 /// The distance table the paper's code works on: measured distances, with

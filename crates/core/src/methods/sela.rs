@@ -17,6 +17,7 @@
 
 use crate::methods::tla::{bilaterate, initial_frame, trilaterate_to_fixed_point};
 use crate::methods::{InitialTriangle, Method, MethodError, Outcome, Point};
+use crate::point::dist;
 use crate::network::{Network, NodeId};
 
 /// Shadow-edge localization (Oliva et al. 2015) with common range `r`.
@@ -126,10 +127,6 @@ impl Sela {
             _ => None,
         }
     }
-}
-
-fn dist(a: Point, b: Point) -> f64 {
-    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
 }
 
 #[cfg(test)]
