@@ -26,8 +26,8 @@
 use rayon::prelude::*;
 
 use crate::methods::Method;
-use crate::{InitialTriangle, MethodError, Outcome};
 use crate::network::Network;
+use crate::{InitialTriangle, MethodError, Outcome};
 
 /// Localizes every `(network, initial triangle)` job with `method`, in
 /// parallel on rayon's global pool; one result per job, in order.

@@ -371,6 +371,26 @@ impl Network {
         &self.flat[self.offsets[node]..self.offsets[node + 1]]
     }
 
+    /// Common neighbours q of `a` and `b` with d̂_aq and d̂_bq, by id.
+    ///
+    /// ```
+    /// use afala_core::network::{Edge, Network};
+    /// let e = |a, b, distance| Edge { a, b, distance };
+    /// let net = Network::new(4, 0.1, &[e(0, 1, 5.0), e(0, 2, 3.0), e(1, 2, 4.0), e(1, 3, 2.0)])?;
+    /// assert_eq!(net.common_neighbors(0, 1).collect::<Vec<_>>(), vec![(2, 3.0, 4.0)]);
+    /// # Ok::<(), afala_core::network::NetworkError>(())
+    /// ```
+    ///
+    /// # Panics
+    /// If `a` or `b` is `>= self.len()`.
+    pub fn common_neighbors(
+        &self,
+        a: NodeId,
+        b: NodeId,
+    ) -> impl Iterator<Item = (NodeId, f64, f64)> + '_ {
+        common(self.neighbors(a), self.neighbors(b))
+    }
+
     /// Neighbours of `node`, or `None` when the id is out of range.
     pub fn try_neighbors(&self, node: NodeId) -> Option<&[(NodeId, f64)]> {
         (node < self.len()).then(|| self.neighbors(node))
@@ -421,6 +441,30 @@ impl Network {
                 .map(move |&(b, distance)| Edge { a, b, distance })
         })
     }
+}
+
+/// The ids present in both sorted neighbour lists, with both distances:
+/// a linear merge.
+pub(crate) fn common<'a>(
+    x: &'a [(NodeId, f64)],
+    y: &'a [(NodeId, f64)],
+) -> impl Iterator<Item = (NodeId, f64, f64)> + 'a {
+    let (mut i, mut j) = (0, 0);
+    std::iter::from_fn(move || {
+        while i < x.len() && j < y.len() {
+            let ((a, da), (b, db)) = (x[i], y[j]);
+            if a < b {
+                i += 1;
+            } else if b < a {
+                j += 1;
+            } else {
+                i += 1;
+                j += 1;
+                return Some((a, da, db));
+            }
+        }
+        None
+    })
 }
 
 #[cfg(test)]

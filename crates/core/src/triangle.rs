@@ -306,19 +306,8 @@ pub(crate) fn for_each_triangle(
             let ta = &na[start + k + 1..];
             let nb = net.neighbors(b);
             let tb = &nb[nb.partition_point(|&(v, _)| v <= b)..];
-            let (mut x, mut y) = (0, 0);
-            while x < ta.len() && y < tb.len() {
-                let (ca, ac) = ta[x];
-                let (cb, bc) = tb[y];
-                if ca < cb {
-                    x += 1;
-                } else if cb < ca {
-                    y += 1;
-                } else {
-                    f(a, b, ca, ab, ac, bc);
-                    x += 1;
-                    y += 1;
-                }
+            for (c, ac, bc) in crate::network::common(ta, tb) {
+                f(a, b, c, ab, ac, bc);
             }
         }
     }

@@ -103,6 +103,40 @@ impl NetParams {
         }
     }
 
+    /// `nodes` uniform in a `side` × `side` square with one range `radius`
+    /// and no special layouts (the paper's setting).
+    ///
+    /// ```
+    /// use afala_verify::netgen::{ErrorModel, NetParams};
+    /// let p = NetParams::in_square(100, 100.0, 30.0, 0.2, ErrorModel::Uniform, 1);
+    /// assert!((p.side() - 100.0).abs() < 1e-9);
+    /// let net = p.generate()?;
+    /// assert_eq!(net.positions.len(), 100);
+    /// assert!(net.max_error <= 0.2);
+    /// # Ok::<(), afala_core::network::NetworkError>(())
+    /// ```
+    pub fn in_square(
+        nodes: usize,
+        side: f64,
+        radius: f64,
+        eps: f64,
+        errors: ErrorModel,
+        seed: u64,
+    ) -> Self {
+        let n = nodes.max(2) as f64;
+        Self {
+            nodes,
+            radius,
+            per_node_ranges: false,
+            degree: n * std::f64::consts::PI * (radius / side).powi(2),
+            eps,
+            errors,
+            collinear: 0,
+            edge_of_range: 0,
+            seed,
+        }
+    }
+
     /// The side of the square for the target degree.
     pub fn side(&self) -> f64 {
         let n = self.nodes.max(2) as f64;

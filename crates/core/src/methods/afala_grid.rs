@@ -50,8 +50,8 @@ use std::collections::HashMap;
 
 use crate::criterion::{Criterion, Grid};
 use crate::methods::{InitialTriangle, Method, MethodError, Outcome, Point};
-use crate::point::dist;
 use crate::network::{Network, NodeId};
+use crate::point::dist;
 use crate::triangle::{choose_triangle, frame};
 use crate::{LocalConfig, ThirdConstraint, Verdict};
 

@@ -17,8 +17,8 @@
 
 use crate::methods::tla::{bilaterate, initial_frame, trilaterate_to_fixed_point};
 use crate::methods::{InitialTriangle, Method, MethodError, Outcome, Point};
-use crate::point::dist;
 use crate::network::{Network, NodeId};
+use crate::point::dist;
 
 /// Shadow-edge localization (Oliva et al. 2015) with common range `r`.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,0 +1,138 @@
+//! What a run returns: [`Localization`], the per-node [`NodeStatus`], why a
+//! node is left out ([`UnlocalizedReason`]) and the run's counters
+//! ([`LocalizeStats`]).
+
+use serde::{Deserialize, Serialize};
+
+use crate::Outcome;
+use crate::network::NodeId;
+use crate::point::Point;
+use crate::provenance::Provenance;
+
+/// Why a node was left unlocalized.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum UnlocalizedReason {
+    /// It never had a usable reference: fewer than two localized neighbours
+    /// that are neighbours of each other (with d̂_op > ε) and share a
+    /// localized neighbour q.
+    TooFewLocalizedNeighbors,
+    /// Every reference it was tried with was ambiguous (or screened as surely
+    /// ambiguous): placing it could flip it.
+    AlwaysAmbiguous,
+    /// Some reference was inconsistent (its measurements contradict ε), and
+    /// no other reference decided its side.
+    Inconsistent,
+}
+
+impl UnlocalizedReason {
+    /// The snake_case name used in JSON.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            UnlocalizedReason::TooFewLocalizedNeighbors => "too_few_localized_neighbors",
+            UnlocalizedReason::AlwaysAmbiguous => "always_ambiguous",
+            UnlocalizedReason::Inconsistent => "inconsistent",
+        }
+    }
+}
+
+/// The state of one node after localization.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum NodeStatus {
+    /// One of the initial triangle (o, p, q): placed by definition.
+    Initial,
+    /// Placed, with the decision that fixed its side.
+    Localized(Provenance),
+    /// Not placed.
+    Unlocalized(UnlocalizedReason),
+}
+
+/// Counters of one run, for diagnostics and tuning.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct LocalizeStats {
+    /// Node visits.
+    pub visits: u64,
+    /// New references enumerated.
+    pub candidates: u64,
+    /// References skipped as surely ambiguous by the nominal-point screen.
+    pub screened: u64,
+    /// Criterion calls.
+    pub checks: u64,
+    /// Calls that returned `Ambiguous`.
+    pub ambiguous: u64,
+    /// Calls that returned `Inconsistent`: a sign that some measurement is
+    /// outside ±ε (then no guarantee holds for the network).
+    pub inconsistent: u64,
+    /// References dropped for an invalid configuration or a non-finite
+    /// estimate (only with absurdly large inputs).
+    pub errors: u64,
+    /// Sweeps run after the worklist ran dry.
+    pub sweeps: u64,
+    /// Criterion calls that reused R_q of a recent call with the same
+    /// reference instead of rebuilding it ([`RegionCache`]).
+    #[serde(default)]
+    pub reused_regions: u64,
+}
+
+/// The result of [`Localizer::localize`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Localization {
+    /// The initial triangle (o, p, q).
+    pub initial: [NodeId; 3],
+    /// Estimate per node in the frame o = origin, p on +x, q above; `None`
+    /// when not localized.
+    pub estimates: Vec<Option<Point>>,
+    /// Status per node.
+    pub status: Vec<NodeStatus>,
+    /// Counters.
+    pub stats: LocalizeStats,
+}
+
+impl Localization {
+    /// Number of localized nodes, the initial triangle included.
+    pub fn localized(&self) -> usize {
+        self.estimates.iter().filter(|e| e.is_some()).count()
+    }
+
+    /// Localized fraction of all nodes.
+    pub fn fraction(&self) -> f64 {
+        self.localized() as f64 / self.estimates.len().max(1) as f64
+    }
+
+    /// The provenance of node `i` (`None` for the initial triangle,
+    /// unlocalized nodes and ids out of range).
+    pub fn provenance(&self, i: NodeId) -> Option<&Provenance> {
+        match self.status.get(i) {
+            Some(NodeStatus::Localized(p)) => Some(p),
+            _ => None,
+        }
+    }
+
+    /// Why node `i` is unlocalized (`None` when it is localized).
+    pub fn reason(&self, i: NodeId) -> Option<UnlocalizedReason> {
+        match self.status.get(i) {
+            Some(NodeStatus::Unlocalized(r)) => Some(*r),
+            _ => None,
+        }
+    }
+
+    /// The unlocalized nodes with their reasons, in id order.
+    pub fn unlocalized(&self) -> impl Iterator<Item = (NodeId, UnlocalizedReason)> + '_ {
+        self.status.iter().enumerate().filter_map(|(i, s)| match s {
+            NodeStatus::Unlocalized(r) => Some((i, *r)),
+            _ => None,
+        })
+    }
+
+    /// The method-independent [`Outcome`].
+    pub fn to_outcome(&self) -> Outcome {
+        Outcome {
+            initial: self.initial,
+            estimates: self.estimates.clone(),
+            references: (0..self.status.len())
+                .map(|i| self.provenance(i).map(|p| p.reference))
+                .collect(),
+        }
+    }
+}

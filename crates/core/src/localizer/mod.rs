@@ -1,0 +1,187 @@
+//! The [`Localizer`]: Algorithm 1 of Guo et al. with certified decisions, a
+//! worklist, and provenance for every node.
+//!
+//! # What it does
+//!
+//! 1. Choose the initial triangle (o, p, q) ([`crate::triangle`]) and place
+//!    it: o at the origin, p on +x, q above.
+//! 2. Repeatedly take an unlocalized node `i` with at least two localized
+//!    neighbours and try references: every pair (o, p) of localized
+//!    neighbours of `i` that are themselves neighbours (with d̂_op > ε), and
+//!    every localized `q` adjacent to both o and p. Theorem 2 applies when
+//!    i–q was measured, Theorem 1 (with D_qi from the
+//!    [bi-boundary model](crate::bi_boundary)) otherwise. The first
+//!    reference whose verdict is `Same` or `Opposite` places `i`
+//!    ([`crate::estimate`]) and records its [`Provenance`].
+//! 3. Decisions read **measured** distances only ([`Provenance::config`] is
+//!    built from the network's edges), never distances between estimates.
+//!    So with every measurement within ±ε of the truth and the link
+//!    assumption of [`crate::bi_boundary`], no localized node is flipped.
+//! 4. Estimates are refined by least squares against all localized
+//!    neighbours when placed, and polished in
+//!    [`LocalizerOptions::polish_passes`] passes at the end; every move keeps
+//!    the certified side of the moved node and of every node whose reference
+//!    contains it, so the estimated orientation products stay those the
+//!    verdicts certify.
+//!
+//! # Work per node (design for large networks)
+//!
+//! * **Worklist.** A node is (re-)visited only when one of its neighbours
+//!   gets localized; nodes with more localized neighbours go first (a
+//!   max-heap on that count, FIFO among equals), because they have the most
+//!   decisive references. When the worklist runs dry, up to
+//!   [`LocalizerOptions::max_sweeps`] sweeps revisit the waiting nodes once
+//!   each, to pick up Theorem 1 references whose `q` (a non-neighbour of
+//!   `i`) was localized after `i`'s last visit.
+//! * **Only new references.** A visit tries only references with at least
+//!   one node localized since the node's previous visit; the others were
+//!   decided before, and a decision is a deterministic function of measured
+//!   data.
+//! * **Screening** ([`screen`]). Before the (expensive) certified criterion runs, each
+//!   reference is screened with the nominal points (the ε = 0 solutions,
+//!   which lie in the exact regions): when both sides' nominal q–i distances
+//!   are compatible with the third constraint, neither side can be excluded
+//!   and the reference is skipped as surely ambiguous. The rest are ranked by
+//!   a cheap decisiveness score (how far the excluded side's nominal distance
+//!   is from the constraint, over the regions' expected spread, which grows
+//!   with ε and ill-conditioned bases). A reference scoring at least
+//!   [`LocalizerOptions::early_score`] is checked at once, without waiting
+//!   for the ranking: in dense networks the first such reference decides
+//!   and the visit ends.
+//! * **Region cache.** R_q depends only on the reference (o, p, q) and ε,
+//!   and nodes checked against the same reference tend to come in quick
+//!   succession: the last 16 R_q are kept ([`RegionCache`]) and reused,
+//!   bit-identically (on a 2,000-node network, 602 of 2,013 checks reuse
+//!   one; `LocalizeStats::reused_regions` counts them).
+//! * **Caps** (documented losses, both tunable): at most
+//!   [`LocalizerOptions::max_checks_per_visit`] criterion calls per visit, on
+//!   the best-ranked new references; references beyond the cap are not tried
+//!   later. Bases are formed from the first
+//!   [`LocalizerOptions::max_base_neighbors`] localized neighbours in
+//!   localization order (a set that only grows, so "new" stays exact); `q`
+//!   ranges over all localized common neighbours of the base.
+//!
+//! A visit costs `O(m² · deg)` cheap steps for `m ≤ max_base_neighbors`
+//! plus at most `max_checks_per_visit` criterion calls; scratch buffers are
+//! reused across visits, so the whole run allocates `O(n + edges)`.
+//!
+//! Measured costs and scaling: docs/performance.md.
+//!
+//! ```
+//! use afala_core::localizer::{Localizer, NodeStatus};
+//! use afala_core::InitialTriangle;
+//! use afala_core::network::{Edge, Network};
+//! // Five nodes with exact distances, ε = 0.05.
+//! let pts = [[0.0, 0.0], [20.0, 0.0], [9.0, 16.0], [11.0, -9.0], [25.0, 12.0]];
+//! let mut edges = Vec::new();
+//! for a in 0..pts.len() {
+//!     for b in a + 1..pts.len() {
+//!         let d: f64 = ((pts[a][0] - pts[b][0]) as f64).hypot(pts[a][1] - pts[b][1]);
+//!         if d < 25.0 { edges.push(Edge { a, b, distance: d }); }
+//!     }
+//! }
+//! let net = Network::new(pts.len(), 0.05, &edges)?;
+//! let result = Localizer::default().localize(&net, InitialTriangle::Given([0, 1, 2]))?;
+//! assert!(matches!(result.status[0], NodeStatus::Initial));
+//! for i in 3..pts.len() {
+//!     if let Some(prov) = result.provenance(i) {
+//!         println!("node {i} at {:?}: {:?} of {:?} by theorem {:?}",
+//!                  result.estimates[i], prov.verdict, prov.reference, prov.theorem);
+//!     } else {
+//!         println!("node {i} unlocalized: {:?}", result.reason(i));
+//!     }
+//! }
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+// Negated float comparisons are deliberate: they reject NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+mod localization;
+mod options;
+mod polish;
+mod run;
+pub mod screen;
+
+pub use localization::{Localization, LocalizeStats, NodeStatus, UnlocalizedReason};
+pub use options::LocalizerOptions;
+
+use crate::criterion::{Criterion, Exact};
+use crate::network::Network;
+use crate::triangle::{choose_triangle, frame};
+use crate::{InitialTriangle, MethodError};
+use run::Run;
+
+/// Network localization without flips (see the module documentation).
+///
+/// Generic over the side-decision [`Criterion`] so that other criteria can be
+/// plugged in for experiments; only [`Exact`] (the default) carries the
+/// no-flip guarantee.
+#[derive(Debug, Clone)]
+pub struct Localizer<C = Exact> {
+    criterion: C,
+    options: LocalizerOptions,
+}
+
+impl Default for Localizer<Exact> {
+    /// [`Exact`] with [`LocalizerOptions::default`].
+    fn default() -> Self {
+        Self::new(LocalizerOptions::default())
+    }
+}
+
+impl Localizer<Exact> {
+    /// A localizer with the certified [`Exact`] criterion.
+    pub fn new(options: LocalizerOptions) -> Self {
+        Self {
+            criterion: Exact::default(),
+            options,
+        }
+    }
+}
+
+impl<C: Criterion> Localizer<C> {
+    /// A localizer with another criterion.
+    pub fn with_criterion(criterion: C, options: LocalizerOptions) -> Self {
+        Self { criterion, options }
+    }
+
+    /// The options.
+    pub fn options(&self) -> &LocalizerOptions {
+        &self.options
+    }
+
+    /// The criterion (for instance to read what an instrumented criterion
+    /// recorded during [`Localizer::localize`]).
+    ///
+    /// ```
+    /// use afala_core::criterion::{Criterion, Exact};
+    /// use afala_core::localizer::{Localizer, LocalizerOptions};
+    /// let loc = Localizer::with_criterion(Exact::default(), LocalizerOptions::default());
+    /// assert_eq!(loc.criterion().name(), "exact");
+    /// ```
+    pub fn criterion(&self) -> &C {
+        &self.criterion
+    }
+
+    /// Localizes `net` from the initial triangle `initial`.
+    ///
+    /// Deterministic: the same network, options and seed give the same
+    /// result.
+    ///
+    /// # Errors
+    /// [`MethodError`] when no usable initial triangle exists (see
+    /// [`choose_triangle`]).
+    pub fn localize(
+        &self,
+        net: &Network,
+        initial: InitialTriangle,
+    ) -> Result<Localization, MethodError> {
+        let tri = choose_triangle(net, initial)?;
+        let placed = frame(net, tri).ok_or(MethodError::DegenerateTriangle(tri))?;
+        let mut run = Run::new(self, net, tri, placed);
+        run.run();
+        run.polish();
+        Ok(run.finish())
+    }
+}

@@ -1,0 +1,74 @@
+//! [`LocalizerOptions`]: the tuning of a [`Localizer`](super::Localizer).
+
+use serde::{Deserialize, Serialize};
+
+/// Tuning of the [`Localizer`]. The defaults are what the benchmarks and the
+/// flip tests run with.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct LocalizerOptions {
+    /// Refine each new estimate by least squares over all its localized
+    /// neighbours, keeping the decided side ([`crate::estimate::refine`]).
+    ///
+    /// On by default, from these measurements (mean error over localized
+    /// non-initial nodes after the best rigid fit of the initial triangle;
+    /// 20 networks each, uniform nodes in 100 × 100, errors N(0, ε²) clipped
+    /// to ±ε, special triangle; `cargo run --release -p afala-core --example refinement_effect`).
+    /// "plain" is bilateration only, "refined" adds this refinement,
+    /// "polish 2" adds two [`LocalizerOptions::polish_passes`] (the
+    /// default):
+    ///
+    /// | n | r | ε | localized | plain | refined | polish 2 |
+    /// |---|---|---|---|---|---|---|
+    /// | 100 | 30 | 0.2 | 1.000 | 2.92 | 0.239 | 0.222 |
+    /// | 100 | 20 | 0.2 | 0.934 | 7.22 | 0.733 | 0.704 |
+    /// | 100 | 30 | 1.0 | 1.000 | 5.16 | 1.348 | 1.247 |
+    /// | 150 | 20 | 0.5 | 0.995 | 8.08 | 1.145 | 1.098 |
+    /// | 200 | 30 | 0.2 | 1.000 | 3.15 | 0.160 | 0.148 |
+    /// | 100 | 40 | 2.0 | 1.000 | 5.74 | 1.667 | 1.478 |
+    ///
+    /// Plain bilateration chains errors from node to node (each estimate
+    /// inherits its base's errors); refinement against every localized
+    /// neighbour cuts the mean error 4–20×, polishing another 4–11 %. The
+    /// localized fraction is the same (decisions never read estimates), and
+    /// the certified sides are kept, so flips are unaffected. Both cost a few
+    /// percent of the run time (the certified criterion dominates).
+    pub refine: bool,
+    /// Gauss–Newton iterations of the refinement.
+    pub refine_iterations: usize,
+    /// Criterion calls per visit, at most (≥ 1). Measured (`caps_effect`
+    /// example, 20 networks each, errors N(0, ε²) clipped): with 6 calls
+    /// n = 100, r = 20, ε = 2 localizes 0.647 of the nodes, with 12 (the
+    /// default) 0.673, the same as uncapped; dense networks need ~1 call
+    /// per node whatever the cap.
+    pub max_checks_per_visit: usize,
+    /// Localized neighbours (earliest localized first) that form bases.
+    pub max_base_neighbors: usize,
+    /// Sweeps over the waiting nodes when the worklist runs dry.
+    pub max_sweeps: usize,
+    /// A reference scoring at least this is checked as soon as it is found,
+    /// instead of after ranking all of the visit's references (it almost
+    /// always decides; ranking everything costs more than the check).
+    pub early_score: f64,
+    /// Passes of side-preserving re-refinement after localization ends
+    /// (needs `refine`): every placed node, in localization order, is
+    /// refined again against all its localized neighbours' current
+    /// estimates; a move is kept only if it keeps the certified side of the
+    /// node *and* of every node whose reference contains it. Initial nodes
+    /// stay fixed (they define the frame).
+    pub polish_passes: usize,
+}
+
+impl Default for LocalizerOptions {
+    fn default() -> Self {
+        Self {
+            refine: true,
+            refine_iterations: 10,
+            max_checks_per_visit: 12,
+            max_base_neighbors: 16,
+            max_sweeps: 3,
+            early_score: 3.0,
+            polish_passes: 2,
+        }
+    }
+}

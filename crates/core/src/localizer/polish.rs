@@ -1,0 +1,109 @@
+//! The polish pass: side-preserving re-refinement of every placed node once
+//! localization has ended.
+
+use super::run::Run;
+use super::screen::norm;
+use crate::Verdict;
+use crate::criterion::Criterion;
+use crate::estimate::{refine, side_margin};
+use crate::network::NodeId;
+use crate::point::{Point, orient};
+
+impl<C: Criterion> Run<'_, C> {
+    /// Side-preserving global re-refinement (see
+    /// [`LocalizerOptions::polish_passes`]).
+    pub fn polish(&mut self) {
+        let opts = self.loc.options;
+        if opts.polish_passes == 0 || !opts.refine {
+            return;
+        }
+        let n = self.net.len();
+        // Placed nodes in localization order, and for each node the nodes
+        // whose reference contains it (compressed rows).
+        let mut seq: Vec<NodeId> = (0..n).filter(|&i| self.provenance[i].is_some()).collect();
+        seq.sort_unstable_by_key(|&i| self.nodes[i].step());
+        let mut dep_off = vec![0usize; n + 1];
+        for &j in &seq {
+            if let Some(p) = &self.provenance[j] {
+                for v in p.reference {
+                    dep_off[v + 1] += 1;
+                }
+            }
+        }
+        for v in 0..n {
+            dep_off[v + 1] += dep_off[v];
+        }
+        let mut fill = dep_off.clone();
+        let mut deps = vec![0usize; dep_off[n]];
+        for &j in &seq {
+            if let Some(p) = &self.provenance[j] {
+                for v in p.reference {
+                    deps[fill[v]] = j;
+                    fill[v] += 1;
+                }
+            }
+        }
+        let mut anchors = std::mem::take(&mut self.anchors);
+        for _ in 0..opts.polish_passes {
+            for &i in &seq {
+                let Some(prov) = self.provenance[i] else {
+                    continue;
+                };
+                let [o, p, _] = prov.reference;
+                let (Some(oh), Some(ph), Some(zi)) = (self.est(o), self.est(p), self.est(i)) else {
+                    continue;
+                };
+                let side = orient(oh, ph, zi).signum();
+                self.anchors_of(i, &mut anchors);
+                let moved = refine(zi, &anchors, oh, ph, side, opts.refine_iterations);
+                if moved == zi || !(moved[0].is_finite() && moved[1].is_finite()) {
+                    continue;
+                }
+                self.set_estimate(i, moved);
+                let ok = self.side_holds(i)
+                    && deps[dep_off[i]..dep_off[i + 1]]
+                        .iter()
+                        .all(|&j| self.side_holds(j));
+                if !ok {
+                    self.set_estimate(i, zi);
+                }
+            }
+        }
+        self.anchors = anchors;
+    }
+
+    /// True when the estimates of `j` and its reference show the certified
+    /// side (docs/design.md §1: the orientation product equals the verdict's),
+    /// with both points clearly off line ô–p̂.
+    fn side_holds(&self, j: NodeId) -> bool {
+        let Some(prov) = &self.provenance[j] else {
+            return true;
+        };
+        let [o, p, q] = prov.reference;
+        let (Some(oh), Some(ph), Some(qh), Some(zj)) =
+            (self.est(o), self.est(p), self.est(q), self.est(j))
+        else {
+            return false;
+        };
+        let len = norm(ph[0] - oh[0], ph[1] - oh[1]);
+        if !(len > 0.0) {
+            return false;
+        }
+        let (sq, sj) = (orient(oh, ph, qh) / len, orient(oh, ph, zj) / len);
+        let scale = len + norm(qh[0] - oh[0], qh[1] - oh[1]) + norm(zj[0] - oh[0], zj[1] - oh[1]);
+        let margin = side_margin(scale);
+        let want = if prov.verdict == Verdict::Same {
+            1.0
+        } else {
+            -1.0
+        };
+        sq.abs() >= margin && sj.abs() >= margin && sq.signum() * sj.signum() == want
+    }
+
+    /// Moves the estimate of placed node `i` to `z` (its step is kept).
+    fn set_estimate(&mut self, i: NodeId, z: Point) {
+        if let Some((_, step)) = self.nodes[i].placed {
+            self.nodes[i].placed = Some((z, step));
+        }
+    }
+}

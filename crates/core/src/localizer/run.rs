@@ -1,0 +1,425 @@
+//! The worklist of one localization run: announce, visit, check, accept.
+
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+use super::screen::{Base, Candidate, Screen, insert_top, norm, screen};
+use super::{Localization, LocalizeStats, Localizer, NodeStatus, UnlocalizedReason};
+use crate::bi_boundary::d_qi;
+use crate::criterion::{Criterion, RegionCache};
+use crate::estimate::{local_coordinates, place, refine};
+use crate::network::{Network, NodeId};
+use crate::point::{Point, orient};
+use crate::provenance::{Provenance, Theorem};
+use crate::{Decision, LocalConfig, ThirdConstraint, Verdict};
+
+/// What the run knows of one node.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct NodeState {
+    /// The estimate and the localization step that placed it (1 = the
+    /// initial triangle); `None` while unlocalized.
+    pub placed: Option<(Point, u32)>,
+    /// Value of the run's clock at the node's last visit (0 = never).
+    pub last_visit: u32,
+    /// Localized neighbours.
+    pub localized_neighbors: u32,
+    /// Some reference was enumerated for it.
+    pub seen: bool,
+    /// Some reference came out inconsistent.
+    pub inconsistent: bool,
+}
+
+impl NodeState {
+    /// The localization step (0 = unlocalized).
+    pub fn step(&self) -> u32 {
+        self.placed.map_or(0, |(_, s)| s)
+    }
+
+    pub fn estimate(&self) -> Option<Point> {
+        self.placed.map(|(z, _)| z)
+    }
+}
+
+/// A decided reference, ready to be accepted.
+type Found = (Candidate, LocalConfig, Decision, Point);
+
+pub(super) struct Run<'a, C> {
+    pub loc: &'a Localizer<C>,
+    pub net: &'a Network,
+    /// max D¹ per node (D_qi needs nothing else of the bi-boundary model).
+    max_d1: Vec<Option<f64>>,
+    eps: f64,
+    tri: [NodeId; 3],
+    pub nodes: Vec<NodeState>,
+    pub provenance: Vec<Option<Provenance>>,
+    clock: u32,
+    heap: BinaryHeap<(u32, Reverse<u64>, NodeId)>,
+    seq: u64,
+    stats: LocalizeStats,
+    // Scratch, reused across visits.
+    base: Vec<(NodeId, f64, u32)>,
+    cands: Vec<Candidate>,
+    pub anchors: Vec<(Point, f64)>,
+    /// `mark[j] == stamp` iff j is a neighbour of the node being visited,
+    /// at measured distance `mark_d[j]`.
+    mark: Vec<u64>,
+    mark_d: Vec<f64>,
+    stamp: u64,
+    /// R_q of recent references (many nodes are checked against the same
+    /// one in quick succession).
+    cache: RegionCache,
+}
+
+impl<'a, C: Criterion> Run<'a, C> {
+    pub fn new(
+        loc: &'a Localizer<C>,
+        net: &'a Network,
+        tri: [NodeId; 3],
+        placed: [Point; 3],
+    ) -> Self {
+        let n = net.len();
+        let mut run = Self {
+            loc,
+            net,
+            max_d1: (0..n).map(|v| net.max_neighbor_distance(v)).collect(),
+            eps: net.eps(),
+            tri,
+            nodes: vec![NodeState::default(); n],
+            provenance: vec![None; n],
+            clock: 1,
+            heap: BinaryHeap::new(),
+            seq: 0,
+            stats: LocalizeStats::default(),
+            base: Vec::new(),
+            cands: Vec::with_capacity(loc.options.max_checks_per_visit.max(1)),
+            anchors: Vec::new(),
+            mark: vec![0; n],
+            mark_d: vec![0.0; n],
+            stamp: 0,
+            cache: RegionCache::default(),
+        };
+        for (&v, &z) in tri.iter().zip(placed.iter()) {
+            run.nodes[v].placed = Some((z, 1));
+        }
+        for v in tri {
+            run.announce(v);
+        }
+        run
+    }
+
+    /// The estimate of `j`, if placed.
+    pub fn est(&self, j: NodeId) -> Option<Point> {
+        self.nodes[j].estimate()
+    }
+
+    /// Tells the neighbours of the newly localized `v`.
+    fn announce(&mut self, v: NodeId) {
+        for &(j, _) in self.net.neighbors(v) {
+            let node = &mut self.nodes[j];
+            if node.placed.is_none() {
+                node.localized_neighbors += 1;
+                if node.localized_neighbors >= 2 {
+                    self.seq += 1;
+                    self.heap
+                        .push((node.localized_neighbors, Reverse(self.seq), j));
+                }
+            }
+        }
+    }
+
+    pub fn run(&mut self) {
+        let mut sweeps = 0;
+        loop {
+            while let Some((c, _, i)) = self.heap.pop() {
+                let node = &self.nodes[i];
+                if node.placed.is_some()
+                    || c != node.localized_neighbors
+                    || node.last_visit == self.clock
+                {
+                    continue;
+                }
+                self.visit(i);
+            }
+            if sweeps >= self.loc.options.max_sweeps {
+                break;
+            }
+            sweeps += 1;
+            self.stats.sweeps += 1;
+            let before = self.clock;
+            for i in 0..self.net.len() {
+                let node = &self.nodes[i];
+                if node.placed.is_none()
+                    && node.localized_neighbors >= 2
+                    && node.last_visit < self.clock
+                {
+                    self.visit(i);
+                }
+            }
+            if self.clock == before {
+                break;
+            }
+        }
+    }
+
+    /// Tries the new references of `i`: clearly decisive ones at once, the
+    /// rest after ranking, at most `max_checks_per_visit` criterion calls.
+    fn visit(&mut self, i: NodeId) {
+        self.stats.visits += 1;
+        let t = self.nodes[i].last_visit;
+        self.nodes[i].last_visit = self.clock;
+        let net = self.net;
+        let opts = self.loc.options;
+        let mut checks_left = opts.max_checks_per_visit.max(1);
+
+        // Mark i's neighbours for O(1) lookup of d̂_qi.
+        self.stamp += 1;
+        let stamp = self.stamp;
+        for &(j, d) in net.neighbors(i) {
+            self.mark[j] = stamp;
+            self.mark_d[j] = d;
+        }
+
+        let mut base = std::mem::take(&mut self.base);
+        base.clear();
+        base.extend(net.neighbors(i).iter().filter_map(|&(j, d)| {
+            let step = self.nodes[j].step();
+            (step != 0).then_some((j, d, step))
+        }));
+        base.sort_unstable_by_key(|&(j, _, step)| (step, j));
+        base.truncate(opts.max_base_neighbors.max(2));
+        let mut cands = std::mem::take(&mut self.cands);
+        cands.clear();
+        let mut accepted = None;
+
+        'pairs: for a in 0..base.len() {
+            for b in a + 1..base.len() {
+                let (o, oi, step_o) = base[a];
+                let (p, pi, step_p) = base[b];
+                let Some((op, oh, ph)) = self.usable_base(o, p) else {
+                    continue;
+                };
+                let base_len = norm(ph[0] - oh[0], ph[1] - oh[1]);
+                let base_new = step_o.max(step_p) > t;
+                let geometry = Base::new(op, oi, pi);
+                for (q, oq, pq) in net.common_neighbors(o, p) {
+                    let step_q = self.nodes[q].step();
+                    if step_q == 0 || q == i || !(base_new || step_q > t) {
+                        continue;
+                    }
+                    self.nodes[i].seen = true;
+                    self.stats.candidates += 1;
+                    let Some(qh) = self.est(q) else { continue };
+                    // q̂ must be clearly off line ô–p̂ to define a side.
+                    let oq_len = norm(qh[0] - oh[0], qh[1] - oh[1]);
+                    if !(orient(oh, ph, qh).abs() > 1e-9 * base_len * oq_len) {
+                        continue;
+                    }
+                    let Some(third) = self.third_constraint(q, i, stamp) else {
+                        // D_qi ≤ 0 excludes nothing.
+                        self.stats.screened += 1;
+                        continue;
+                    };
+                    let score = match screen(&geometry, oq, pq, third, self.eps) {
+                        Screen::SurelyAmbiguous => {
+                            self.stats.screened += 1;
+                            continue;
+                        }
+                        Screen::Score(s) => s,
+                    };
+                    let cand = Candidate {
+                        score,
+                        o,
+                        p,
+                        q,
+                        op,
+                        oq,
+                        pq,
+                        oi,
+                        pi,
+                        third,
+                    };
+                    if score >= opts.early_score {
+                        // Clearly decisive: check now instead of ranking.
+                        checks_left -= 1;
+                        if let Some(found) = self.check(i, &cand) {
+                            accepted = Some(found);
+                            break 'pairs;
+                        }
+                        if checks_left == 0 {
+                            break 'pairs;
+                        }
+                    } else if cands.len() < checks_left
+                        || cands.last().is_some_and(|c| c.score < score)
+                    {
+                        insert_top(&mut cands, cand, checks_left);
+                    }
+                }
+            }
+        }
+        if accepted.is_none() {
+            cands.truncate(checks_left);
+            for cand in &cands {
+                if let Some(found) = self.check(i, cand) {
+                    accepted = Some(found);
+                    break;
+                }
+            }
+        }
+        self.base = base;
+        self.cands = cands;
+        if let Some(found) = accepted {
+            self.accept(i, found);
+        }
+    }
+
+    /// d̂_op and the estimates ô, p̂ when (o, p) can be a base: measured,
+    /// d̂_op > ε, both placed and apart.
+    fn usable_base(&self, o: NodeId, p: NodeId) -> Option<(f64, Point, Point)> {
+        let op = self.net.distance(o, p)?;
+        if !(op > self.eps) {
+            return None;
+        }
+        let (oh, ph) = (self.est(o)?, self.est(p)?);
+        (norm(ph[0] - oh[0], ph[1] - oh[1]) > 0.0).then_some((op, oh, ph))
+    }
+
+    /// Theorem 2's d̂_qi when i–q was measured (i's neighbours are marked
+    /// with `stamp`), else Theorem 1's D_qi; `None` when D_qi ≤ 0.
+    fn third_constraint(&self, q: NodeId, i: NodeId, stamp: u64) -> Option<ThirdConstraint> {
+        if self.mark[q] == stamp {
+            return Some(ThirdConstraint::Measured(self.mark_d[q]));
+        }
+        match (self.max_d1[q], self.max_d1[i]) {
+            (Some(a), Some(b)) if d_qi(a, b, self.eps) > 0.0 => {
+                Some(ThirdConstraint::RangeLower(d_qi(a, b, self.eps)))
+            }
+            _ => None,
+        }
+    }
+
+    /// Runs the criterion on one reference; `Some` when it decides a side.
+    fn check(&mut self, i: NodeId, cand: &Candidate) -> Option<Found> {
+        let Ok(cfg) = LocalConfig::new(
+            self.eps, cand.op, cand.oq, cand.pq, cand.oi, cand.pi, cand.third,
+        ) else {
+            self.stats.errors += 1;
+            return None;
+        };
+        self.stats.checks += 1;
+        match self.loc.criterion.decide_cached(&cfg, &mut self.cache) {
+            Ok(decision) => match decision.verdict {
+                Verdict::Same | Verdict::Opposite => match self.estimate(i, cand, decision.verdict)
+                {
+                    Some(z) => Some((*cand, cfg, decision, z)),
+                    None => {
+                        self.stats.errors += 1;
+                        None
+                    }
+                },
+                Verdict::Ambiguous => {
+                    self.stats.ambiguous += 1;
+                    None
+                }
+                Verdict::Inconsistent => {
+                    self.stats.inconsistent += 1;
+                    self.nodes[i].inconsistent = true;
+                    None
+                }
+            },
+            Err(_) => {
+                self.stats.errors += 1;
+                None
+            }
+        }
+    }
+
+    /// The placed neighbours of `i` with their measured distances: the
+    /// anchors of its refinement.
+    pub fn anchors_of(&self, i: NodeId, anchors: &mut Vec<(Point, f64)>) {
+        anchors.clear();
+        anchors.extend(
+            self.net
+                .neighbors(i)
+                .iter()
+                .filter_map(|&(j, d)| self.est(j).map(|c| (c, d))),
+        );
+    }
+
+    /// The estimate of `i` from a decided reference: bilateration placed on
+    /// the decided side, then (optionally) refined. `None` when it is not
+    /// finite (absurdly large inputs); the reference is then not used.
+    fn estimate(&mut self, i: NodeId, cand: &Candidate, verdict: Verdict) -> Option<Point> {
+        let (oh, ph, qh) = (self.est(cand.o)?, self.est(cand.p)?, self.est(cand.q)?);
+        let q_side = orient(oh, ph, qh).signum();
+        let side = match verdict {
+            Verdict::Same => q_side,
+            _ => -q_side,
+        };
+        let (x, y) = local_coordinates(cand.op, cand.oi, cand.pi);
+        let mut z = place(oh, ph, side, x, y);
+        if !(z[0].is_finite() && z[1].is_finite()) {
+            return None;
+        }
+        if self.loc.options.refine {
+            let mut anchors = std::mem::take(&mut self.anchors);
+            self.anchors_of(i, &mut anchors);
+            let refined = refine(
+                z,
+                &anchors,
+                oh,
+                ph,
+                side,
+                self.loc.options.refine_iterations,
+            );
+            self.anchors = anchors;
+            if refined[0].is_finite() && refined[1].is_finite() {
+                z = refined;
+            }
+        }
+        Some(z)
+    }
+
+    fn accept(&mut self, i: NodeId, (cand, cfg, decision, z): Found) {
+        self.clock += 1;
+        self.nodes[i].placed = Some((z, self.clock));
+        self.provenance[i] = Some(Provenance {
+            reference: [cand.o, cand.p, cand.q],
+            theorem: Theorem::of(&cfg),
+            verdict: decision.verdict,
+            same: decision.same,
+            opposite: decision.opposite,
+            config: cfg,
+            step: self.clock,
+        });
+        self.announce(i);
+    }
+
+    pub fn finish(self) -> Localization {
+        let reused_regions = self.cache.hits();
+        let status = (0..self.net.len())
+            .map(|i| {
+                let node = &self.nodes[i];
+                if self.tri.contains(&i) {
+                    NodeStatus::Initial
+                } else if let Some(p) = self.provenance[i] {
+                    NodeStatus::Localized(p)
+                } else if node.inconsistent {
+                    NodeStatus::Unlocalized(UnlocalizedReason::Inconsistent)
+                } else if node.seen {
+                    NodeStatus::Unlocalized(UnlocalizedReason::AlwaysAmbiguous)
+                } else {
+                    NodeStatus::Unlocalized(UnlocalizedReason::TooFewLocalizedNeighbors)
+                }
+            })
+            .collect();
+        Localization {
+            initial: self.tri,
+            estimates: self.nodes.iter().map(NodeState::estimate).collect(),
+            status,
+            stats: LocalizeStats {
+                reused_regions,
+                ..self.stats
+            },
+        }
+    }
+}

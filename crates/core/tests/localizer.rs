@@ -1,0 +1,488 @@
+//! The localizer's guarantees on whole networks: no localized node is
+//! flipped on bounded-error networks, every provenance re-checks and matches
+//! the measured data, the region cache changes nothing but the work, the
+//! reasons for unlocalized nodes are right, and adversarial input gives typed
+//! errors without panicking.
+//!
+//! Networks and the flip test come from `afala-verify` (one set of oracles).
+
+use afala_core::bi_boundary::BiBoundary;
+use afala_core::criterion::{Criterion, Exact};
+use afala_core::localizer::{
+    Localization, LocalizeStats, Localizer, LocalizerOptions, UnlocalizedReason,
+};
+use afala_core::methods::Method;
+use afala_core::methods::afala::Afala;
+use afala_core::network::{Edge, Network, NetworkError, NetworkSpec};
+use afala_core::{
+    ConfigError, Decision, InitialTriangle, LocalConfig, MethodError, Point, TriangleChoice,
+};
+use afala_verify::netgen::{ErrorModel, NetParams};
+
+/// `n` nodes uniform in 100 × 100, range `r`, errors within ±ε.
+fn random_network(
+    n: usize,
+    r: f64,
+    eps: f64,
+    errors: ErrorModel,
+    seed: u64,
+) -> (Vec<Point>, Network) {
+    let t = NetParams::in_square(n, 100.0, r, eps, errors, seed)
+        .generate()
+        .unwrap();
+    (t.positions, t.network)
+}
+
+/// The flipped nodes (exact orientation signs).
+fn flips(truth: &[Point], result: &Localization) -> Vec<usize> {
+    afala_verify::flip::flips(truth, &result.to_outcome())
+        .into_iter()
+        .map(|f| f.node)
+        .collect()
+}
+
+fn special(seed: u64, r: f64) -> InitialTriangle {
+    InitialTriangle::Choose {
+        choice: TriangleChoice::Special,
+        seed,
+        range: Some(r),
+    }
+}
+
+#[test]
+fn localizes_a_dense_network_without_flips() {
+    let (truth, net) = random_network(100, 30.0, 0.2, ErrorModel::Uniform, 1);
+    let result = Localizer::default()
+        .localize(&net, special(1, 30.0))
+        .unwrap();
+    assert!(flips(&truth, &result).is_empty());
+    assert!(result.fraction() > 0.5, "{:?}", result.stats);
+    let bb = BiBoundary::new(&net);
+    for i in 0..net.len() {
+        if let Some(p) = result.provenance(i) {
+            assert!(p.matches_network(&net, &bb, i), "node {i}");
+            assert!(p.recheck().unwrap(), "node {i}");
+            assert!(p.verdict.is_decided());
+        }
+    }
+}
+
+#[test]
+fn deterministic_given_a_seed() {
+    let (_, net) = random_network(80, 25.0, 0.5, ErrorModel::Uniform, 9);
+    let tri = InitialTriangle::Choose {
+        choice: TriangleChoice::Random,
+        seed: 4,
+        range: None,
+    };
+    let a = Localizer::default().localize(&net, tri).unwrap();
+    let b = Localizer::default().localize(&net, tri).unwrap();
+    assert_eq!(a, b);
+}
+
+/// The exact criterion without the region cache (only `decide`).
+struct Uncached(Exact);
+
+impl Criterion for Uncached {
+    fn name(&self) -> &'static str {
+        "exact, uncached"
+    }
+
+    fn decide(&self, cfg: &LocalConfig) -> Result<Decision, ConfigError> {
+        self.0.decide(cfg)
+    }
+}
+
+#[test]
+fn region_cache_changes_nothing_but_the_work() {
+    for (seed, eps) in [(3, 0.2), (5, 1.0), (8, 0.02)] {
+        let (_, net) = random_network(150, 30.0, eps, ErrorModel::ClippedNormal, seed);
+        let tri = InitialTriangle::Choose {
+            choice: TriangleChoice::Special,
+            seed,
+            range: Some(30.0),
+        };
+        let cached = Localizer::default().localize(&net, tri).unwrap();
+        let plain = Localizer::with_criterion(Uncached(Exact::default()), Default::default())
+            .localize(&net, tri)
+            .unwrap();
+        assert_eq!(plain.stats.reused_regions, 0);
+        assert!(cached.stats.reused_regions > 0, "{:?}", cached.stats);
+        assert_eq!(cached.estimates, plain.estimates);
+        assert_eq!(cached.status, plain.status);
+        assert_eq!(
+            LocalizeStats {
+                reused_regions: 0,
+                ..cached.stats
+            },
+            plain.stats
+        );
+    }
+}
+
+#[test]
+fn unlocalized_reasons() {
+    // Triangle 0-1-2 plus node 3 adjacent to 0 only, and node 4 isolated.
+    let pts: [Point; 5] = [
+        [0.0, 0.0],
+        [20.0, 0.0],
+        [9.0, 16.0],
+        [-8.0, 3.0],
+        [80.0, 80.0],
+    ];
+    let mut edges = Vec::new();
+    for (a, b) in [(0, 1), (0, 2), (1, 2), (0, 3)] {
+        let d = (pts[a][0] - pts[b][0]).hypot(pts[a][1] - pts[b][1]);
+        edges.push(Edge { a, b, distance: d });
+    }
+    let net = Network::new(5, 0.1, &edges).unwrap();
+    let r = Localizer::default()
+        .localize(&net, InitialTriangle::Given([0, 1, 2]))
+        .unwrap();
+    assert_eq!(r.localized(), 3);
+    assert_eq!(
+        r.reason(3),
+        Some(UnlocalizedReason::TooFewLocalizedNeighbors)
+    );
+    assert_eq!(
+        r.reason(4),
+        Some(UnlocalizedReason::TooFewLocalizedNeighbors)
+    );
+    assert_eq!(r.unlocalized().count(), 2);
+    assert_eq!(r.reason(0), None);
+    assert_eq!(r.to_outcome().references, vec![None; 5]);
+}
+
+#[test]
+fn inconsistent_measurements_are_reported() {
+    // Node 3 claims to be 1 from o and 1 from p, 20 apart: no point fits.
+    let d = |a: Point, b: Point| (a[0] - b[0]).hypot(a[1] - b[1]);
+    let (o, p, q) = ([0.0, 0.0], [20.0, 0.0], [10.0, 15.0]);
+    let edges = [
+        Edge {
+            a: 0,
+            b: 1,
+            distance: d(o, p),
+        },
+        Edge {
+            a: 0,
+            b: 2,
+            distance: d(o, q),
+        },
+        Edge {
+            a: 1,
+            b: 2,
+            distance: d(p, q),
+        },
+        Edge {
+            a: 0,
+            b: 3,
+            distance: 1.0,
+        },
+        Edge {
+            a: 1,
+            b: 3,
+            distance: 1.0,
+        },
+        Edge {
+            a: 2,
+            b: 3,
+            distance: 5.0,
+        },
+    ];
+    let net = Network::new(4, 0.1, &edges).unwrap();
+    let r = Localizer::default()
+        .localize(&net, InitialTriangle::Given([0, 1, 2]))
+        .unwrap();
+    assert_eq!(
+        r.reason(3),
+        Some(UnlocalizedReason::Inconsistent),
+        "{:?}",
+        r.stats
+    );
+    assert!(r.stats.inconsistent >= 1);
+}
+
+/// The guarantee: over random bounded-error networks (several n, r, ε,
+/// error laws including errors pinned at ±ε, both triangle rules) no
+/// localized node is flipped, and every provenance re-checks with Exact
+/// and matches the measured data.
+#[test]
+fn no_flips_and_every_provenance_rechecks() {
+    let mut runs = 0;
+    let mut localized = 0;
+    let mut total = 0;
+    for (k, &(n, r)) in [(50, 30.0), (120, 20.0), (120, 40.0), (200, 30.0)]
+        .iter()
+        .enumerate()
+    {
+        for (e, &eps) in [0.0, 0.02, 0.2, 1.0, 3.0].iter().enumerate() {
+            for (m, errors) in [
+                ErrorModel::Uniform,
+                ErrorModel::Pinned,
+                ErrorModel::ClippedNormal,
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                let seed = (100 * k + 10 * e + m) as u64;
+                let (truth, net) = random_network(n, r, eps, errors, seed);
+                let bb = BiBoundary::new(&net);
+                for choice in [TriangleChoice::Special, TriangleChoice::Random] {
+                    let initial = InitialTriangle::Choose {
+                        choice,
+                        seed,
+                        range: Some(r),
+                    };
+                    let refine = (k + e + m) % 2 == 0;
+                    let loc = Localizer::new(LocalizerOptions {
+                        refine,
+                        ..LocalizerOptions::default()
+                    });
+                    let Ok(result) = loc.localize(&net, initial) else {
+                        continue;
+                    };
+                    runs += 1;
+                    localized += result.localized();
+                    total += n;
+                    let flipped = flips(&truth, &result);
+                    assert!(
+                        flipped.is_empty(),
+                        "n={n} r={r} eps={eps} {errors:?} {choice:?}: flipped {flipped:?}"
+                    );
+                    for i in 0..n {
+                        if let Some(p) = result.provenance(i) {
+                            assert!(p.matches_network(&net, &bb, i), "node {i}");
+                            assert!(p.recheck().unwrap(), "node {i}: {p:?}");
+                        }
+                    }
+                    assert_eq!(result.stats.inconsistent, 0, "errors are within ±ε");
+                }
+            }
+        }
+    }
+    assert!(runs >= 100, "{runs} runs");
+    eprintln!("{runs} runs, localized {localized} of {total}");
+}
+
+#[test]
+fn huge_and_tiny_scales_stay_finite() {
+    for scale in [1e-150, 1e-3, 1e150, 1e160, 1e300] {
+        let (truth, net0) = random_network(40, 40.0, 0.0, ErrorModel::Uniform, 3);
+        let edges: Vec<Edge> = net0
+            .edges()
+            .map(|e| Edge {
+                distance: e.distance * scale,
+                ..e
+            })
+            .collect();
+        let net = Network::new(40, 0.01 * scale, &edges).unwrap();
+        let tri = InitialTriangle::Choose {
+            choice: TriangleChoice::Random,
+            seed: 0,
+            range: None,
+        };
+        match Localizer::default().localize(&net, tri) {
+            Ok(r) => {
+                for z in r.estimates.iter().flatten() {
+                    assert!(z[0].is_finite() && z[1].is_finite(), "scale {scale}: {z:?}");
+                }
+                let scaled: Vec<Point> =
+                    truth.iter().map(|z| [z[0] * scale, z[1] * scale]).collect();
+                // Tiny scales may leave everything ambiguous (the
+                // criterion's rounding margins dominate): safe.
+                assert!(flips(&scaled, &r).is_empty(), "scale {scale}");
+                eprintln!("scale {scale:e}: localized {}", r.localized());
+                // Above LocalConfig::MAX_VALUE every reference is rejected.
+                if (1e-3..=1e140).contains(&scale) {
+                    assert!(r.localized() > 3, "scale {scale}: {:?}", r.stats);
+                }
+            }
+            Err(e) => assert!(scale > 1e150, "scale {scale}: {e}"),
+        }
+    }
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(256))]
+    /// Arbitrary (valid) networks with arbitrary distances and ε never
+    /// make the localizer panic.
+    #[test]
+    fn never_panics_on_arbitrary_networks(
+        n in 3usize..12,
+        eps in proptest::prop_oneof![proptest::strategy::Just(0.0), 0.0f64..5.0, 1e6f64..1e9],
+        raw in proptest::collection::vec((0usize..12, 0usize..12, proptest::prop_oneof![
+            proptest::strategy::Just(0.0), 0.0f64..50.0, 1e-300f64..1e-200, 1e100f64..1e300]), 0..40),
+        seed in 0u64..4,
+    ) {
+        let edges: Vec<Edge> = raw
+            .into_iter()
+            .filter(|&(a, b, _)| a < n && b < n && a != b)
+            .filter({
+                let mut seen = std::collections::HashSet::new();
+                move |&(a, b, _)| seen.insert((a.min(b), a.max(b)))
+            })
+            .map(|(a, b, distance)| Edge { a: a.min(b), b: a.max(b), distance })
+            .collect();
+        let net = Network::new(n, eps, &edges).unwrap();
+        let mut results = Vec::new();
+        for choice in [TriangleChoice::Special, TriangleChoice::Random] {
+            results.push(Localizer::default()
+                .localize(&net, InitialTriangle::Choose { choice, seed, range: None }));
+        }
+        results.push(Localizer::default().localize(&net, InitialTriangle::Given([0, 1, 2])));
+        for r in results.into_iter().flatten() {
+            for z in r.estimates.iter().flatten() {
+                proptest::prop_assert!(z[0].is_finite() && z[1].is_finite(), "{z:?}");
+            }
+            for i in 0..n {
+                if let Some(p) = r.provenance(i) {
+                    proptest::prop_assert!(p.verdict.is_decided());
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn afala_method_matches_the_localizer() {
+    let (_, net) = random_network(120, 25.0, 0.3, ErrorModel::Uniform, 5);
+    let initial = InitialTriangle::Choose {
+        choice: TriangleChoice::Special,
+        seed: 2,
+        range: Some(25.0),
+    };
+    let outcome = Afala::default().localize(&net, initial).unwrap();
+    let result = Localizer::default().localize(&net, initial).unwrap();
+    assert_eq!(outcome, result.to_outcome());
+    assert_eq!(Afala::default().name(), "afala");
+}
+
+#[test]
+fn adversarial_json_gives_typed_errors() {
+    type Case = (&'static str, fn(&NetworkError) -> bool);
+    let cases: [Case; 7] = [
+        (r#"{"nodes":3,"eps":-0.1,"edges":[]}"#, |e| {
+            matches!(e, NetworkError::BadBound { name: "eps", .. })
+        }),
+        (r#"{"nodes":3,"e_max":0.1,"d_max":-2,"edges":[]}"#, |e| {
+            matches!(e, NetworkError::BadBound { name: "d_max", .. })
+        }),
+        (r#"{"nodes":0,"eps":0.1,"edges":[]}"#, |e| {
+            matches!(e, NetworkError::Empty)
+        }),
+        (
+            r#"{"nodes":3,"eps":0.1,"edges":[{"a":0,"b":3,"distance":1}]}"#,
+            |e| {
+                matches!(
+                    e,
+                    NetworkError::UnknownNode {
+                        index: 0,
+                        unknown: 3,
+                        ..
+                    }
+                )
+            },
+        ),
+        (
+            r#"{"nodes":3,"eps":0.1,"edges":[{"a":1,"b":2,"distance":1},{"a":2,"b":2,"distance":1}]}"#,
+            |e| matches!(e, NetworkError::SelfEdge { index: 1, node: 2 }),
+        ),
+        (
+            r#"{"nodes":3,"eps":0.1,"edges":[{"a":0,"b":1,"distance":-4}]}"#,
+            |e| matches!(e, NetworkError::BadDistance { index: 0, .. }),
+        ),
+        (
+            r#"{"nodes":3,"eps":0.1,"edges":[{"a":0,"b":1,"distance":4},{"a":1,"b":0,"distance":5}]}"#,
+            |e| {
+                matches!(
+                    e,
+                    NetworkError::ConflictingEdge {
+                        index: 1,
+                        first: 0,
+                        ..
+                    }
+                )
+            },
+        ),
+    ];
+    for (text, expected) in cases {
+        let spec: NetworkSpec = serde_json::from_str(text).unwrap();
+        let err = Network::from_spec(&spec).unwrap_err();
+        assert!(expected(&err), "{text}: got {err:?}");
+        assert!(!err.to_string().is_empty());
+    }
+    // NaN, infinities and negative ids cannot even be written in JSON.
+    for text in [
+        r#"{"nodes":3,"eps":0.1,"edges":[{"a":0,"b":1,"distance":NaN}]}"#,
+        r#"{"nodes":3,"eps":0.1,"edges":[{"a":0,"b":1,"distance":1e999}]}"#,
+        r#"{"nodes":3,"eps":0.1,"edges":[{"a":-1,"b":1,"distance":1}]}"#,
+        r#"{"nodes":1e30,"eps":0.1,"edges":[]}"#,
+    ] {
+        assert!(serde_json::from_str::<NetworkSpec>(text).is_err(), "{text}");
+    }
+    // A hostile node count is refused before allocating.
+    let spec: NetworkSpec =
+        serde_json::from_str(r#"{"nodes":18446744073709551615,"eps":0.1,"edges":[]}"#).unwrap();
+    assert!(matches!(
+        Network::from_spec(&spec),
+        Err(NetworkError::TooManyNodes { .. })
+    ));
+}
+
+#[test]
+fn adversarial_triangles_give_typed_errors() {
+    let (_, net) = random_network(30, 30.0, 0.2, ErrorModel::Uniform, 3);
+    let far = (0..net.len())
+        .find(|&v| !net.adjacent(0, v) && v != 0)
+        .unwrap();
+    let loc = Localizer::default();
+    assert_eq!(
+        loc.localize(&net, InitialTriangle::Given([0, 1, 30]))
+            .unwrap_err(),
+        MethodError::UnknownNode {
+            node: 30,
+            nodes: 30
+        }
+    );
+    assert_eq!(
+        loc.localize(&net, InitialTriangle::Given([0, 0, 1]))
+            .unwrap_err(),
+        MethodError::BadTriangle([0, 0, 1])
+    );
+    assert!(matches!(
+        loc.localize(&net, InitialTriangle::Given([0, far, 1])),
+        Err(MethodError::BadTriangle(_))
+    ));
+    // No edges at all: no triangle for either rule.
+    let empty = Network::new(5, 0.1, &[]).unwrap();
+    for choice in [TriangleChoice::Special, TriangleChoice::Random] {
+        let r = loc.localize(
+            &empty,
+            InitialTriangle::Choose {
+                choice,
+                seed: 0,
+                range: None,
+            },
+        );
+        assert!(matches!(r, Err(MethodError::NoTriangle(_))), "{r:?}");
+    }
+}
+
+#[test]
+fn measurements_outside_eps_are_survivable() {
+    // Errors up to 10ε: no guarantee, but no panic, and contradictions are
+    // reported as inconsistent rather than placed.
+    let (_, net) = random_network(120, 25.0, 2.0, ErrorModel::Uniform, 77);
+    let spec = net.to_spec();
+    let mut spec = spec.clone();
+    spec.bound = afala_core::network::ErrorBound::Eps { eps: 0.2 };
+    let net = Network::from_spec(&spec).unwrap();
+    let initial = InitialTriangle::Choose {
+        choice: TriangleChoice::Random,
+        seed: 1,
+        range: None,
+    };
+    let result = Localizer::default().localize(&net, initial).unwrap();
+    assert_eq!(result.estimates.len(), 120);
+}
