@@ -41,7 +41,7 @@ pub struct Args {
     pub plot: Option<PathBuf>,
     /// Initial triangle rule.
     #[arg(long, value_enum, default_value = "special")]
-    pub triangle: TriangleArg,
+    pub triangle: TriangleChoice,
     /// Use this initial triangle o,p,q instead of a rule.
     #[arg(long, value_name = "O,P,Q", value_parser = parse_triple)]
     pub given: Option<[usize; 3]>,
@@ -55,15 +55,6 @@ pub struct Args {
     /// Skip the least-squares refinement (and polishing) of estimates.
     #[arg(long)]
     pub no_refine: bool,
-}
-
-/// `--triangle` values.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum TriangleArg {
-    /// Acute, every edge longer than 4/5 of the range.
-    Special,
-    /// Any mutually connected triple, drawn with the seed.
-    Random,
 }
 
 /// Runs `afala localize`.
@@ -85,10 +76,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
     let initial = match &args.given {
         Some(t) => InitialTriangle::Given(*t),
         None => InitialTriangle::Choose {
-            choice: match args.triangle {
-                TriangleArg::Special => TriangleChoice::Special,
-                TriangleArg::Random => TriangleChoice::Random,
-            },
+            choice: args.triangle,
             seed: args.seed,
             range: args.range,
         },
@@ -267,8 +255,7 @@ fn report(args: &Args, net: &Network, result: &Localization) -> Report {
             eps: net.eps(),
             triangle: match (&args.given, args.triangle) {
                 (Some(_), _) => "given",
-                (None, TriangleArg::Special) => "special",
-                (None, TriangleArg::Random) => "random",
+                (None, choice) => choice.as_str(),
             },
             range: args.range,
             seed: args.seed,

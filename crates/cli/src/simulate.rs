@@ -48,9 +48,9 @@ pub struct Args {
     pub dmax: f64,
     /// Initial triangle rule.
     #[arg(long, value_enum, default_value = "special")]
-    pub triangle: TriangleArg,
+    pub triangle: TriangleChoice,
     /// Localization method.
-    #[arg(long, default_value = "afala", value_parser = parse_method)]
+    #[arg(long, value_enum, default_value = "afala")]
     pub method: MethodKind,
     /// Seed of the scenario, the errors and the triangle choice.
     #[arg(long, default_value_t = 0)]
@@ -65,34 +65,6 @@ pub struct Args {
     /// Draw the network (true vs estimated positions) as .svg or .png.
     #[arg(long, value_name = "PATH.svg|PATH.png")]
     pub plot: Option<PathBuf>,
-}
-
-/// `--triangle` values.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum TriangleArg {
-    /// Acute, every edge longer than 4/5 of the range.
-    Special,
-    /// Any mutually connected triple, drawn with the seed.
-    Random,
-}
-
-impl TriangleArg {
-    fn choice(self) -> TriangleChoice {
-        match self {
-            TriangleArg::Special => TriangleChoice::Special,
-            TriangleArg::Random => TriangleChoice::Random,
-        }
-    }
-    fn name(self) -> &'static str {
-        match self {
-            TriangleArg::Special => "special",
-            TriangleArg::Random => "random",
-        }
-    }
-}
-
-fn parse_method(s: &str) -> Result<MethodKind, String> {
-    s.parse()
 }
 
 #[derive(Serialize)]
@@ -148,7 +120,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
     let inst = Instance::generate(&config, args.seed).map_err(|e| e.to_string())?;
     let start = Instant::now();
     let run = inst
-        .run(args.method, args.triangle.choice(), args.seed)
+        .run(args.method, args.triangle, args.seed)
         .map_err(|e| e.to_string())?;
     let elapsed = start.elapsed();
     let truth = &inst.scenario.positions;
@@ -161,7 +133,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
             epsilon: config.e_max(),
             dmax: args.dmax,
             eps: config.eps(),
-            triangle: args.triangle.name(),
+            triangle: args.triangle.as_str(),
             method: args.method.name(),
             seed: args.seed,
             side: args.side,
@@ -237,7 +209,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         args.radius,
         args.delta,
         config.eps(),
-        args.triangle.name(),
+        args.triangle.as_str(),
         run.outcome.initial,
         args.seed,
         m.localized,

@@ -35,7 +35,7 @@ pub struct Args {
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
     /// Methods to run, comma separated (default: all).
-    #[arg(long, value_delimiter = ',', value_parser = parse_method)]
+    #[arg(long, value_enum, value_delimiter = ',')]
     pub methods: Vec<MethodKind>,
     /// Chart format.
     #[arg(long, value_enum, default_value = "svg")]
@@ -52,10 +52,6 @@ pub enum Format {
     Svg,
     /// Bitmap.
     Png,
-}
-
-fn parse_method(s: &str) -> Result<MethodKind, String> {
-    s.parse()
 }
 
 /// Runs `afala sweep`.

@@ -27,6 +27,7 @@ pub mod network;
 mod outcome;
 pub mod point;
 pub mod provenance;
+pub mod rigid;
 pub mod triangle;
 mod verdict;
 
@@ -34,5 +35,6 @@ pub use config::{ConfigError, LocalConfig, ThirdConstraint};
 pub use error::MethodError;
 pub use outcome::Outcome;
 pub use point::Point;
+pub use rigid::RigidMotion;
 pub use triangle::{InitialTriangle, TriangleChoice};
 pub use verdict::{Decision, Verdict};

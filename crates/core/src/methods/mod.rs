@@ -10,6 +10,7 @@ pub use crate::error::MethodError;
 pub use crate::outcome::Outcome;
 pub use crate::point::Point;
 pub use crate::triangle::{InitialTriangle, TriangleChoice};
+pub use registry::{MethodKind, UnknownMethod};
 
 /// A network localization method.
 pub trait Method: Sync {
@@ -26,6 +27,7 @@ pub trait Method: Sync {
 
 pub mod afala;
 pub mod afala_grid;
+mod registry;
 pub mod robust_quad;
 pub mod sela;
 pub mod tla;
