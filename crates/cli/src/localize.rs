@@ -14,14 +14,12 @@ use std::io::{Read, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use afala_core::ThirdConstraint;
 use afala_core::localizer::{
     Localization, LocalizeStats, Localizer, LocalizerOptions, NodeStatus, UnlocalizedReason,
 };
 use afala_core::methods::{InitialTriangle, Point, TriangleChoice};
 use afala_core::network::{Network, NetworkSpec, NodeId};
-use afala_core::provenance::{Provenance, Theorem};
-use afala_geom::DistanceBounds;
+use afala_core::provenance::Provenance;
 use serde::Serialize;
 
 /// Arguments of `afala localize`.
@@ -130,40 +128,14 @@ fn read_input(path: &PathBuf) -> Result<String, String> {
     }
 }
 
-/// A provenance's configuration in `afala check` input form.
-#[derive(Serialize)]
-struct CheckLine {
-    eps: f64,
-    op: f64,
-    oq: f64,
-    pq: f64,
-    oi: f64,
-    pi: f64,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    qi: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    range_lower: Option<f64>,
-}
-
-#[derive(Serialize)]
-struct ProvenanceOut {
-    reference: [NodeId; 3],
-    theorem: Theorem,
-    verdict: &'static str,
-    same: Option<DistanceBounds>,
-    opposite: Option<DistanceBounds>,
-    config: CheckLine,
-    step: u32,
-}
-
 #[derive(Serialize)]
 struct NodeOut {
     id: NodeId,
     estimate: Option<Point>,
     reference: Option<[NodeId; 3]>,
     initial: bool,
-    provenance: Option<ProvenanceOut>,
-    unlocalized_reason: Option<&'static str>,
+    provenance: Option<Provenance>,
+    unlocalized_reason: Option<UnlocalizedReason>,
 }
 
 #[derive(Serialize)]
@@ -201,39 +173,13 @@ struct Report {
     metrics: Metrics,
 }
 
-fn provenance_out(p: &Provenance) -> ProvenanceOut {
-    let c = &p.config;
-    let (qi, range_lower) = match c.third {
-        ThirdConstraint::Measured(d) => (Some(d), None),
-        ThirdConstraint::RangeLower(d) => (None, Some(d)),
-    };
-    ProvenanceOut {
-        reference: p.reference,
-        theorem: p.theorem,
-        verdict: p.verdict.as_str(),
-        same: p.same,
-        opposite: p.opposite,
-        config: CheckLine {
-            eps: c.eps,
-            op: c.op,
-            oq: c.oq,
-            pq: c.pq,
-            oi: c.oi,
-            pi: c.pi,
-            qi,
-            range_lower,
-        },
-        step: p.step,
-    }
-}
-
 fn report(args: &Args, net: &Network, result: &Localization) -> Report {
     let nodes = (0..net.len())
         .map(|i| {
             let (provenance, unlocalized_reason) = match &result.status[i] {
                 NodeStatus::Initial => (None, None),
-                NodeStatus::Localized(p) => (Some(provenance_out(p)), None),
-                NodeStatus::Unlocalized(r) => (None, Some(r.as_str())),
+                NodeStatus::Localized(p) => (Some(*p), None),
+                NodeStatus::Unlocalized(r) => (None, Some(*r)),
             };
             NodeOut {
                 id: i,

@@ -1,5 +1,6 @@
-//! The `afala check` line protocol (DESIGN.md §6): one JSON object per
-//! line in, one per line out.
+//! The `afala check` line protocol (docs/design.md §6): one JSON object per
+//! line in (a [`LocalConfig`] in its serde form, [`ConfigLine`]), one per
+//! line out (a [`Decision`], or `{"error":"…"}`).
 //!
 //! ```
 //! use afala_core::check::answer_line;
@@ -11,80 +12,8 @@
 //! assert!(!bad.ok && bad.json.starts_with(r#"{"error":"#));
 //! ```
 
-use afala_geom::DistanceBounds;
-use serde::{Deserialize, Serialize};
-
 use crate::criterion::{Criterion, RegionCache};
-use crate::{Decision, LocalConfig, ThirdConstraint, Verdict};
-
-/// One input line. Exactly one of `qi` (Theorem 2) and `range_lower`
-/// (D_qi, Theorem 1) must be present; unknown fields are rejected so that a
-/// misspelt key is an error rather than silently ignored.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Request {
-    /// Error bound ε.
-    pub eps: f64,
-    /// d̂_op.
-    pub op: f64,
-    /// d̂_oq.
-    pub oq: f64,
-    /// d̂_pq.
-    pub pq: f64,
-    /// d̂_oi.
-    pub oi: f64,
-    /// d̂_pi.
-    pub pi: f64,
-    /// d̂_qi, when q and i are neighbours.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub qi: Option<f64>,
-    /// D_qi, when they are not.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub range_lower: Option<f64>,
-}
-
-impl Request {
-    /// The validated configuration.
-    ///
-    /// # Errors
-    /// A message naming the problem (missing or doubled third constraint,
-    /// or any [`ConfigError`](crate::ConfigError)).
-    pub fn config(&self) -> Result<LocalConfig, String> {
-        let third = match (self.qi, self.range_lower) {
-            (Some(qi), None) => ThirdConstraint::Measured(qi),
-            (None, Some(d)) => ThirdConstraint::RangeLower(d),
-            (Some(_), Some(_)) => {
-                return Err("give exactly one of \"qi\" (q and i are neighbours) and \"range_lower\" (they are not), not both".into());
-            }
-            (None, None) => {
-                return Err("missing the third constraint: give \"qi\" (q and i are neighbours) or \"range_lower\" (they are not)".into());
-            }
-        };
-        LocalConfig::new(self.eps, self.op, self.oq, self.pq, self.oi, self.pi, third)
-            .map_err(|e| e.to_string())
-    }
-}
-
-/// One output line for a decided input.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Response {
-    /// Where i lies relative to q across line o–p.
-    pub verdict: Verdict,
-    /// Bounds between R_q and R_i on q's side, `null` when that region is empty.
-    pub same: Option<DistanceBounds>,
-    /// Bounds between R_q and R_i on the other side, `null` when empty.
-    pub opposite: Option<DistanceBounds>,
-}
-
-impl From<Decision> for Response {
-    fn from(d: Decision) -> Self {
-        Self {
-            verdict: d.verdict,
-            same: d.same,
-            opposite: d.opposite,
-        }
-    }
-}
+use crate::{ConfigLine, Decision, LocalConfig};
 
 /// The answer to one line: its JSON text and whether it succeeded.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -129,12 +58,14 @@ fn answer(
     line: &str,
     decide: impl FnOnce(&LocalConfig) -> Result<Decision, crate::ConfigError>,
 ) -> Answer {
-    let result = serde_json::from_str::<Request>(line)
+    // Parsed in two steps (the wire form, then validation) so that a
+    // validation error reads as itself, not as a JSON syntax error.
+    let result = serde_json::from_str::<ConfigLine>(line)
         .map_err(|e| format!("invalid input line: {e}"))
-        .and_then(|r| r.config())
+        .and_then(|l| LocalConfig::try_from(l).map_err(|e| e.to_string()))
         .and_then(|cfg| decide(&cfg).map_err(|e| e.to_string()));
     match result {
-        Ok(decision) => match serde_json::to_string(&Response::from(decision)) {
+        Ok(decision) => match serde_json::to_string(&decision) {
             Ok(json) => Answer { json, ok: true },
             Err(e) => error_answer(&format!("could not encode the answer: {e}")),
         },
@@ -150,6 +81,7 @@ fn error_answer(message: &str) -> Answer {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Verdict;
     use crate::criterion::Exact;
 
     const BASE: &str = r#""eps":0.2,"op":20.1,"oq":18.0,"pq":15.2,"oi":17.3,"pi":12.0"#;
@@ -162,10 +94,10 @@ mod tests {
     fn theorem_1_and_2_lines() {
         let a = ask(r#","range_lower":19.5"#);
         assert!(a.ok, "{}", a.json);
-        let r: Response = serde_json::from_str(&a.json).unwrap();
+        let r: Decision = serde_json::from_str(&a.json).unwrap();
         assert_eq!(r.verdict, Verdict::Opposite);
         let a = ask(r#","qi":3.2"#);
-        let r: Response = serde_json::from_str(&a.json).unwrap();
+        let r: Decision = serde_json::from_str(&a.json).unwrap();
         assert_eq!(r.verdict, Verdict::Same);
     }
 

@@ -10,9 +10,13 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 /// What is known about the pair q–i, which decides the theorem used.
+///
+/// On the wire it is the field `qi` or `range_lower` of a [`LocalConfig`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum ThirdConstraint {
     /// q and i are neighbours and `d̂_qi` was measured: Theorem 2.
+    #[serde(rename = "qi")]
     Measured(f64),
     /// q and i are *not* neighbours, so their true distance exceeds `D_qi`
     /// (the bi-boundary lower bound on their common range): Theorem 1.
@@ -21,16 +25,31 @@ pub enum ThirdConstraint {
 
 /// The measured distances and error bound of one local configuration.
 ///
-/// Build it with [`LocalConfig::new`], which validates every field; the
+/// Build it with [`LocalConfig::new`] or, naming every field, from a
+/// [`ConfigLine`] (`LocalConfig::try_from`); both validate every value. The
 /// fields stay public for reading.
 ///
+/// Its serde form is the `afala check` input line, the same everywhere (check
+/// lines, provenance in `afala localize` output, Python's `to_dict`), and
+/// deserializing validates it:
+///
 /// ```
-/// use afala_core::{LocalConfig, ThirdConstraint};
+/// use afala_core::{ConfigLine, LocalConfig, ThirdConstraint};
 /// let cfg = LocalConfig::new(0.2, 20.1, 18.0, 15.2, 17.3, 12.0, ThirdConstraint::Measured(10.4))?;
 /// assert_eq!(cfg.op, 20.1);
+/// let named = LocalConfig::try_from(ConfigLine {
+///     eps: 0.2, op: 20.1, oq: 18.0, pq: 15.2, oi: 17.3, pi: 12.0,
+///     qi: Some(10.4), range_lower: None,
+/// })?;
+/// assert_eq!(named, cfg);
+/// let json = serde_json::to_string(&cfg).unwrap();
+/// assert_eq!(json, r#"{"eps":0.2,"op":20.1,"oq":18.0,"pq":15.2,"oi":17.3,"pi":12.0,"qi":10.4}"#);
+/// assert_eq!(serde_json::from_str::<LocalConfig>(&json).unwrap(), cfg);
+/// assert!(serde_json::from_str::<LocalConfig>(&json.replace("0.2", "-0.2")).is_err());
 /// # Ok::<(), afala_core::ConfigError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "ConfigLine", into = "ConfigLine")]
 pub struct LocalConfig {
     /// Bound ε ≥ 0 on |d − d̂| for every measured pair.
     pub eps: f64,
@@ -48,9 +67,79 @@ pub struct LocalConfig {
     pub third: ThirdConstraint,
 }
 
+/// The wire form of a [`LocalConfig`]: the `afala check` input line.
+/// Exactly one of `qi` (Theorem 2) and `range_lower` (D_qi, Theorem 1)
+/// must be present; unknown fields are rejected so that a misspelt key is an
+/// error rather than silently ignored.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConfigLine {
+    /// Error bound ε.
+    pub eps: f64,
+    /// d̂_op.
+    pub op: f64,
+    /// d̂_oq.
+    pub oq: f64,
+    /// d̂_pq.
+    pub pq: f64,
+    /// d̂_oi.
+    pub oi: f64,
+    /// d̂_pi.
+    pub pi: f64,
+    /// d̂_qi, when q and i are neighbours.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub qi: Option<f64>,
+    /// D_qi, when they are not.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub range_lower: Option<f64>,
+}
+
+impl TryFrom<ConfigLine> for LocalConfig {
+    type Error = ConfigError;
+
+    fn try_from(l: ConfigLine) -> Result<Self, ConfigError> {
+        let third = match (l.qi, l.range_lower) {
+            (Some(qi), None) => ThirdConstraint::Measured(qi),
+            (None, Some(d)) => ThirdConstraint::RangeLower(d),
+            (Some(_), Some(_)) => return Err(ConfigError::BothThirdConstraints),
+            (None, None) => return Err(ConfigError::MissingThirdConstraint),
+        };
+        LocalConfig::new(l.eps, l.op, l.oq, l.pq, l.oi, l.pi, third)
+    }
+}
+
+impl From<LocalConfig> for ConfigLine {
+    fn from(c: LocalConfig) -> Self {
+        let (qi, range_lower) = match c.third {
+            ThirdConstraint::Measured(d) => (Some(d), None),
+            ThirdConstraint::RangeLower(d) => (None, Some(d)),
+        };
+        ConfigLine {
+            eps: c.eps,
+            op: c.op,
+            oq: c.oq,
+            pq: c.pq,
+            oi: c.oi,
+            pi: c.pi,
+            qi,
+            range_lower,
+        }
+    }
+}
+
 /// Why a [`LocalConfig`] cannot be decided.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ConfigError {
+    /// Neither `qi` nor `range_lower` was given.
+    #[error(
+        "missing the third constraint: give \"qi\" (q and i are neighbours) or \"range_lower\" (they are not)"
+    )]
+    MissingThirdConstraint,
+    /// Both `qi` and `range_lower` were given.
+    #[error(
+        "give exactly one of \"qi\" (q and i are neighbours) and \"range_lower\" (they are not), not both"
+    )]
+    BothThirdConstraints,
     /// A distance or ε is NaN or infinite.
     #[error("{field} must be a finite number, got {value}")]
     NotFinite {

@@ -31,7 +31,7 @@ pub mod rigid;
 pub mod triangle;
 mod verdict;
 
-pub use config::{ConfigError, LocalConfig, ThirdConstraint};
+pub use config::{ConfigError, ConfigLine, LocalConfig, ThirdConstraint};
 pub use error::MethodError;
 pub use outcome::Outcome;
 pub use point::Point;

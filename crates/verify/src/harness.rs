@@ -6,7 +6,8 @@
 //!
 //! Depends on `afala_core`, `afala_geom` and `serde_json` only.
 
-use afala_core::check::{Response, answer_line};
+use afala_core::Decision;
+use afala_core::check::answer_line;
 use afala_core::criterion::{Criterion, Exact, Grid};
 use afala_core::localizer::{Localizer, NodeStatus};
 use afala_core::methods::{InitialTriangle, TriangleChoice};
@@ -49,7 +50,7 @@ pub fn check_line(data: &[u8]) {
             assert!(!a.json.contains('\n'), "answer spans lines: {}", a.json);
             let v: serde_json::Value = serde_json::from_str(&a.json).expect("answer is JSON");
             if a.ok {
-                let r: Response = serde_json::from_str(&a.json).expect("a response");
+                let r: Decision = serde_json::from_str(&a.json).expect("a response");
                 for b in [r.same, r.opposite].into_iter().flatten() {
                     assert_bounds(&b, criterion.name());
                 }

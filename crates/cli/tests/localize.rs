@@ -1,0 +1,96 @@
+//! End-to-end tests of `afala localize`, running the built binary: the
+//! documented JSON, provenance that deserializes into the library's type and
+//! re-checks, and bad input rejected with a message naming the item.
+
+use std::io::Write;
+use std::path::Path;
+use std::process::{Command, Stdio};
+
+use afala_core::provenance::Provenance;
+
+fn localize(input: &str, extra: &[&str]) -> std::process::Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_afala"))
+        .args(["localize", "--input", "-", "--json", "-"])
+        .args(extra)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(input.as_bytes())
+        .unwrap();
+    child.wait_with_output().unwrap()
+}
+
+fn example() -> String {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/network.json");
+    std::fs::read_to_string(path).unwrap()
+}
+
+#[test]
+fn every_provenance_is_the_library_type_and_rechecks() {
+    let out = localize(&example(), &[]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let nodes = v["nodes"].as_array().unwrap();
+    let n = v["params"]["nodes"].as_u64().unwrap() as usize;
+    assert_eq!(nodes.len(), n);
+    let mut decided = 0;
+    for node in nodes {
+        let prov = &node["provenance"];
+        if prov.is_null() {
+            assert!(node["initial"].as_bool().unwrap() || !node["unlocalized_reason"].is_null());
+            continue;
+        }
+        let p: Provenance = serde_json::from_value(prov.clone()).unwrap();
+        assert!(p.recheck().unwrap(), "node {}: {p:?}", node["id"]);
+        assert_eq!(node["reference"], serde_json::json!(p.reference));
+        assert!(!node["estimate"].is_null());
+        decided += 1;
+    }
+    assert!(decided > 0);
+    assert_eq!(
+        v["metrics"]["localized"].as_u64().unwrap() as usize,
+        nodes.iter().filter(|x| !x["estimate"].is_null()).count()
+    );
+}
+
+#[test]
+fn bad_input_names_the_item() {
+    for (input, needle) in [
+        (
+            r#"{"nodes":3,"eps":0.1,"edges":[{"a":0,"b":0,"distance":1}]}"#,
+            "self",
+        ),
+        (
+            r#"{"nodes":3,"eps":0.1,"edges":[{"a":0,"b":7,"distance":1}]}"#,
+            "7",
+        ),
+        (
+            r#"{"nodes":3,"eps":0.1,"edges":[{"a":0,"b":1,"distance":-1}]}"#,
+            "-1",
+        ),
+        (r#"{"nodes":3,"eps":-0.1,"edges":[]}"#, "eps"),
+        ("not json", "not a network JSON"),
+    ] {
+        let out = localize(input, &[]);
+        assert_eq!(out.status.code(), Some(2), "{input}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(needle), "{input}: {err}");
+    }
+    // A network too sparse for any triangle is an error, not a panic.
+    let out = localize(
+        r#"{"nodes":3,"eps":0.1,"edges":[{"a":0,"b":1,"distance":5}]}"#,
+        &[],
+    );
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("triangle"));
+}
