@@ -5,9 +5,7 @@
 //! JSON file, the input format of `afala localize`).
 
 use afala::core::bi_boundary::BiBoundary;
-use afala::core::localizer::{Localizer, NodeStatus};
-use afala::core::methods::{InitialTriangle, TriangleChoice};
-use afala::core::network::{Edge, Network, NetworkSpec};
+use afala::{Edge, InitialTriangle, Localizer, Network, NetworkSpec, NodeStatus};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let net = match std::env::args().nth(1) {
@@ -22,11 +20,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let bb = BiBoundary::new(&net);
     println!("node 0 range bounds: {:?}", bb.range(0));
 
-    let initial = InitialTriangle::Choose {
-        choice: TriangleChoice::Special,
-        seed: 0,
-        range: None, // 4/5 of the largest measured distance
-    };
+    // Edges longer than 4/5 of the largest measured distance.
+    let initial = InitialTriangle::special(None);
     let result = Localizer::default().localize(&net, initial)?;
     println!(
         "initial triangle {:?}; localized {} of {} nodes",

@@ -2,27 +2,28 @@
 //!
 //! Anchor-free localization of micro-UAV (or sensor) networks from noisy
 //! pairwise distances that never flips a node while every measurement error
-//! is within ±ε (after Guo et al., IEEE TMC, with certified region geometry
-//! instead of the paper's grid sampling).
+//! is within its bound (after Guo et al., IEEE TMC, with certified region
+//! geometry instead of the paper's grid sampling).
 //!
-//! This facade re-exports the workspace crates:
-//! [`core`] (network model, bi-boundary model, criteria, localizer, methods),
-//! [`geom`] (certified regions and distance bounds) and [`sim`] (simulation,
-//! metrics, plots).
+//! The everyday types are at the top level; the workspace crates stay
+//! reachable as [`core`], [`geom`] and (feature `sim`, on by default)
+//! `sim`. Plotting is the `plot` feature of `afala-sim`; a library user who
+//! only localizes can turn the defaults off (`default-features = false`).
 //!
-//! Build a network, localize it, read why each node is where it is:
+//! ## Localize measured data
+//!
+//! Build a [`Network`] of measured distances, localize it, read why each node
+//! is where it is:
 //!
 //! ```
-//! use afala::core::localizer::Localizer;
-//! use afala::core::methods::{InitialTriangle, TriangleChoice};
-//! use afala::core::network::{Edge, Network};
+//! use afala::{Edge, InitialTriangle, Localizer, Network, NodeStatus};
 //!
 //! // Measured distances (here: exact distances of a small layout), ε = 0.1.
 //! let pts = [[0.0, 0.0], [20.0, 0.0], [9.0, 16.0], [11.0, -9.0], [25.0, 12.0], [-6.0, 14.0]];
 //! let mut edges = Vec::new();
 //! for a in 0..pts.len() {
 //!     for b in a + 1..pts.len() {
-//!         let d: f64 = ((pts[a][0] - pts[b][0]) as f64).hypot(pts[a][1] - pts[b][1]);
+//!         let d = afala::core::point::dist(pts[a], pts[b]);
 //!         if d <= 26.0 {
 //!             edges.push(Edge { a, b, distance: d });
 //!         }
@@ -30,27 +31,75 @@
 //! }
 //! let net = Network::new(pts.len(), 0.1, &edges)?;
 //!
-//! let initial = InitialTriangle::Choose { choice: TriangleChoice::Random, seed: 1, range: None };
-//! let result = Localizer::default().localize(&net, initial)?;
+//! let result = Localizer::default().localize(&net, InitialTriangle::random(1))?;
 //! println!("initial triangle {:?}, {} of {} localized", result.initial, result.localized(), net.len());
-//! for i in 0..net.len() {
-//!     match (result.estimates[i], result.provenance(i)) {
-//!         (Some(z), Some(p)) => {
-//!             // Same/Opposite: i relative to q across line o–p, certified.
-//!             println!("{i}: {z:?} {:?} of {:?} (theorem {:?})", p.verdict, p.reference, p.theorem);
+//! for node in result.nodes() {
+//!     match node.status {
+//!         NodeStatus::Localized(p) => {
+//!             // Same/Opposite: the node relative to q across line o–p, certified.
+//!             println!("{}: {:?} {:?} of {:?} (theorem {:?})", node.id, node.estimate, p.verdict, p.reference, p.theorem);
 //!             assert!(p.recheck()?); // the stored configuration re-checks
 //!         }
-//!         (Some(z), None) => println!("{i}: {z:?} (initial triangle)"),
-//!         _ => println!("{i}: unlocalized, {:?}", result.reason(i)),
+//!         NodeStatus::Initial => println!("{}: {:?} (initial triangle)", node.id, node.estimate),
+//!         NodeStatus::Unlocalized(why) => println!("{}: unlocalized, {why:?}", node.id),
 //!     }
 //! }
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
+//!
+//! ## Decide one side
+//!
+//! One local configuration: o, p fix a line, q is placed, i is to be placed;
+//! five measured distances, the bound ε, and what is known of q–i:
+//!
+//! ```
+//! use afala::{ConfigLine, Criterion, Exact, LocalConfig, Verdict};
+//! let cfg = LocalConfig::try_from(ConfigLine {
+//!     eps: 0.2, op: 20.1, oq: 18.0, pq: 15.2, oi: 17.3, pi: 12.0,
+//!     qi: None, range_lower: Some(19.5), // q and i are not neighbours: Theorem 1
+//! })?;
+//! let decision = Exact::default().decide(&cfg)?;
+//! assert_eq!(decision.verdict, Verdict::Opposite);
+//! // The certified bounds it was decided from: q's side is too close for D_qi.
+//! assert!(decision.same.unwrap().max < 19.5);
+//! # Ok::<(), afala::ConfigError>(())
+//! ```
+//!
+//! ## Align estimates to known positions
+//!
+//! Anchor-free estimates are defined up to a rigid motion (reflection
+//! included). With a few surveyed nodes, fit the motion and map every
+//! estimate:
+//!
+//! ```
+//! use afala::RigidMotion;
+//! let estimates = [[0.0, 0.0], [10.0, 0.0], [4.0, 7.0], [6.0, -3.0]];
+//! let surveyed = [[5.0, 5.0], [5.0, 15.0], [-2.0, 9.0]]; // nodes 0, 1, 2
+//! let fit = RigidMotion::fit(&estimates[..3], &surveyed).expect("two or more pairs");
+//! let node3 = fit.apply(estimates[3]);
+//! assert!((node3[0] - 8.0).abs() < 1e-9 && (node3[1] - 11.0).abs() < 1e-9);
+//! ```
 #![warn(missing_docs)]
+#![forbid(unsafe_code)]
 
 pub use afala_core as core;
 pub use afala_geom as geom;
+#[cfg(feature = "sim")]
 pub use afala_sim as sim;
+
+pub use afala_core::criterion::{Criterion, Exact, Grid};
+pub use afala_core::localizer::{
+    Localization, LocalizeStats, Localizer, LocalizerOptions, NodeStatus, NodeView,
+    UnlocalizedReason,
+};
+pub use afala_core::methods::{Method, MethodKind};
+pub use afala_core::network::{Edge, ErrorBound, Network, NetworkError, NetworkSpec, NodeId};
+pub use afala_core::provenance::{Provenance, Theorem};
+pub use afala_core::{
+    ConfigError, ConfigLine, Decision, InitialTriangle, LocalConfig, MethodError, Outcome, Point,
+    RigidMotion, ThirdConstraint, TriangleChoice, Verdict,
+};
+pub use afala_geom::{DistanceBounds, Tolerance};
 
 /// The README's Rust examples, compiled and run as doctests.
 #[cfg(doctest)]

@@ -75,7 +75,19 @@ pub struct LocalizeStats {
     pub reused_regions: u64,
 }
 
-/// The result of [`Localizer::localize`].
+/// One node of a [`Localization`] ([`Localization::nodes`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NodeView<'a> {
+    /// The node's id.
+    pub id: NodeId,
+    /// Its estimate in the frame o = origin, p on +x, q above; `None` when
+    /// not localized.
+    pub estimate: Option<Point>,
+    /// Initial, localized (with its provenance) or why not.
+    pub status: &'a NodeStatus,
+}
+
+/// The result of [`Localizer::localize`](super::Localizer::localize).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Localization {
     /// The initial triangle (o, p, q).
@@ -123,6 +135,33 @@ impl Localization {
             NodeStatus::Unlocalized(r) => Some((i, *r)),
             _ => None,
         })
+    }
+
+    /// Every node with its estimate and status, in id order.
+    ///
+    /// ```
+    /// use afala_core::localizer::{Localizer, NodeStatus};
+    /// use afala_core::network::{Edge, Network};
+    /// use afala_core::InitialTriangle;
+    /// let e = |a, b, distance| Edge { a, b, distance };
+    /// let net = Network::new(4, 0.1, &[e(0, 1, 10.0), e(0, 2, 8.0), e(1, 2, 6.0), e(2, 3, 1.0)])?;
+    /// let result = Localizer::default().localize(&net, InitialTriangle::given(0, 1, 2))?;
+    /// let initial = result.nodes().filter(|n| matches!(n.status, NodeStatus::Initial)).count();
+    /// assert_eq!(initial, 3);
+    /// let last = result.nodes().last().unwrap();
+    /// assert_eq!((last.id, last.estimate), (3, None)); // one link only
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn nodes(&self) -> impl ExactSizeIterator<Item = NodeView<'_>> + '_ {
+        self.status
+            .iter()
+            .zip(&self.estimates)
+            .enumerate()
+            .map(|(id, (status, &estimate))| NodeView {
+                id,
+                estimate,
+                status,
+            })
     }
 
     /// The method-independent [`Outcome`].

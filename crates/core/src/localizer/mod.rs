@@ -103,7 +103,7 @@ mod polish;
 mod run;
 pub mod screen;
 
-pub use localization::{Localization, LocalizeStats, NodeStatus, UnlocalizedReason};
+pub use localization::{Localization, LocalizeStats, NodeStatus, NodeView, UnlocalizedReason};
 pub use options::LocalizerOptions;
 
 use crate::criterion::{Criterion, Exact};
