@@ -1,5 +1,5 @@
 //! `afala check`: decide local configurations read as JSON Lines on stdin
-//! (DESIGN.md §6). Lines are answered in order, in parallel batches.
+//! (docs/design.md §6). Lines are answered in order, in parallel batches.
 
 use std::io::{BufRead, BufWriter, Write};
 use std::process::ExitCode;

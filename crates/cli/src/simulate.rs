@@ -1,5 +1,5 @@
 //! `afala simulate`: one random network of the paper's §V, localized by one
-//! method, written as JSON (DESIGN.md §6) and optionally drawn like the
+//! method, written as JSON (docs/design.md §6) and optionally drawn like the
 //! paper's Fig. 4.
 //!
 //! ```text

@@ -1,4 +1,4 @@
-//! `afala check` end to end: the DESIGN.md §6 contract.
+//! `afala check` end to end: the docs/design.md §6 contract.
 
 use std::io::Write;
 use std::process::{Command, Stdio};

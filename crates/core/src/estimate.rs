@@ -8,7 +8,7 @@
 //! guarantees is the *side*: the estimate of `i` lies strictly on the side of
 //! line ô–p̂ that the verdict names relative to q̂, at least
 //! [`side_margin`] away from the line, so the estimated orientation product
-//! of DESIGN.md §1 equals the certified true one.
+//! of docs/design.md §1 equals the certified true one.
 //!
 //! ```
 //! use afala_core::estimate::{local_coordinates, place};

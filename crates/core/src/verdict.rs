@@ -34,7 +34,7 @@ impl Verdict {
         }
     }
 
-    /// Combines the two per-side exclusions into a verdict (DESIGN.md §1).
+    /// Combines the two per-side exclusions into a verdict (docs/design.md §1).
     pub fn from_exclusions(same_excluded: bool, opposite_excluded: bool) -> Self {
         match (same_excluded, opposite_excluded) {
             (true, false) => Verdict::Opposite,

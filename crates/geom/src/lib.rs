@@ -1,6 +1,6 @@
 //! # afala-geom
 //!
-//! Certified region geometry for flip-free localization (DESIGN.md §1).
+//! Certified region geometry for flip-free localization (docs/design.md §1).
 //!
 //! In the local frame of one decision (o at the origin, p somewhere on the
 //! segment `S = [d̂_op − ε, d̂_op + ε] × {0}`), a node measured at distances

@@ -1,4 +1,4 @@
-//! Metrics of one localization (DESIGN.md §1, §5).
+//! Metrics of one localization (docs/design.md §1, §5).
 //!
 //! * **localized**, **fraction**: localized nodes, the initial triangle
 //!   included, over all nodes.

@@ -1,6 +1,6 @@
 //! Random scenarios: `n` nodes uniform in a `side × side` square, with a
 //! common communication range or per-node ranges; nodes i, j are linked iff
-//! their true distance is at most min(r_i, r_j) (DESIGN.md §2).
+//! their true distance is at most min(r_i, r_j) (docs/design.md §2).
 
 use rand::{Rng, RngExt};
 use serde::{Deserialize, Serialize};

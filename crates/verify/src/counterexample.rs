@@ -8,7 +8,7 @@
 //!
 //! Two families are searched:
 //! - **Theorem 1, constructed** ([`theorem1_constructed`]): the setting of
-//!   DESIGN.md §1's measurement. A random truth with q and i on the same
+//!   docs/design.md §1's measurement. A random truth with q and i on the same
 //!   side and errors within ±ε gives the five measurements; the largest
 //!   same-side |q−i| consistent with them is found by search, and D_qi is
 //!   set below it, so a same-side witness with |q−i| > D_qi exists by

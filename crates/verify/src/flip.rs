@@ -1,4 +1,4 @@
-//! The flip test of DESIGN.md §1, with exact orientation signs.
+//! The flip test of docs/design.md §1, with exact orientation signs.
 //!
 //! A localized node i with reference (o, p, q) is flipped when
 //! `sign(orient(o, p, i)) · sign(orient(o, p, q))` differs between the true
@@ -54,7 +54,7 @@ pub struct Flip {
     pub estimated: Verdict,
 }
 
-/// Every flipped node of an outcome (DESIGN.md §1).
+/// Every flipped node of an outcome (docs/design.md §1).
 pub fn flips(truth: &[Point], outcome: &Outcome) -> Vec<Flip> {
     let mut out = Vec::new();
     for (i, est) in outcome.estimates.iter().enumerate() {

@@ -1,6 +1,6 @@
 //! # afala-verify
 //!
-//! Tooling whose only job is to try to break the guarantee of DESIGN.md §1:
+//! Tooling whose only job is to try to break the guarantee of docs/design.md §1:
 //! *no node accepted by `afala` is ever flipped while every measurement
 //! error is within ±ε*.
 //!
@@ -12,7 +12,7 @@
 //!   verdict.
 //! * [`netgen`]: bounded-error networks with their truth (pinned errors,
 //!   near-collinear nodes, nodes at the edge of range, motion).
-//! * [`flip`]: the flip test of DESIGN.md §1 with exact orientation signs.
+//! * [`flip`]: the flip test of docs/design.md §1 with exact orientation signs.
 //! * [`counterexample`]: configurations where the paper's sampled criterion
 //!   (`Grid`) decides a side that a witness refutes.
 //! * [`cases`]: case counts, raised with `AFALA_VERIFY_CASES`.

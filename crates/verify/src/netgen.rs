@@ -3,7 +3,7 @@
 //! Nodes are placed in a square whose side gives the requested mean degree;
 //! optional layouts put some nodes (nearly) on the line through two others
 //! and some at (or a hair inside/outside) the edge of another node's range.
-//! Links follow the model of DESIGN.md §2 exactly: i, j are neighbours iff
+//! Links follow the model of docs/design.md §2 exactly: i, j are neighbours iff
 //! `d_ij ≤ min(r_i, r_j)` for the (f64) true distance d_ij. Every measured
 //! distance is `|d + e|` with `|e| ≤ ε`, drawn by an [`ErrorModel`]; pinned
 //! errors are exactly ±ε. With motion the network is told

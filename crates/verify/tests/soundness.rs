@@ -1,5 +1,5 @@
 //! (b) Soundness: with every measurement error within ±ε, no node localized
-//! by `afala` is flipped (DESIGN.md §1), no recorded verdict contradicts the
+//! by `afala` is flipped (docs/design.md §1), no recorded verdict contradicts the
 //! truth, and no decision comes out `Inconsistent` (both sides excluded
 //! while the truth sits on one of them would mean an unsound bound).
 //!

@@ -1,5 +1,5 @@
 //! [`Exact`]: the certified criterion (Theorems 1 and 2 as region-to-region
-//! bounds, DESIGN.md §1).
+//! bounds, docs/design.md §1).
 
 use afala_geom::{DistanceBounds, Region, Ring, Side, SweptRing, Tolerance};
 

@@ -4,7 +4,7 @@
 //! **Nothing this test reports is certified.** Its bounds are the least and
 //! greatest distance over *sample pairs*, so the true extremes can lie
 //! outside them, and a verdict can be wrong while every measurement is
-//! within ±ε (DESIGN.md §1 lists why; `tests/grid.rs`,
+//! within ±ε (docs/design.md §1 lists why; `tests/grid.rs`,
 //! `grid_is_not_certified`, holds a configuration that it decides although
 //! a consistent truth lies on the side it excludes). Use it to compare
 //! against, never to decide where a wrong answer matters.
@@ -65,7 +65,7 @@
 //! opposite), and:
 //! - Theorem 1 (D = D_qi): side X is excluded when the greatest sampled pair
 //!   distance is < D. The paper states Theorem 1 only for excluding q's own
-//!   side (concluding "opposite"); like DESIGN.md §1 it is applied to both
+//!   side (concluding "opposite"); like docs/design.md §1 it is applied to both
 //!   sides here, so it can also conclude "same".
 //! - Theorem 2 (I = [d̂_qi − ε, d̂_qi + ε], closed): side X is excluded when
 //!   **no** sampled pair distance lies in I. Algorithm 1's line 12 literally
@@ -84,7 +84,7 @@
 //!   at that ε, kept as is.
 //! - A region without samples is excluded (the paper's "∀" holds vacuously);
 //!   R_q without samples gives [`Verdict::Inconsistent`].
-//! - Verdict: exactly one side excluded gives the other, as in DESIGN.md §1.
+//! - Verdict: exactly one side excluded gives the other, as in docs/design.md §1.
 //!   The paper's condition (2) ("∃ a pair > D", resp. "∃ a pair in I") is
 //!   applied as "the other side is not excluded": for Theorem 2 that is the
 //!   same condition; for Theorem 1 it differs only when the greatest sampled

@@ -1,6 +1,6 @@
 //! `afala-grid`: the paper's AFALA loop (Algorithm 1) deciding with the
 //! sampled [`Grid`] criterion, reproduced on purpose as the baseline
-//! (DESIGN.md §1, "What the paper does differently"). **Not flip-free**:
+//! (docs/design.md §1, "What the paper does differently"). **Not flip-free**:
 //! use [`Afala`](crate::methods::afala) for that.
 //!
 //! # The loop

@@ -1,6 +1,6 @@
 //! Localization methods behind one trait: `afala` (ours), `afala-grid` (the
 //! paper's sampled criterion and loop), and the baselines `tla`, `sela` and
-//! `robust-quad` (DESIGN.md §4).
+//! `robust-quad` (docs/design.md §4).
 
 use crate::network::Network;
 

@@ -37,7 +37,7 @@ fn main() {
     let t0 = Instant::now();
     let (t1_cases, t1) = theorem1_constructed(configs, seed, 1.0);
     let t1_time = t0.elapsed();
-    // The first 24 of the same sequence, to compare with DESIGN.md's 8 of 24.
+    // The first 24 of the same sequence, to compare with docs/design.md's 8 of 24.
     let (_, first24) = theorem1_constructed(configs.min(24), seed, 1.0);
     // D_qi within 0.1ε of the largest same-side distance.
     let t0 = Instant::now();
@@ -70,7 +70,7 @@ fn main() {
             verdict flips it although every error is within ±ε. Every witness is re-checked from \
             its positions alone (`Witness::verify`).\n\n";
     doc += "Families:\n\n\
-            - *theorem 1, constructed*: the setting of the measurement quoted in DESIGN.md §1. \
+            - *theorem 1, constructed*: the setting of the measurement quoted in docs/design.md §1. \
               A random truth with q and i on the same side, errors within ±ε (a third pinned at \
               +ε, a third at −ε) gives the five measurements; the largest same-side |q−i| \
               consistent with them is found by search and D_qi is set 0.01ε–ε below it, so a \
@@ -95,7 +95,7 @@ fn main() {
     let _ = write!(
         doc,
         "In the constructed family Grid said `opposite` in {} of {} cases ({:.0}%; {} of the \
-         first {}), where DESIGN.md quotes 8 of 24 for the paper's own code on similar cases. \
+         first {}), where docs/design.md quotes 8 of 24 for the paper's own code on similar cases. \
          Exact never did: a same-side truth exists, and it answered `ambiguous` (or `same`) on \
          every one. In the random family Grid decided {} configurations, {} of them refuted.\n\n",
         t1.refuted,
