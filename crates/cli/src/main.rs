@@ -3,6 +3,8 @@
 //! Each subcommand lives in its own module with an `Args` struct and a
 //! `run` function; this file only dispatches and turns errors into messages.
 
+#![forbid(unsafe_code)]
+
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};

@@ -96,6 +96,7 @@ impl RigidMotion {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use approx::assert_abs_diff_eq;
 
     fn motion(angle: f64, reflect: bool, t: [f64; 2]) -> RigidMotion {
         let (s, c) = angle.sin_cos();
@@ -121,7 +122,8 @@ mod tests {
                 assert!((fit.rotation - m.rotation).norm() < 1e-10);
                 for (p, q) in pts.iter().zip(&moved) {
                     let a = fit.apply(*p);
-                    assert!((a[0] - q[0]).abs() < 1e-9 && (a[1] - q[1]).abs() < 1e-9);
+                    assert_abs_diff_eq!(a[0], q[0], epsilon = 1e-9);
+                    assert_abs_diff_eq!(a[1], q[1], epsilon = 1e-9);
                 }
             }
         }

@@ -70,7 +70,7 @@ pub struct LocalizeStats {
     /// Sweeps run after the worklist ran dry.
     pub sweeps: u64,
     /// Criterion calls that reused R_q of a recent call with the same
-    /// reference instead of rebuilding it ([`RegionCache`]).
+    /// reference instead of rebuilding it ([`RegionCache`](crate::criterion::RegionCache)).
     #[serde(default)]
     pub reused_regions: u64,
 }

@@ -12,8 +12,8 @@
 //!    i–q was measured, Theorem 1 (with D_qi from the
 //!    [bi-boundary model](crate::bi_boundary)) otherwise. The first
 //!    reference whose verdict is `Same` or `Opposite` places `i`
-//!    ([`crate::estimate`]) and records its [`Provenance`].
-//! 3. Decisions read **measured** distances only ([`Provenance::config`] is
+//!    ([`crate::estimate`]) and records its [`Provenance`](crate::provenance::Provenance).
+//! 3. Decisions read **measured** distances only ([`Provenance::config`](crate::provenance::Provenance::config) is
 //!    built from the network's edges), never distances between estimates.
 //!    So with every measurement within ±ε of the truth and the link
 //!    assumption of [`crate::bi_boundary`], no localized node is flipped.
@@ -50,7 +50,7 @@
 //!   and the visit ends.
 //! * **Region cache.** R_q depends only on the reference (o, p, q) and ε,
 //!   and nodes checked against the same reference tend to come in quick
-//!   succession: the last 16 R_q are kept ([`RegionCache`]) and reused,
+//!   succession: the last 16 R_q are kept ([`RegionCache`](crate::criterion::RegionCache)) and reused,
 //!   bit-identically (on a 2,000-node network, 602 of 2,013 checks reuse
 //!   one; `LocalizeStats::reused_regions` counts them).
 //! * **Caps** (documented losses, both tunable): at most

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-/// Tuning of the [`Localizer`]. The defaults are what the benchmarks and the
+/// Tuning of the [`Localizer`](super::Localizer). The defaults are what the benchmarks and the
 /// flip tests run with.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]

@@ -8,7 +8,7 @@
 //! anchors are nearly collinear can be placed on the mirror side: that is the
 //! behaviour the paper compares against. TLA makes no side decision, so its
 //! `references` record the anchors the position came from, at the time it was
-//! computed ([`anchor_reference`]): a flip is then i landing on the wrong
+//! computed (`anchor_reference`): a flip is then i landing on the wrong
 //! side of the best-conditioned anchor pair.
 //!
 //! This module also holds the small pieces of plane geometry shared by the
