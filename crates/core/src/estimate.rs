@@ -32,9 +32,29 @@ use crate::point::{Point, orient};
 /// `y = √max(0, d̂_oi² − x²) ≥ 0` (the side is chosen by the caller).
 /// Requires `op > 0`.
 pub fn local_coordinates(op: f64, oi: f64, pi: f64) -> (f64, f64) {
-    let x = (oi * oi - pi * pi + op * op) / (2.0 * op);
-    let y = (oi * oi - x * x).max(0.0).sqrt();
-    (x, y)
+    let (x, y2) = apex(op, oi, pi);
+    (x, y2.max(0.0).sqrt())
+}
+
+/// The upper intersection of the circles |z| = `a` and |z − (op, 0)| = `b`
+/// (the nominal point of bilateration), or `None` when they do not meet.
+///
+/// ```
+/// use afala_core::estimate::circle_intersection;
+/// assert_eq!(circle_intersection(5.0, 3.0, 4.0), Some((1.8, 2.4)));
+/// assert_eq!(circle_intersection(10.0, 3.0, 4.0), None); // too far apart
+/// ```
+pub fn circle_intersection(op: f64, a: f64, b: f64) -> Option<(f64, f64)> {
+    let (x, y2) = apex(op, a, b);
+    (y2 >= 0.0).then(|| (x, y2.sqrt()))
+}
+
+/// The apex of the triangle with base `op` on the x-axis and sides `a` (from
+/// o) and `b` (from p): its x and y². The one home of the bilateration
+/// formula.
+fn apex(op: f64, a: f64, b: f64) -> (f64, f64) {
+    let x = (a * a - b * b + op * op) / (2.0 * op);
+    (x, a * a - x * x)
 }
 
 /// The least distance from line ô–p̂ at which a placed estimate is kept,

@@ -234,14 +234,13 @@ pub fn frame(net: &Network, [o, p, q]: [NodeId; 3]) -> Option<[Point; 3]> {
     if !(op > net.eps()) || op <= 0.0 {
         return None;
     }
-    let x = (oq * oq - pq * pq + op * op) / (2.0 * op);
-    let y2 = oq * oq - x * x;
+    let (x, y) = crate::estimate::local_coordinates(op, oq, pq);
     let scale = op.max(oq).max(pq);
     // q must be clearly off the axis so that its side is well defined.
-    if !(y2 > (1e-9 * scale).powi(2)) {
+    if !(y > 1e-9 * scale) {
         return None;
     }
-    let q = [x, y2.sqrt()];
+    let q = [x, y];
     if !(op.is_finite() && q[0].is_finite() && q[1].is_finite()) {
         return None;
     }

@@ -277,11 +277,7 @@ fn sample_regions(cfg: &LocalConfig) -> [Vec<[f64; 2]>; 3] {
 /// ε = 0: the exact intersection points of the circles |z| = `a` and
 /// |z − (op, 0)| = `b`, split by H / H'.
 fn exact_points(cfg: &LocalConfig) -> [Vec<[f64; 2]>; 3] {
-    let point = |a: f64, b: f64| -> Option<(f64, f64)> {
-        let x = (a * a - b * b + cfg.op * cfg.op) / (2.0 * cfg.op);
-        let disc = a * a - x * x;
-        (disc >= 0.0).then(|| (x, disc.sqrt()))
-    };
+    let point = |a: f64, b: f64| crate::estimate::circle_intersection(cfg.op, a, b);
     let q = match point(cfg.oq, cfg.pq) {
         Some((x, y)) if y > 0.0 => vec![[x, y]],
         _ => Vec::new(),
