@@ -20,6 +20,7 @@
 #![warn(missing_docs)]
 
 pub mod align;
+pub mod flip;
 pub mod instance;
 pub mod measurement;
 pub mod methods;

@@ -33,7 +33,9 @@ use serde::{Deserialize, Serialize};
 use afala_core::methods::{Outcome, Point};
 use afala_core::network::{Network, NodeId};
 
-use crate::scenario::dist;
+use afala_core::point::{dist, orient};
+
+use crate::flip::orient_sign;
 
 /// The metrics of one run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -58,21 +60,6 @@ pub struct Metrics {
     pub max_error: f64,
 }
 
-/// Twice the signed area of (a, b, c).
-pub fn orient(a: Point, b: Point, c: Point) -> f64 {
-    (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
-}
-
-fn sign(x: f64) -> i8 {
-    if x > 0.0 {
-        1
-    } else if x < 0.0 {
-        -1
-    } else {
-        0
-    }
-}
-
 /// True when i's side of line o–p relative to q differs between truth and
 /// estimates. Degenerate truth (i or q exactly on the line) is not a flip.
 pub fn is_flipped(
@@ -81,14 +68,14 @@ pub fn is_flipped(
     [o, p, q]: [NodeId; 3],
     i: NodeId,
 ) -> bool {
-    let t = sign(orient(truth[o], truth[p], truth[i])) * sign(orient(truth[o], truth[p], truth[q]));
+    let t = orient_sign(truth[o], truth[p], truth[i]) * orient_sign(truth[o], truth[p], truth[q]);
     if t == 0 {
         return false;
     }
     let (Some(eo), Some(ep), Some(eq), Some(ei)) = (est[o], est[p], est[q], est[i]) else {
         return false;
     };
-    let e = sign(orient(eo, ep, ei)) * sign(orient(eo, ep, eq));
+    let e = orient_sign(eo, ep, ei) * orient_sign(eo, ep, eq);
     e != t
 }
 

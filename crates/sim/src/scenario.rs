@@ -218,10 +218,8 @@ impl Scenario {
     }
 }
 
-/// Euclidean distance.
-pub fn dist(a: Point, b: Point) -> f64 {
-    (a[0] - b[0]).hypot(a[1] - b[1])
-}
+/// Euclidean distance (its home is `afala_core::point`).
+pub use afala_core::point::dist;
 
 #[cfg(test)]
 mod tests {

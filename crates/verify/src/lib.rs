@@ -22,7 +22,8 @@
 pub mod cases;
 pub mod counterexample;
 pub mod exact;
-pub mod flip;
+/// The flip test lives in `afala-sim` (its metrics count flips with it).
+pub use afala_sim::flip;
 pub mod harness;
 pub mod netgen;
 pub mod witness;

@@ -11,6 +11,7 @@
 
 use afala_core::methods::Point;
 use afala_core::network::{Edge, ErrorBound, Network, NetworkError};
+use afala_core::point::dist;
 use rand::{Rng, RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -72,10 +73,6 @@ pub struct TrueNetwork {
     pub network: Network,
     /// Largest |d̂ − d| over the edges (≤ ε).
     pub max_error: f64,
-}
-
-fn dist(a: Point, b: Point) -> f64 {
-    (a[0] - b[0]).hypot(a[1] - b[1])
 }
 
 fn normal(rng: &mut impl Rng) -> f64 {

@@ -21,6 +21,7 @@
 //! candidate is only reported after [`Witness::verify`] re-checks it from
 //! the positions alone.
 
+use afala_core::point::dist;
 use afala_core::{LocalConfig, ThirdConstraint};
 use afala_geom::Side;
 use rand::{RngExt, SeedableRng};
@@ -55,10 +56,6 @@ pub struct Distances {
     pub pi: f64,
     /// |q − i|.
     pub qi: f64,
-}
-
-fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
-    (a[0] - b[0]).hypot(a[1] - b[1])
 }
 
 impl Witness {

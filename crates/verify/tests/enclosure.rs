@@ -10,6 +10,7 @@
 mod common;
 
 use afala_core::criterion::{Criterion, Exact};
+use afala_core::point::dist;
 use afala_core::{Decision, LocalConfig};
 use afala_geom::DistanceBounds;
 use afala_verify::cases::cases;
@@ -18,10 +19,6 @@ use common::{free_config, tangent_config, truth_case};
 use proptest::prelude::*;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-
-fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
-    (a[0] - b[0]).hypot(a[1] - b[1])
-}
 
 fn check_side(
     label: &str,

@@ -18,6 +18,7 @@
 //!   verdict is unchanged outside that band.
 
 use afala_core::criterion::{Criterion, Exact};
+use afala_core::point::dist;
 use afala_core::{Decision, LocalConfig, ThirdConstraint, Verdict};
 use afala_geom::DistanceBounds;
 use afala_verify::cases::cases;
@@ -25,10 +26,6 @@ use afala_verify::flip::true_relation;
 use proptest::prelude::*;
 
 type P = [f64; 2];
-
-fn dist(a: P, b: P) -> f64 {
-    (a[0] - b[0]).hypot(a[1] - b[1])
-}
 
 /// A truth in a general frame: o, p, q, i, errors (units of ε) for op, oq,
 /// pq, oi, pi, qi, and the theorem.

@@ -1,6 +1,7 @@
 //! Strategies shared by the property tests.
 #![allow(dead_code)]
 
+use afala_core::point::dist;
 use afala_core::{LocalConfig, ThirdConstraint};
 use proptest::prelude::*;
 
@@ -17,10 +18,6 @@ pub struct TruthCase {
     /// Theorem 1 (no q–i edge) with D_qi = |q − i| − slack·ε − 1e-9·scale.
     pub theorem1: bool,
     pub slack: f64,
-}
-
-fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
-    (a[0] - b[0]).hypot(a[1] - b[1])
 }
 
 impl TruthCase {

@@ -1,4 +1,20 @@
-//! The flip test of docs/design.md §1, with exact orientation signs.
+//! The flip test of docs/design.md §1, with exact orientation signs: the one
+//! home of the test, used by the simulator's metrics and by the
+//! verification suites.
+//!
+//! ```
+//! use afala_sim::flip::{flips, orient_sign};
+//! use afala_core::Outcome;
+//! assert_eq!(orient_sign([0.0, 0.0], [1.0, 0.0], [0.5, 1e-300]), 1);
+//! // Node 3 is truly below line 0–1 like q = 2, but estimated above it: flipped.
+//! let truth = [[0.0, 0.0], [10.0, 0.0], [5.0, -5.0], [3.0, -2.0]];
+//! let out = Outcome {
+//!     initial: [0, 1, 2],
+//!     estimates: vec![Some([0.0, 0.0]), Some([10.0, 0.0]), Some([5.0, -5.0]), Some([3.0, 2.0])],
+//!     references: vec![None, None, None, Some([0, 1, 2])],
+//! };
+//! assert_eq!(flips(&truth, &out).len(), 1);
+//! ```
 //!
 //! A localized node i with reference (o, p, q) is flipped when
 //! `sign(orient(o, p, i)) · sign(orient(o, p, q))` differs between the true
@@ -10,8 +26,8 @@
 
 use afala_core::Verdict;
 use afala_core::localizer::Localization;
-use afala_core::methods::{Outcome, Point};
 use afala_core::network::NodeId;
+use afala_core::{Outcome, Point};
 
 /// Exact sign of twice the signed area of (a, b, c).
 pub fn orient_sign(a: Point, b: Point, c: Point) -> i8 {
