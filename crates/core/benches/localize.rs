@@ -7,32 +7,17 @@ use std::hint::black_box;
 
 use afala_core::localizer::{Localizer, LocalizerOptions};
 use afala_core::methods::{InitialTriangle, TriangleChoice};
-use afala_core::network::{Edge, Network};
+use afala_core::network::Network;
+use afala_verify::netgen::{ErrorModel, NetParams};
 use criterion::{Criterion, criterion_group, criterion_main};
-use rand::{RngExt, SeedableRng};
-use rand_chacha::ChaCha8Rng;
 
-/// Uniform nodes, common radius `r`, errors uniform in ±ε, d̂ = |d + e|.
+/// Uniform nodes in 100 × 100, common radius `r`, errors uniform in ±ε
+/// (afala-verify's generator).
 fn network(n: usize, r: f64, eps: f64, seed: u64) -> Network {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let pts: Vec<[f64; 2]> = (0..n)
-        .map(|_| [rng.random_range(0.0..100.0), rng.random_range(0.0..100.0)])
-        .collect();
-    let mut edges = Vec::new();
-    for a in 0..n {
-        for b in a + 1..n {
-            let d = (pts[a][0] - pts[b][0]).hypot(pts[a][1] - pts[b][1]);
-            if d <= r {
-                let e = rng.random_range(-eps..=eps);
-                edges.push(Edge {
-                    a,
-                    b,
-                    distance: (d + e).abs(),
-                });
-            }
-        }
-    }
-    Network::new(n, eps, &edges).expect("valid network")
+    NetParams::in_square(n, 100.0, r, eps, ErrorModel::Uniform, seed)
+        .generate()
+        .expect("valid network")
+        .network
 }
 
 fn bench(c: &mut Criterion) {

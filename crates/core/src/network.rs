@@ -3,6 +3,8 @@
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+use crate::point::{Point, dist};
+
 /// Index of a node: `0..network.len()`.
 pub type NodeId = usize;
 
@@ -179,6 +181,34 @@ impl Network {
     /// with an earlier one.
     pub fn new(nodes: usize, eps: f64, edges: &[Edge]) -> Result<Self, NetworkError> {
         Self::with_bound(nodes, ErrorBound::Eps { eps }, edges)
+    }
+
+    /// The network of a known layout: exact distances between every pair
+    /// within `range`, told the bound `eps`. For examples, tests and quick
+    /// trials; measured data goes through [`Network::new`].
+    ///
+    /// ```
+    /// use afala_core::network::Network;
+    /// let net = Network::from_positions(&[[0.0, 0.0], [3.0, 4.0], [30.0, 0.0]], 10.0, 0.1)?;
+    /// assert_eq!(net.distance(0, 1), Some(5.0));
+    /// assert_eq!(net.distance(0, 2), None); // out of range
+    /// # Ok::<(), afala_core::network::NetworkError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// See [`Network::new`] (a NaN position gives a bad distance).
+    pub fn from_positions(points: &[Point], range: f64, eps: f64) -> Result<Self, NetworkError> {
+        let mut edges = Vec::new();
+        for a in 0..points.len() {
+            for b in a + 1..points.len() {
+                let d = dist(points[a], points[b]);
+                // A NaN distance is kept, to be rejected by name.
+                if d <= range || d.is_nan() {
+                    edges.push(Edge { a, b, distance: d });
+                }
+            }
+        }
+        Self::new(points.len(), eps, &edges)
     }
 
     /// Builds a network with an [`ErrorBound`] (ε directly or e_max + d_max).

@@ -7,35 +7,17 @@ use afala_core::methods::afala_grid::AfalaGrid;
 use afala_core::methods::{InitialTriangle, Method, MethodError, Outcome, TriangleChoice};
 use afala_core::network::{Edge, Network};
 use afala_core::{LocalConfig, ThirdConstraint, Verdict};
-use rand::{RngExt, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use afala_verify::netgen::{ErrorModel, NetParams};
 
 /// n nodes uniform in the 100×100 square, edges up to `r`, errors uniform in
-/// ±`delta`; returns the truth and the network with ε = `eps`.
+/// ±`delta` (afala-verify's generator); returns the truth and the network
+/// told ε = `eps` (which may be smaller than `delta` on purpose).
 fn scenario(n: usize, r: f64, delta: f64, eps: f64, seed: u64) -> (Vec<[f64; 2]>, Network) {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let truth: Vec<[f64; 2]> = (0..n)
-        .map(|_| [rng.random_range(0.0..100.0), rng.random_range(0.0..100.0)])
-        .collect();
-    let mut edges = Vec::new();
-    for a in 0..n {
-        for b in a + 1..n {
-            let d = (truth[a][0] - truth[b][0]).hypot(truth[a][1] - truth[b][1]);
-            if d <= r {
-                let e = if delta > 0.0 {
-                    rng.random_range(-delta..=delta)
-                } else {
-                    0.0
-                };
-                edges.push(Edge {
-                    a,
-                    b,
-                    distance: (d + e).abs(),
-                });
-            }
-        }
-    }
-    (truth, Network::new(n, eps, &edges).unwrap())
+    let t = NetParams::in_square(n, 100.0, r, delta, ErrorModel::Uniform, seed)
+        .generate()
+        .unwrap();
+    let edges: Vec<Edge> = t.network.edges().collect();
+    (t.positions, Network::new(n, eps, &edges).unwrap())
 }
 
 /// The truth mapped into the outcome's frame: o at the origin, p on +x, q

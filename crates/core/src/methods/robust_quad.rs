@@ -149,21 +149,9 @@ impl Method for RobustQuad {
 mod tests {
     use super::*;
     use crate::methods::Point;
-    use crate::network::Edge;
 
     fn net(points: &[Point], r: f64, eps: f64) -> Network {
-        let mut edges = Vec::new();
-        for a in 0..points.len() {
-            for b in a + 1..points.len() {
-                let d = ((points[a][0] - points[b][0]).powi(2)
-                    + (points[a][1] - points[b][1]).powi(2))
-                .sqrt();
-                if d <= r {
-                    edges.push(Edge { a, b, distance: d });
-                }
-            }
-        }
-        Network::new(points.len(), eps, &edges).unwrap()
+        Network::from_positions(points, r, eps).unwrap()
     }
 
     #[test]

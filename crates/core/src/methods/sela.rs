@@ -132,19 +132,9 @@ impl Sela {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::network::Edge;
 
     fn net(points: &[Point], r: f64) -> Network {
-        let mut edges = Vec::new();
-        for a in 0..points.len() {
-            for b in a + 1..points.len() {
-                let d = dist(points[a], points[b]);
-                if d <= r {
-                    edges.push(Edge { a, b, distance: d });
-                }
-            }
-        }
-        Network::new(points.len(), 0.0, &edges).unwrap()
+        Network::from_positions(points, r, 0.0).unwrap()
     }
 
     #[test]

@@ -299,21 +299,9 @@ pub(crate) fn bilaterate(o: Point, p: Point, d_o: f64, d_p: f64) -> Option<(Poin
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::network::Edge;
 
     fn full(points: &[Point], r: f64) -> Network {
-        let mut edges = Vec::new();
-        for a in 0..points.len() {
-            for b in a + 1..points.len() {
-                let d = ((points[a][0] - points[b][0]).powi(2)
-                    + (points[a][1] - points[b][1]).powi(2))
-                .sqrt();
-                if d <= r {
-                    edges.push(Edge { a, b, distance: d });
-                }
-            }
-        }
-        Network::new(points.len(), 0.0, &edges).unwrap()
+        Network::from_positions(points, r, 0.0).unwrap()
     }
 
     #[test]
