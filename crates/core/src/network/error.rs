@@ -1,0 +1,81 @@
+//! [`NetworkError`]: why a network was rejected.
+
+use thiserror::Error;
+
+use super::NodeId;
+
+/// Why a network was rejected. Every variant names the offending item.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum NetworkError {
+    /// ε (or e_max, d_max) is negative, NaN or infinite.
+    #[error("error bound {name} = {value} must be a finite number >= 0")]
+    BadBound {
+        /// Which bound.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A network needs at least one node.
+    #[error("the network has no nodes")]
+    Empty,
+    /// More nodes than [`Network::MAX_NODES`].
+    #[error("the network has {nodes} nodes, more than the supported {max}")]
+    TooManyNodes {
+        /// The number given.
+        nodes: usize,
+        /// The limit.
+        max: usize,
+    },
+    /// An edge refers to a node id outside `0..nodes`.
+    #[error("edge {index} ({a}, {b}) refers to node {unknown}, but ids run 0..{nodes}")]
+    UnknownNode {
+        /// Position of the edge in the input.
+        index: usize,
+        /// First end.
+        a: NodeId,
+        /// Second end.
+        b: NodeId,
+        /// The id out of range.
+        unknown: NodeId,
+        /// Number of nodes.
+        nodes: usize,
+    },
+    /// An edge joins a node to itself.
+    #[error("edge {index} joins node {node} to itself")]
+    SelfEdge {
+        /// Position of the edge in the input.
+        index: usize,
+        /// The node.
+        node: NodeId,
+    },
+    /// A distance is NaN, infinite or negative.
+    #[error("edge {index} ({a}, {b}) has distance {distance}: it must be a finite number >= 0")]
+    BadDistance {
+        /// Position of the edge in the input.
+        index: usize,
+        /// First end.
+        a: NodeId,
+        /// Second end.
+        b: NodeId,
+        /// The value given.
+        distance: f64,
+    },
+    /// The same pair was given twice with different distances.
+    #[error(
+        "edge {index} ({a}, {b}) repeats edge {first} with a different distance ({distance} vs {previous})"
+    )]
+    ConflictingEdge {
+        /// Position of the repeated edge.
+        index: usize,
+        /// Position of the first occurrence.
+        first: usize,
+        /// First end.
+        a: NodeId,
+        /// Second end.
+        b: NodeId,
+        /// The repeated value.
+        distance: f64,
+        /// The first value.
+        previous: f64,
+    },
+}

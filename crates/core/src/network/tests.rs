@@ -1,0 +1,246 @@
+use super::*;
+
+fn e(a: NodeId, b: NodeId, distance: f64) -> Edge {
+    Edge { a, b, distance }
+}
+
+fn triangle() -> Vec<Edge> {
+    vec![e(0, 1, 10.0), e(1, 2, 11.0), e(2, 0, 12.0)]
+}
+
+#[test]
+fn builds_sorted_symmetric_rows() {
+    let net = Network::new(4, 0.1, &[e(3, 0, 5.0), e(0, 2, 4.0), e(1, 0, 3.0)]).unwrap();
+    assert_eq!(net.len(), 4);
+    assert_eq!(net.edge_count(), 3);
+    assert_eq!(net.neighbors(0), &[(1, 3.0), (2, 4.0), (3, 5.0)]);
+    assert_eq!(net.neighbors(3), &[(0, 5.0)]);
+    assert_eq!(net.distance(3, 0), Some(5.0));
+    assert_eq!(net.distance(1, 2), None);
+    assert_eq!(net.distance(9, 0), None);
+    assert!(net.try_neighbors(4).is_none());
+    assert_eq!(net.degree(17), 0);
+    assert_eq!(net.max_neighbor_distance(0), Some(5.0));
+    assert_eq!(net.max_distance(), Some(5.0));
+    let edges: Vec<Edge> = net.edges().collect();
+    assert_eq!(edges, vec![e(0, 1, 3.0), e(0, 2, 4.0), e(0, 3, 5.0)]);
+}
+
+#[test]
+fn isolated_nodes_and_no_edges_are_fine() {
+    let net = Network::new(3, 0.0, &[]).unwrap();
+    assert_eq!(net.edge_count(), 0);
+    assert!(net.neighbors(2).is_empty());
+    assert_eq!(net.max_neighbor_distance(1), None);
+    assert_eq!(net.max_distance(), None);
+    assert!(!net.is_empty());
+}
+
+#[test]
+fn exact_duplicates_are_merged_in_either_orientation() {
+    let mut edges = triangle();
+    edges.push(e(1, 0, 10.0));
+    edges.push(e(0, 1, 10.0));
+    let net = Network::new(3, 0.1, &edges).unwrap();
+    assert_eq!(net.edge_count(), 3);
+    assert_eq!(net.neighbors(0), &[(1, 10.0), (2, 12.0)]);
+}
+
+#[test]
+fn rejects_each_bad_bound() {
+    for (eps, ok) in [
+        (-0.1, false),
+        (f64::NAN, false),
+        (f64::INFINITY, false),
+        (0.0, true),
+    ] {
+        let r = Network::new(3, eps, &triangle());
+        assert_eq!(r.is_ok(), ok, "eps = {eps}");
+        if !ok {
+            assert!(matches!(r, Err(NetworkError::BadBound { name: "eps", .. })));
+        }
+    }
+    let r = Network::with_bound(
+        3,
+        ErrorBound::Motion {
+            e_max: 0.1,
+            d_max: -1.0,
+        },
+        &triangle(),
+    );
+    assert!(matches!(r, Err(NetworkError::BadBound { name: "d_max", value }) if value == -1.0));
+    let r = Network::with_bound(
+        3,
+        ErrorBound::Motion {
+            e_max: f64::NAN,
+            d_max: 0.0,
+        },
+        &triangle(),
+    );
+    assert!(matches!(
+        r,
+        Err(NetworkError::BadBound { name: "e_max", .. })
+    ));
+    let r = Network::with_bound(
+        3,
+        ErrorBound::Motion {
+            e_max: f64::MAX,
+            d_max: f64::MAX,
+        },
+        &triangle(),
+    );
+    assert!(matches!(r, Err(NetworkError::BadBound { name: "eps", .. })));
+}
+
+#[test]
+fn rejects_node_counts() {
+    assert_eq!(Network::new(0, 0.1, &[]), Err(NetworkError::Empty));
+    assert!(matches!(
+        Network::new(usize::MAX, 0.1, &[]),
+        Err(NetworkError::TooManyNodes {
+            nodes: usize::MAX,
+            ..
+        })
+    ));
+}
+
+#[test]
+fn rejects_unknown_ids_naming_the_edge() {
+    let mut edges = triangle();
+    edges.push(e(1, 7, 3.0));
+    assert_eq!(
+        Network::new(3, 0.1, &edges),
+        Err(NetworkError::UnknownNode {
+            index: 3,
+            a: 1,
+            b: 7,
+            unknown: 7,
+            nodes: 3
+        })
+    );
+    let edges = vec![e(usize::MAX, 0, 1.0)];
+    assert!(matches!(
+        Network::new(3, 0.1, &edges),
+        Err(NetworkError::UnknownNode {
+            index: 0,
+            unknown: usize::MAX,
+            ..
+        })
+    ));
+}
+
+#[test]
+fn rejects_self_edges() {
+    let mut edges = triangle();
+    edges.insert(1, e(2, 2, 0.0));
+    assert_eq!(
+        Network::new(3, 0.1, &edges),
+        Err(NetworkError::SelfEdge { index: 1, node: 2 })
+    );
+}
+
+#[test]
+fn rejects_bad_distances() {
+    for d in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -1e-9] {
+        let mut edges = triangle();
+        edges.push(e(0, 1, d));
+        match Network::new(3, 0.1, &edges) {
+            Err(NetworkError::BadDistance {
+                index: 3,
+                a: 0,
+                b: 1,
+                distance,
+            }) => {
+                assert!(distance.is_nan() == d.is_nan());
+            }
+            other => panic!("distance {d}: {other:?}"),
+        }
+    }
+    // Zero is a valid (if useless) measurement.
+    assert!(Network::new(2, 0.1, &[e(0, 1, 0.0)]).is_ok());
+}
+
+#[test]
+fn rejects_conflicting_duplicates_naming_both() {
+    let mut edges = triangle();
+    edges.push(e(2, 1, 11.5));
+    edges.push(e(0, 1, 9.0));
+    // The first repeat in input order is reported.
+    assert_eq!(
+        Network::new(3, 0.1, &edges),
+        Err(NetworkError::ConflictingEdge {
+            index: 3,
+            first: 1,
+            a: 2,
+            b: 1,
+            distance: 11.5,
+            previous: 11.0
+        })
+    );
+    let msg = Network::new(3, 0.1, &edges).unwrap_err().to_string();
+    assert!(
+        msg.contains("edge 3 (2, 1)") && msg.contains("edge 1"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn per_edge_errors_come_in_input_order() {
+    // The self edge at 0 is reported before the unknown id at 1.
+    let edges = vec![e(1, 1, 1.0), e(0, 9, 1.0)];
+    assert!(matches!(
+        Network::new(3, 0.1, &edges),
+        Err(NetworkError::SelfEdge { index: 0, .. })
+    ));
+}
+
+#[test]
+fn serde_round_trip() {
+    let net = Network::new(4, 0.25, &[e(3, 0, 5.5), e(0, 2, 4.0), e(1, 0, 3.0)]).unwrap();
+    let json = serde_json::to_string(&net.to_spec()).unwrap();
+    assert!(json.contains("\"eps\":0.25"), "{json}");
+    let spec: NetworkSpec = serde_json::from_str(&json).unwrap();
+    assert_eq!(spec, net.to_spec());
+    assert_eq!(Network::from_spec(&spec).unwrap(), net);
+
+    let motion = Network::with_bound(
+        2,
+        ErrorBound::Motion {
+            e_max: 0.1,
+            d_max: 0.4,
+        },
+        &[e(0, 1, 7.0)],
+    )
+    .unwrap();
+    let json = serde_json::to_string(&motion.to_spec()).unwrap();
+    let back = Network::from_spec(&serde_json::from_str(&json).unwrap()).unwrap();
+    assert_eq!(back, motion);
+    assert_eq!(
+        back.bound(),
+        ErrorBound::Motion {
+            e_max: 0.1,
+            d_max: 0.4
+        }
+    );
+}
+
+#[test]
+fn json_input_errors_are_errors() {
+    let bad = [
+        r#"{"nodes":3,"eps":0.1,"edges":[{"a":0,"b":-1,"distance":1.0}]}"#,
+        r#"{"nodes":3,"eps":0.1,"edges":[{"a":0,"b":1,"distance":NaN}]}"#,
+        r#"{"nodes":3,"edges":[]}"#,
+        r#"{"nodes":3,"eps":"x","edges":[]}"#,
+        r#"[1,2,3]"#,
+    ];
+    for text in bad {
+        assert!(serde_json::from_str::<NetworkSpec>(text).is_err(), "{text}");
+    }
+    let spec: NetworkSpec =
+        serde_json::from_str(r#"{"nodes":2,"eps":-1,"edges":[{"a":0,"b":1,"distance":1.0}]}"#)
+            .unwrap();
+    assert!(matches!(
+        Network::from_spec(&spec),
+        Err(NetworkError::BadBound { .. })
+    ));
+}
