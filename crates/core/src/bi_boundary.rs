@@ -173,6 +173,29 @@ pub fn d_qi(max_d1_q: f64, max_d1_i: f64, eps: f64) -> f64 {
     max_d1_q.min(max_d1_i) - eps
 }
 
+/// Theorem 1's lower bound on the true distance of the non-neighbours q and
+/// i: `min(r_q, r_i)` when both ranges are known (the link model itself),
+/// else the bi-boundary [`d_qi`] from the nodes' largest measured distances.
+/// `None` when neither is available. The one home of this choice, used by
+/// the localizer and by [`Provenance::config_from_network`](crate::provenance::Provenance::config_from_network).
+///
+/// ```
+/// use afala_core::bi_boundary::range_lower;
+/// assert_eq!(range_lower((Some(30.0), Some(25.0)), (Some(28.0), Some(20.0)), 0.5), Some(25.0));
+/// assert_eq!(range_lower((None, Some(25.0)), (Some(28.0), Some(20.0)), 0.5), Some(19.5));
+/// assert_eq!(range_lower((None, None), (None, Some(20.0)), 0.5), None);
+/// ```
+pub fn range_lower(
+    (range_q, range_i): (Option<f64>, Option<f64>),
+    (max_d1_q, max_d1_i): (Option<f64>, Option<f64>),
+    eps: f64,
+) -> Option<f64> {
+    match (range_q, range_i) {
+        (Some(a), Some(b)) => Some(a.min(b)),
+        _ => Some(d_qi(max_d1_q?, max_d1_i?, eps)),
+    }
+}
+
 mod infinite_as_null {
     use serde::{Deserialize, Deserializer, Serializer};
 

@@ -4,7 +4,7 @@
 use afala_geom::DistanceBounds;
 use serde::{Deserialize, Serialize};
 
-use crate::bi_boundary::BiBoundary;
+use crate::bi_boundary::{BiBoundary, range_lower};
 use crate::criterion::{Criterion, Exact};
 use crate::network::{Network, NodeId};
 use crate::{ConfigError, LocalConfig, ThirdConstraint, Verdict};
@@ -119,7 +119,8 @@ impl Provenance {
 
     /// The configuration node `i` with reference `reference` gets from the
     /// measured data of `net`: the five measured distances, and d̂_qi
-    /// (Theorem 2) or D_qi from the bi-boundary model (Theorem 1). `None`
+    /// (Theorem 2) or Theorem 1's bound ([`range_lower`]: min(r_q, r_i) with
+    /// known ranges, else D_qi of the bi-boundary model). `None`
     /// when a needed edge is missing, D_qi is unavailable, or the values do
     /// not form a valid [`LocalConfig`].
     pub fn config_from_network(
@@ -129,9 +130,16 @@ impl Provenance {
         i: NodeId,
     ) -> Option<LocalConfig> {
         let [o, p, q] = reference;
+        if [o, p, q, i].iter().any(|&v| v >= net.len()) {
+            return None;
+        }
         let third = match net.distance(q, i) {
             Some(d) => ThirdConstraint::Measured(d),
-            None => ThirdConstraint::RangeLower(bb.d_qi(q, i)?),
+            None => ThirdConstraint::RangeLower(range_lower(
+                (net.range(q), net.range(i)),
+                (bb.max_d1(q), bb.max_d1(i)),
+                net.eps(),
+            )?),
         };
         LocalConfig::new(
             net.eps(),

@@ -486,3 +486,75 @@ fn measurements_outside_eps_are_survivable() {
     let result = Localizer::default().localize(&net, initial).unwrap();
     assert_eq!(result.estimates.len(), 120);
 }
+
+/// Known per-node ranges (neighbours iff d ≤ min(r_i, r_j)): Theorem 1 uses
+/// min(r_q, r_i). No flips, every provenance matches the data, and the known
+/// ranges decide at least as many nodes as the bi-boundary estimate alone
+/// over the whole set of networks.
+#[test]
+fn known_per_node_ranges_keep_the_promise() {
+    let (mut with, mut without) = (0, 0);
+    for seed in 0..24u64 {
+        let errors = [
+            ErrorModel::Uniform,
+            ErrorModel::Pinned,
+            ErrorModel::ClippedNormal,
+        ][seed as usize % 3];
+        let params = NetParams {
+            per_node_ranges: true,
+            ..NetParams::in_square(120, 100.0, 30.0, 0.5, errors, seed)
+        };
+        let t = params.generate().unwrap();
+        let known = t.network.clone().with_ranges(t.ranges.clone()).unwrap();
+        let initial = InitialTriangle::random(seed);
+        let (Ok(a), Ok(b)) = (
+            Localizer::default().localize(&known, initial),
+            Localizer::default().localize(&t.network, initial),
+        ) else {
+            continue;
+        };
+        assert!(flips(&t.positions, &a).is_empty(), "seed {seed}");
+        let bb = BiBoundary::new(&known);
+        for i in 0..known.len() {
+            if let Some(p) = a.provenance(i) {
+                assert!(p.matches_network(&known, &bb, i), "seed {seed} node {i}");
+                assert!(p.recheck().unwrap());
+            }
+        }
+        with += a.localized();
+        without += b.localized();
+    }
+    eprintln!("known ranges: {with} nodes localized, bi-boundary only: {without}");
+    assert!(with >= without, "{with} < {without}");
+    assert!(with > 0);
+}
+
+#[test]
+fn ranges_are_validated_by_name() {
+    let net = Network::new(
+        3,
+        0.1,
+        &[Edge {
+            a: 0,
+            b: 1,
+            distance: 6.0,
+        }],
+    )
+    .unwrap();
+    for (ranges, needle) in [
+        (vec![10.0, 10.0], "2 entries"),
+        (vec![10.0, f64::NAN, 9.0], "node 1"),
+        (vec![10.0, -1.0, 9.0], "node 1"),
+        (vec![10.0, 5.0, 9.0], "edge 0-1"),
+    ] {
+        let e = net.clone().with_ranges(ranges).unwrap_err();
+        assert!(e.to_string().contains(needle), "{e}");
+    }
+    let spec: NetworkSpec = serde_json::from_str(
+        r#"{"nodes":3,"eps":0.1,"edges":[{"a":0,"b":1,"distance":6.0}],"ranges":[10,7,9]}"#,
+    )
+    .unwrap();
+    let net = Network::from_spec(&spec).unwrap();
+    assert_eq!(net.range(1), Some(7.0));
+    assert_eq!(net.to_spec(), spec);
+}

@@ -5,7 +5,7 @@ use std::collections::BinaryHeap;
 
 use super::screen::{Base, Candidate, Screen, insert_top, norm, screen};
 use super::{Localization, LocalizeStats, Localizer, NodeStatus, UnlocalizedReason};
-use crate::bi_boundary::d_qi;
+use crate::bi_boundary::range_lower;
 use crate::criterion::{Criterion, RegionCache};
 use crate::estimate::{local_coordinates, place, refine};
 use crate::network::{Network, NodeId};
@@ -284,15 +284,14 @@ impl<'a, C: Criterion> Run<'a, C> {
     }
 
     /// Theorem 2's d̂_qi when i–q was measured (i's neighbours are marked
-    /// with `stamp`), else Theorem 1's D_qi; `None` when D_qi ≤ 0.
+    /// with `stamp`), else Theorem 1's bound; `None` when it is ≤ 0.
     fn third_constraint(&self, q: NodeId, i: NodeId, stamp: u64) -> Option<ThirdConstraint> {
         if self.mark[q] == stamp {
             return Some(ThirdConstraint::Measured(self.mark_d[q]));
         }
-        match (self.max_d1[q], self.max_d1[i]) {
-            (Some(a), Some(b)) if d_qi(a, b, self.eps) > 0.0 => {
-                Some(ThirdConstraint::RangeLower(d_qi(a, b, self.eps)))
-            }
+        let ranges = (self.net.range(q), self.net.range(i));
+        match range_lower(ranges, (self.max_d1[q], self.max_d1[i]), self.eps) {
+            Some(d) if d > 0.0 => Some(ThirdConstraint::RangeLower(d)),
             _ => None,
         }
     }

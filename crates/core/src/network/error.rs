@@ -18,6 +18,40 @@ pub enum NetworkError {
     /// A network needs at least one node.
     #[error("the network has no nodes")]
     Empty,
+    /// The list of ranges does not have one entry per node.
+    #[error("ranges has {given} entries, but the network has {nodes} nodes")]
+    RangeCount {
+        /// Entries given.
+        given: usize,
+        /// Nodes.
+        nodes: usize,
+    },
+    /// A node's range is not a positive finite number.
+    #[error("node {node}: range must be a positive finite number, got {value}")]
+    BadRange {
+        /// The node.
+        node: NodeId,
+        /// The value given.
+        value: f64,
+    },
+    /// An edge is longer than the shorter range of its ends allows even
+    /// with its error: the link model (neighbours iff d ≤ min(r_a, r_b))
+    /// and the data contradict each other.
+    #[error(
+        "edge {a}-{b}: measured {distance} exceeds min range {range} + eps {eps}, so these nodes cannot be neighbours"
+    )]
+    EdgeBeyondRange {
+        /// One end.
+        a: NodeId,
+        /// The other end.
+        b: NodeId,
+        /// The measured distance.
+        distance: f64,
+        /// min(r_a, r_b).
+        range: f64,
+        /// The error bound.
+        eps: f64,
+    },
     /// More nodes than [`Network::MAX_NODES`].
     #[error("the network has {nodes} nodes, more than the supported {max}")]
     TooManyNodes {

@@ -35,6 +35,8 @@ pub struct Network {
     /// `offsets[v]..offsets[v + 1]` is the row of node `v` in `flat`.
     offsets: Vec<usize>,
     flat: Vec<(NodeId, f64)>,
+    /// Known communication ranges, one per node.
+    ranges: Option<Vec<f64>>,
 }
 
 impl Network {
@@ -222,7 +224,61 @@ impl Network {
             bound,
             offsets: new_offsets,
             flat,
+            ranges: None,
         })
+    }
+
+    /// The same network with known communication ranges, one per node
+    /// (neighbours iff d ≤ min(r_i, r_j)). Theorem 1 then bounds the
+    /// distance of two non-neighbours by min(r_q, r_i), which is at least
+    /// the bi-boundary estimate.
+    ///
+    /// ```
+    /// use afala_core::network::{Edge, Network, NetworkError};
+    /// let net = Network::new(3, 0.1, &[Edge { a: 0, b: 1, distance: 6.0 }])?;
+    /// let net = net.with_ranges(vec![10.0, 7.0, 9.0])?;
+    /// assert_eq!(net.range(1), Some(7.0));
+    /// // A 6.0 link cannot exist if node 1 only reaches 5.
+    /// let short = Network::new(3, 0.1, &[Edge { a: 0, b: 1, distance: 6.0 }])?;
+    /// assert!(matches!(short.with_ranges(vec![10.0, 5.0, 9.0]), Err(NetworkError::EdgeBeyondRange { .. })));
+    /// # Ok::<(), NetworkError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`NetworkError::RangeCount`], [`NetworkError::BadRange`] (not a
+    /// positive finite number), or [`NetworkError::EdgeBeyondRange`] (an
+    /// edge with d̂ − ε > min(r_a, r_b)), naming the first offender.
+    pub fn with_ranges(mut self, ranges: Vec<f64>) -> Result<Self, NetworkError> {
+        if ranges.len() != self.len() {
+            return Err(NetworkError::RangeCount {
+                given: ranges.len(),
+                nodes: self.len(),
+            });
+        }
+        for (node, &value) in ranges.iter().enumerate() {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(NetworkError::BadRange { node, value });
+            }
+        }
+        for e in self.edges() {
+            let range = ranges[e.a].min(ranges[e.b]);
+            if e.distance - self.eps > range {
+                return Err(NetworkError::EdgeBeyondRange {
+                    a: e.a,
+                    b: e.b,
+                    distance: e.distance,
+                    range,
+                    eps: self.eps,
+                });
+            }
+        }
+        self.ranges = Some(ranges);
+        Ok(self)
+    }
+
+    /// The communication range of `node`, when the network knows it.
+    pub fn range(&self, node: NodeId) -> Option<f64> {
+        self.ranges.as_ref()?.get(node).copied()
     }
 
     /// Builds from the serialized form.
@@ -230,7 +286,11 @@ impl Network {
     /// # Errors
     /// See [`Network::new`].
     pub fn from_spec(spec: &NetworkSpec) -> Result<Self, NetworkError> {
-        Self::with_bound(spec.nodes, spec.bound, &spec.edges)
+        let net = Self::with_bound(spec.nodes, spec.bound, &spec.edges)?;
+        match &spec.ranges {
+            Some(r) => net.with_ranges(r.clone()),
+            None => Ok(net),
+        }
     }
 
     /// The serialized form (edges with a < b, sorted).
@@ -239,6 +299,7 @@ impl Network {
             nodes: self.len(),
             bound: self.bound,
             edges: self.edges().collect(),
+            ranges: self.ranges.clone(),
         }
     }
 

@@ -56,4 +56,9 @@ pub struct NetworkSpec {
     pub bound: ErrorBound,
     /// Measured edges.
     pub edges: Vec<Edge>,
+    /// Communication range of each node, when known (`"ranges": [r_0, …]`,
+    /// one per node). Neighbours iff d ≤ min(r_i, r_j); Theorem 1 then uses
+    /// min(r_q, r_i) instead of the bi-boundary estimate.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ranges: Option<Vec<f64>>,
 }
