@@ -1,23 +1,10 @@
 //! `afala check` end to end: the docs/design.md §6 contract.
 
-use std::io::Write;
-use std::process::{Command, Stdio};
+mod common;
+use common::{afala, run};
 
 fn check(args: &[&str], input: &str) -> (Vec<serde_json::Value>, i32) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_afala"))
-        .arg("check")
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .spawn()
-        .expect("afala runs");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(input.as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
+    let out = run(afala().arg("check").args(args), Some(input.as_bytes()));
     let lines = String::from_utf8(out.stdout)
         .unwrap()
         .lines()

@@ -10,10 +10,15 @@
 //! ```
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::{Command, ExitStatus};
 
-fn afala() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_afala"))
+mod common;
+use common::{afala, tmp};
+
+/// Runs `cmd` and returns its standard output and status.
+fn run_ok(cmd: &mut Command, stdin: Option<&[u8]>) -> (Vec<u8>, ExitStatus) {
+    let out = common::run(cmd, stdin);
+    (out.stdout, out.status)
 }
 
 fn golden_dir() -> PathBuf {
@@ -56,29 +61,6 @@ fn assert_golden(name: &str, actual: &[u8]) {
             a.lines().nth(line).unwrap_or("<end>"),
         );
     }
-}
-
-fn run_ok(cmd: &mut Command, stdin: Option<&[u8]>) -> (Vec<u8>, std::process::ExitStatus) {
-    cmd.stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped());
-    let mut child = cmd.spawn().unwrap();
-    {
-        use std::io::Write;
-        let mut input = child.stdin.take().unwrap();
-        if let Some(bytes) = stdin {
-            input.write_all(bytes).unwrap();
-        }
-    }
-    let out = child.wait_with_output().unwrap();
-    (out.stdout, out.status)
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("afala-golden-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
 }
 
 #[test]

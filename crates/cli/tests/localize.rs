@@ -2,28 +2,20 @@
 //! documented JSON, provenance that deserializes into the library's type and
 //! re-checks, and bad input rejected with a message naming the item.
 
-use std::io::Write;
 use std::path::Path;
-use std::process::{Command, Stdio};
+
+mod common;
+use common::{afala, run};
 
 use afala_core::provenance::Provenance;
 
 fn localize(input: &str, extra: &[&str]) -> std::process::Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_afala"))
-        .args(["localize", "--input", "-", "--json", "-"])
-        .args(extra)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(input.as_bytes())
-        .unwrap();
-    child.wait_with_output().unwrap()
+    run(
+        afala()
+            .args(["localize", "--input", "-", "--json", "-"])
+            .args(extra),
+        Some(input.as_bytes()),
+    )
 }
 
 fn example() -> String {

@@ -1,18 +1,8 @@
 //! End-to-end tests of `afala simulate` and `afala sweep`, running the built
 //! binary.
 
-use std::path::PathBuf;
-use std::process::Command;
-
-fn afala() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_afala"))
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("afala-cli-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
+mod common;
+use common::{afala, tmp};
 
 fn simulate(extra: &[&str]) -> serde_json::Value {
     let out = afala()
