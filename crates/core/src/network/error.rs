@@ -52,7 +52,7 @@ pub enum NetworkError {
         /// The error bound.
         eps: f64,
     },
-    /// More nodes than [`Network::MAX_NODES`].
+    /// More nodes than [`Network::MAX_NODES`](super::Network::MAX_NODES).
     #[error("the network has {nodes} nodes, more than the supported {max}")]
     TooManyNodes {
         /// The number given.
