@@ -1,6 +1,8 @@
 //! Figures with plotters: the network picture of the paper's Fig. 4 and the
 //! line charts of Figs. 5–8. The backend follows the file extension: `.svg`
-//! (vector, text as text) or `.png` (bitmap, DejaVu/system sans font).
+//! (vector, text as text) or `.png` (bitmap). PNG text is rasterized in
+//! Rust (plotters' `ab_glyph`) from a bundled DejaVu Sans: no system font,
+//! fontconfig or freetype is needed.
 
 use std::path::Path;
 
@@ -21,6 +23,21 @@ fn plot_err(path: &Path, e: impl ToString) -> SimError {
     }
 }
 
+/// DejaVu Sans 2.37, Book (licence: `assets/fonts/LICENSE-DejaVu.txt`).
+static DEJAVU_SANS: &[u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
+
+/// Registers the bundled font under the generic family every figure asks
+/// for, once per process: plotters' `ab_glyph` backend finds no font at all
+/// without it, and SVGs keep `font-family="sans-serif"`.
+fn register_font() -> Result<(), &'static str> {
+    static REGISTERED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    let ok = *REGISTERED.get_or_init(|| {
+        plotters::style::register_font("sans-serif", FontStyle::Normal, DEJAVU_SANS).is_ok()
+    });
+    ok.then_some(())
+        .ok_or("the bundled font DejaVuSans.ttf does not parse")
+}
+
 /// Draws on an SVG or PNG backend chosen by the extension of `path`.
 fn with_backend(
     path: &Path,
@@ -32,6 +49,7 @@ fn with_backend(
         .extension()
         .and_then(|e| e.to_str())
         .map(str::to_ascii_lowercase);
+    register_font().map_err(|e| plot_err(path, e))?;
     match ext.as_deref() {
         Some("svg") => {
             svg(SVGBackend::new(path, size).into_drawing_area()).map_err(|e| plot_err(path, e))
