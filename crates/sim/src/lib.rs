@@ -5,7 +5,12 @@
 //! ([`measurement`], [`motion`]), one seeded instance and one run of a method
 //! on it ([`instance`]), the alignment of estimates to the truth
 //! ([`align`]), the metrics ([`metrics`]), the paper's parameter sweeps
-//! ([`sweep`]) and the figures ([`plot`]).
+//! ([`sweep`]) and the figures (`plot`).
+//!
+//! Features: `plot` (default) builds the figures, module `plot` and
+//! `sweep::plot`, with plotters in pure Rust (text from a bundled font,
+//! no system library). Without it (`default-features = false`) the crate
+//! simulates and writes CSV only, and plotters is not compiled.
 //!
 //! ```
 //! use afala_sim::instance::{InstanceConfig, Instance};
@@ -26,6 +31,7 @@ pub mod measurement;
 pub mod methods;
 pub mod metrics;
 pub mod motion;
+#[cfg(feature = "plot")]
 pub mod plot;
 pub mod scenario;
 pub mod seed;
@@ -52,7 +58,8 @@ pub enum SimError {
     /// The method could not run.
     #[error("method: {0}")]
     Method(#[from] afala_core::methods::MethodError),
-    /// Drawing a figure failed.
+    /// Drawing a figure failed (only raised with the `plot` feature; the
+    /// variant stays without it, so the enum is the same either way).
     #[error("plot {path}: {message}")]
     Plot {
         /// The output file.

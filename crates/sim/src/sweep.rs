@@ -21,7 +21,9 @@
 //! row can be re-run (and drawn) alone with the row's parameters.
 
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::Path;
+#[cfg(feature = "plot")]
+use std::path::PathBuf;
 use std::time::Instant;
 
 use rayon::prelude::*;
@@ -33,6 +35,7 @@ use crate::SimError;
 use crate::instance::{Instance, InstanceConfig};
 use crate::methods::MethodKind;
 use crate::metrics::Metrics;
+#[cfg(feature = "plot")]
 use crate::plot::{LineChart, Panel, Series, line_chart};
 use crate::seed::instance_seed;
 
@@ -424,6 +427,7 @@ impl Quantity {
         Quantity::Gross,
     ];
 
+    #[cfg(feature = "plot")]
     fn file(self) -> &'static str {
         match self {
             Quantity::Fraction => "fraction",
@@ -433,6 +437,7 @@ impl Quantity {
         }
     }
 
+    #[cfg(feature = "plot")]
     fn label(self) -> &'static str {
         match self {
             Quantity::Fraction => "localized nodes (%)",
@@ -442,6 +447,7 @@ impl Quantity {
         }
     }
 
+    #[cfg(feature = "plot")]
     fn value(self, r: &Row) -> f64 {
         match self {
             Quantity::Fraction => 100.0 * r.fraction,
@@ -458,6 +464,7 @@ impl Quantity {
 ///
 /// # Errors
 /// [`SimError::Plot`].
+#[cfg(feature = "plot")]
 pub fn plot(
     spec: &SweepSpec,
     rows: &[Row],

@@ -6,6 +6,9 @@
 //! rasterized in Rust from a bundled DejaVu Sans ([`font`](self) has why),
 //! so drawing needs no system font, fontconfig or freetype.
 //!
+//! Only with the `plot` feature (on by default): a library user who only
+//! simulates does not compile plotters.
+//!
 //! ```
 //! use afala_sim::plot::{LineChart, Panel, Series, line_chart};
 //! let chart = LineChart {
