@@ -7,11 +7,25 @@ use std::path::{Path, PathBuf};
 use afala_sim::SimError;
 use afala_sim::plot::{LineChart, NetworkPicture, Panel, Series, line_chart, network_figure};
 
-/// A fresh directory for one test's files.
-fn dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("afala-plot-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
+/// A fresh directory for one test's files, removed when the test ends.
+struct Scratch(PathBuf);
+
+impl Scratch {
+    fn new(name: &str) -> Self {
+        let d = std::env::temp_dir().join(format!("afala-plot-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        Scratch(d)
+    }
+
+    fn join(&self, file: &str) -> PathBuf {
+        self.0.join(file)
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        std::fs::remove_dir_all(&self.0).ok();
+    }
 }
 
 /// A PNG's size and its pixels as RGB rows.
@@ -105,7 +119,7 @@ fn chart() -> LineChart {
 
 #[test]
 fn network_png_has_its_size_and_visible_text() {
-    let d = dir("net-png");
+    let d = Scratch::new("net-png");
     let path = d.join("net.png");
     with_picture(|pic| network_figure(&path, pic)).unwrap();
     let (w, h, px) = decode(&path);
@@ -113,12 +127,11 @@ fn network_png_has_its_size_and_visible_text() {
     // The caption, above the chart's frame, and the legend strip, under it.
     assert!(dark_pixels(w, &px, 10..34) > 200, "no caption text");
     assert!(dark_pixels(w, &px, 900 - 64..900) > 200, "no legend text");
-    std::fs::remove_dir_all(&d).ok();
 }
 
 #[test]
 fn network_svg_keeps_its_text_as_text() {
-    let d = dir("net-svg");
+    let d = Scratch::new("net-svg");
     let path = d.join("net.SVG");
     with_picture(|pic| network_figure(&path, pic)).unwrap();
     let svg = std::fs::read_to_string(&path).unwrap();
@@ -134,12 +147,11 @@ fn network_svg_keeps_its_text_as_text() {
         assert!(texts(&svg).contains(&text), "no text {text:?}");
     }
     assert!(svg.contains(r#"font-family="sans-serif""#));
-    std::fs::remove_dir_all(&d).ok();
 }
 
 #[test]
 fn chart_png_has_its_size_and_visible_text() {
-    let d = dir("chart-png");
+    let d = Scratch::new("chart-png");
     let path = d.join("c.png");
     line_chart(&path, &chart()).unwrap();
     let (w, h, px) = decode(&path);
@@ -153,12 +165,11 @@ fn chart_png_has_its_size_and_visible_text() {
     };
     line_chart(&path, &log).unwrap();
     assert_eq!(decode(&path).0, 1230);
-    std::fs::remove_dir_all(&d).ok();
 }
 
 #[test]
 fn chart_svg_names_axes_panels_and_each_series_once_in_the_legend() {
-    let d = dir("chart-svg");
+    let d = Scratch::new("chart-svg");
     let path = d.join("c.svg");
     line_chart(&path, &chart()).unwrap();
     let svg = std::fs::read_to_string(&path).unwrap();
@@ -174,12 +185,11 @@ fn chart_svg_names_axes_panels_and_each_series_once_in_the_legend() {
     }
     let afala = texts(&svg).iter().filter(|&&t| t == "afala (s△)").count();
     assert_eq!(afala, 1, "one legend entry for two series of one label");
-    std::fs::remove_dir_all(&d).ok();
 }
 
 #[test]
 fn other_extensions_are_refused_without_writing() {
-    let d = dir("ext");
+    let d = Scratch::new("ext");
     for name in ["c.pdf", "c"] {
         let path = d.join(name);
         let err = line_chart(&path, &chart()).unwrap_err();
@@ -187,5 +197,4 @@ fn other_extensions_are_refused_without_writing() {
         assert!(err.to_string().contains(".svg or .png"));
         assert!(!path.exists());
     }
-    std::fs::remove_dir_all(&d).ok();
 }
