@@ -3,7 +3,7 @@
 //!
 //! The backend follows the file extension: `.svg` (vector, text kept as
 //! text in the `sans-serif` family) or `.png` (bitmap). Text is laid out and
-//! rasterized in Rust from a bundled DejaVu Sans ([`font`](self) has why),
+//! rasterized in Rust from a bundled DejaVu Sans (`plot/font.rs` says why),
 //! so drawing needs no system font, fontconfig or freetype.
 //!
 //! Only with the `plot` feature (on by default): a library user who only
