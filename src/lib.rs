@@ -7,8 +7,9 @@
 //!
 //! The everyday types are at the top level; the workspace crates stay
 //! reachable as [`core`], [`geom`] and (feature `sim`, on by default)
-//! `sim`. Plotting is the `plot` feature of `afala-sim`; a library user who
-//! only localizes can turn the defaults off (`default-features = false`).
+//! `sim`. Feature `plot` (on by default) adds the simulator's pictures. A
+//! library user who only localizes turns the defaults off
+//! (`default-features = false`) and compiles neither.
 //!
 //! ## Localize measured data
 //!
