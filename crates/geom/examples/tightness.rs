@@ -25,9 +25,9 @@ fn sample(
     while out.len() < n && tries < 50 * n {
         tries += 1;
         let mut v = [
-            rng.random_range(ring.inner()..=ring.outer()),
+            rng.random_range(ring.band().inner()..=ring.band().outer()),
             rng.random_range(sr.from()..=sr.to()),
-            rng.random_range(sr.inner()..=sr.outer()),
+            rng.random_range(sr.band().inner()..=sr.band().outer()),
         ];
         // Pin one or two parameters to an end: the boundary of the region.
         let pins = rng.random_range(1..=2);
@@ -35,12 +35,12 @@ fn sample(
             let k = rng.random_range(0..3);
             let end = rng.random_bool(0.5);
             v[k] = match (k, end) {
-                (0, false) => ring.inner(),
-                (0, true) => ring.outer(),
+                (0, false) => ring.band().inner(),
+                (0, true) => ring.band().outer(),
                 (1, false) => sr.from(),
                 (1, true) => sr.to(),
-                (_, false) => sr.inner(),
-                (_, true) => sr.outer(),
+                (_, false) => sr.band().inner(),
+                (_, true) => sr.band().outer(),
             };
         }
         let [rho, x, t] = v;

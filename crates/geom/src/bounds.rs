@@ -37,6 +37,7 @@ use parry2d_f64::query::details::distance_segment_segment;
 use parry2d_f64::shape::Segment;
 
 use crate::Region;
+use crate::planar::{Aabb, disjoint, segment_box};
 
 /// Allowance for f64 rounding in the distance computations themselves:
 /// a distance between coordinates of magnitude ≤ scale is computed with
@@ -88,8 +89,7 @@ fn min_distance(a: &Region, b: &Region, slack: f64) -> f64 {
     let (Some((amin, amax)), Some((bmin, bmax))) = (a.bounding_box(), b.bounding_box()) else {
         return f64::INFINITY;
     };
-    let boxes_overlap =
-        amin[0] <= bmax[0] && bmin[0] <= amax[0] && amin[1] <= bmax[1] && bmin[1] <= amax[1];
+    let boxes_overlap = !disjoint((amin, amax), (bmin, bmax));
     // Any vertex pair bounds the minimum from above: start pruning from a
     // near pair found in linear time (a's vertex nearest b's box, b's
     // vertex nearest it, and back).
@@ -103,7 +103,7 @@ fn min_distance(a: &Region, b: &Region, slack: f64) -> f64 {
     let near = |segs: &[Seg], lo: [f64; 2], hi: [f64; 2], best: f64| -> Vec<(Aabb, Seg)> {
         segs.iter()
             .filter_map(|s| {
-                let b = seg_box(s);
+                let b = segment_box(s[0], s[1]);
                 (box_distance2(b.0, b.1, lo, hi) < best * best).then_some((b, *s))
             })
             .collect()
@@ -188,15 +188,6 @@ fn box_distance2(lo_a: [f64; 2], hi_a: [f64; 2], lo_b: [f64; 2], hi_b: [f64; 2])
 
 /// A boundary segment.
 type Seg = [[f64; 2]; 2];
-/// An axis-aligned box `(min, max)`.
-type Aabb = ([f64; 2], [f64; 2]);
-
-fn seg_box(s: &Seg) -> Aabb {
-    (
-        [s[0][0].min(s[1][0]), s[0][1].min(s[1][1])],
-        [s[0][0].max(s[1][0]), s[0][1].max(s[1][1])],
-    )
-}
 
 /// Distance from `z` to the segment `p`–`q`.
 pub(crate) fn point_segment_distance(z: [f64; 2], p: [f64; 2], q: [f64; 2]) -> f64 {
@@ -208,4 +199,146 @@ pub(crate) fn point_segment_distance(z: [f64; 2], p: [f64; 2], q: [f64; 2]) -> f
         0.0
     };
     (z[0] - p[0] - t * d[0]).hypot(z[1] - p[1] - t * d[1])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Side;
+    use crate::testing::{Exact, configurations};
+
+    /// Least and greatest distance over all pairs of sampled exact points.
+    fn sampled_extremes(a: &[[f64; 2]], b: &[[f64; 2]]) -> (f64, f64) {
+        let mut out = (f64::INFINITY, 0.0f64);
+        for u in a {
+            for v in b {
+                let d = (u[0] - v[0]).hypot(u[1] - v[1]);
+                out = (out.0.min(d), out.1.max(d));
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn bounds_enclose_sampled_distances() {
+        let all = configurations();
+        for (k, a) in all.iter().enumerate() {
+            // Each region against the next one on both sides of the axis,
+            // and against itself.
+            let b = &all[(k + 1) % all.len()];
+            let b_other = Exact {
+                side: b.side.opposite(),
+                ..*b
+            };
+            for other in [a, b, &b_other] {
+                let (ra, rb) = (a.region(), other.region());
+                let bounds = DistanceBounds::between(&ra, &rb).expect("both feasible");
+                let (lo, hi) = sampled_extremes(&a.samples(8), &other.samples(8));
+                assert!(
+                    bounds.min <= lo,
+                    "{a:?} vs {other:?}: {bounds:?} above {lo}"
+                );
+                assert!(
+                    bounds.max >= hi,
+                    "{a:?} vs {other:?}: {bounds:?} below {hi}"
+                );
+                assert!(bounds.min >= 0.0 && bounds.min <= bounds.max);
+            }
+        }
+    }
+
+    #[test]
+    fn a_region_meets_itself() {
+        for e in configurations() {
+            let r = e.region();
+            let b = DistanceBounds::between(&r, &r).unwrap();
+            assert_eq!(b.min, 0.0, "{e:?}");
+            assert!(b.max > 0.0);
+        }
+    }
+
+    #[test]
+    fn bounds_are_symmetric_and_mirror_invariant() {
+        let (a, b) = (
+            Exact::new(0.2, 20.1, 18.0, 15.2, Side::Upper).region(),
+            Exact::new(0.2, 20.1, 17.3, 12.0, Side::Lower).region(),
+        );
+        let ab = DistanceBounds::between(&a, &b).unwrap();
+        let ba = DistanceBounds::between(&b, &a).unwrap();
+        let mirrored = DistanceBounds::between(&a.mirrored(), &b.mirrored()).unwrap();
+        for other in [ba, mirrored] {
+            assert!((ab.min - other.min).abs() < 1e-9 && (ab.max - other.max).abs() < 1e-9);
+        }
+    }
+
+    /// A wide region around a point and a thin one around the same point:
+    /// their boundaries do not meet, yet the thin one lies inside the wide
+    /// one, so the least distance is 0.
+    #[test]
+    fn nested_regions_are_at_distance_zero() {
+        let z = [12.0, 9.0];
+        let wide = Exact::around(1.0, 20.0, z).region();
+        let thin = Exact::around(0.01, 20.0, z).region();
+        for (a, b) in [(&wide, &thin), (&thin, &wide)] {
+            let bounds = DistanceBounds::between(a, b).unwrap();
+            assert_eq!(bounds.min, 0.0);
+        }
+    }
+
+    #[test]
+    fn degenerate_inputs() {
+        let feasible = Exact::new(0.2, 20.1, 18.0, 15.2, Side::Upper).region();
+        let empty = Exact::new(0.2, 20.1, 3.0, 3.0, Side::Upper).region();
+        assert!(empty.is_empty());
+        assert_eq!(DistanceBounds::between(&feasible, &empty), None);
+        assert_eq!(DistanceBounds::between(&empty, &feasible), None);
+        assert_eq!(
+            DistanceBounds::between(&Region::empty(), &Region::empty()),
+            None
+        );
+        // ε = 0: point boxes, the bounds pinch the true distance.
+        let bilaterate = |a: f64, b: f64| {
+            let x = (a * a - b * b + 400.0) / 40.0;
+            [x, (a * a - x * x).sqrt()]
+        };
+        let (p, q) = (bilaterate(13.0, 11.0), bilaterate(15.0, 9.0));
+        let truth = (p[0] - q[0]).hypot(p[1] + q[1]);
+        let b = DistanceBounds::between(
+            &Exact::new(0.0, 20.0, 13.0, 11.0, Side::Upper).region(),
+            &Exact::new(0.0, 20.0, 15.0, 9.0, Side::Lower).region(),
+        )
+        .unwrap();
+        assert!(
+            b.contains(truth) && b.max - b.min < 1e-6,
+            "{b:?} vs {truth}"
+        );
+        // A point on line o–p belongs to both sides: distance 0 across it.
+        let on_axis = Exact::new(0.0, 20.0, 12.0, 8.0, Side::Upper).region();
+        let b = DistanceBounds::between(&on_axis, &on_axis.mirrored()).unwrap();
+        assert_eq!(b.min, 0.0);
+        // √ of the rounding allowance on y²: about 10⁻⁶ here.
+        assert!(b.max < 1e-5, "{b:?}");
+    }
+
+    #[test]
+    fn interval_tests_are_closed() {
+        let b = DistanceBounds { min: 3.0, max: 9.0 };
+        assert!(b.meets(9.0, 12.0) && b.meets(0.0, 3.0) && b.meets(4.0, 5.0));
+        assert!(!b.meets(9.0 + 1e-12, 12.0) && !b.meets(0.0, 3.0 - 1e-12));
+        assert!(b.contains(3.0) && b.contains(9.0) && !b.contains(9.5));
+    }
+
+    #[test]
+    fn distances_to_segments_and_boxes() {
+        let (p, q) = ([0.0, 0.0], [4.0, 0.0]);
+        assert_eq!(point_segment_distance([2.0, 3.0], p, q), 3.0);
+        assert_eq!(point_segment_distance([7.0, 4.0], p, q), 5.0);
+        assert_eq!(point_segment_distance([-3.0, -4.0], p, q), 5.0);
+        // A degenerate segment is its point.
+        assert_eq!(point_segment_distance([3.0, 4.0], p, p), 5.0);
+        let unit = ([0.0, 0.0], [1.0, 1.0]);
+        assert_eq!(box_distance2(unit.0, unit.1, [0.5, 0.5], [3.0, 3.0]), 0.0);
+        assert_eq!(box_distance2(unit.0, unit.1, [4.0, 5.0], [6.0, 6.0]), 25.0);
+        assert_eq!(box_distance2([4.0, 5.0], [6.0, 6.0], unit.0, unit.1), 25.0);
+    }
 }

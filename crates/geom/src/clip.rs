@@ -3,6 +3,8 @@
 //! down to the window the region lies in, so the boolean operations see few
 //! vertices and a small extent (hence a fine snapping grid).
 
+use crate::planar::{Aabb, bbox, cross, disjoint, segment_box};
+
 /// `poly` ∩ box, for a convex `poly` given as its vertex loop (not closed).
 pub(crate) fn clip_convex_to_box(poly: &[[f64; 2]], min: [f64; 2], max: [f64; 2]) -> Vec<[f64; 2]> {
     let mut cur: Vec<[f64; 2]> = poly.to_vec();
@@ -95,20 +97,6 @@ pub(crate) fn clip_to_convex(subject: &[[f64; 2]], clip: &[[f64; 2]]) -> Vec<[f6
     cur
 }
 
-fn bbox(v: &[[f64; 2]]) -> ([f64; 2], [f64; 2]) {
-    let mut lo = [f64::INFINITY; 2];
-    let mut hi = [f64::NEG_INFINITY; 2];
-    for p in v {
-        lo = [lo[0].min(p[0]), lo[1].min(p[1])];
-        hi = [hi[0].max(p[0]), hi[1].max(p[1])];
-    }
-    (lo, hi)
-}
-
-fn cross(o: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
-    (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-}
-
 /// True when `z` is strictly inside the convex, counter-clockwise `k`.
 pub(crate) fn inside_convex(k: &[[f64; 2]], z: [f64; 2]) -> bool {
     (0..k.len()).all(|j| cross(k[j], k[(j + 1) % k.len()], z) > 0.0)
@@ -184,19 +172,16 @@ pub(crate) fn segment_inside_polygon(
     a: [f64; 2],
     b: [f64; 2],
     poly: &[[f64; 2]],
-    boxes: &[([f64; 2], [f64; 2])],
+    boxes: &[Aabb],
     ts: &mut Vec<f64>,
     out: &mut Vec<[[f64; 2]; 2]>,
 ) {
     let d = [b[0] - a[0], b[1] - a[1]];
-    let (lo, hi) = (
-        [a[0].min(b[0]), a[1].min(b[1])],
-        [a[0].max(b[0]), a[1].max(b[1])],
-    );
+    let own = segment_box(a, b);
     ts.clear();
     ts.extend([0.0, 1.0]);
-    for (j, (bl, bh)) in boxes.iter().enumerate() {
-        if bh[0] < lo[0] || bl[0] > hi[0] || bh[1] < lo[1] || bl[1] > hi[1] {
+    for (j, edge) in boxes.iter().enumerate() {
+        if disjoint(*edge, own) {
             continue;
         }
         let (p, q) = (poly[j], poly[(j + 1) % poly.len()]);
@@ -222,15 +207,9 @@ pub(crate) fn segment_inside_polygon(
 }
 
 /// Bounding boxes of a closed polygon's edges.
-pub(crate) fn edge_boxes(poly: &[[f64; 2]]) -> Vec<([f64; 2], [f64; 2])> {
+pub(crate) fn edge_boxes(poly: &[[f64; 2]]) -> Vec<Aabb> {
     (0..poly.len())
-        .map(|j| {
-            let (p, q) = (poly[j], poly[(j + 1) % poly.len()]);
-            (
-                [p[0].min(q[0]), p[1].min(q[1])],
-                [p[0].max(q[0]), p[1].max(q[1])],
-            )
-        })
+        .map(|j| segment_box(poly[j], poly[(j + 1) % poly.len()]))
         .collect()
 }
 

@@ -25,20 +25,27 @@
 //! assert!(same.max < opposite.min);
 //! # Ok::<(), afala_geom::GeomError>(())
 //! ```
+#![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 mod arc;
+mod band;
 mod bounds;
 mod clip;
 mod error;
+mod hull;
 mod margin;
+mod planar;
 mod region;
 mod ring;
 mod side;
 mod swept_ring;
+#[cfg(test)]
+mod testing;
 mod tolerance;
 mod window;
 
+pub use band::Band;
 pub use bounds::DistanceBounds;
 pub use error::{GeomError, MAX_VALUE};
 pub use region::{Construction, Region};

@@ -1,6 +1,7 @@
 //! [`SweptRing`]: the union of rings whose centre slides along a segment.
 
-use crate::error::{GeomError, finite, non_negative};
+use crate::band::Band;
+use crate::error::{GeomError, finite};
 
 /// `SR(S, d) = ∪_{c ∈ S} Ring(c, d)` for the segment `S = [from, to] × {0}`
 /// on the x-axis of the local frame: where a node can be when its measured
@@ -27,8 +28,7 @@ use crate::error::{GeomError, finite, non_negative};
 pub struct SweptRing {
     from: f64,
     to: f64,
-    distance: f64,
-    eps: f64,
+    band: Band,
 }
 
 impl SweptRing {
@@ -41,8 +41,7 @@ impl SweptRing {
     pub fn new(from: f64, to: f64, distance: f64, eps: f64) -> Result<Self, GeomError> {
         finite("segment start", from)?;
         finite("segment end", to)?;
-        non_negative("swept ring distance", distance)?;
-        non_negative("eps", eps)?;
+        let band = Band::new("swept ring distance", distance, eps)?;
         if from > to {
             return Err(GeomError::OutOfRange {
                 what: "segment end",
@@ -50,12 +49,7 @@ impl SweptRing {
                 value: to,
             });
         }
-        Ok(Self {
-            from,
-            to,
-            distance,
-            eps,
-        })
+        Ok(Self { from, to, band })
     }
 
     /// Segment start s⁻.
@@ -68,24 +62,11 @@ impl SweptRing {
         self.to
     }
 
-    /// The measured distance.
-    pub fn distance(&self) -> f64 {
-        self.distance
-    }
-
-    /// The error bound ε.
-    pub fn eps(&self) -> f64 {
-        self.eps
-    }
-
-    /// Radius of the removed lens disks, `max(0, d − ε)`.
-    pub fn inner(&self) -> f64 {
-        (self.distance - self.eps).max(0.0)
-    }
-
-    /// Capsule radius `d + ε`.
-    pub fn outer(&self) -> f64 {
-        self.distance + self.eps
+    /// The distances from a point of the segment the swept ring allows:
+    /// `inner()` is the radius of the removed lens disks, `outer()` the
+    /// capsule's.
+    pub fn band(&self) -> Band {
+        self.band
     }
 
     /// Exact membership.
@@ -95,6 +76,6 @@ impl SweptRing {
         let far = (z[0] - self.from)
             .hypot(z[1])
             .max((z[0] - self.to).hypot(z[1]));
-        near <= self.outer() && far >= self.inner()
+        near <= self.band.outer() && far >= self.band.inner()
     }
 }

@@ -31,9 +31,9 @@ impl Exact {
             _ => rng.random_range(lo..=hi),
         };
         for _ in 0..64 {
-            let rho = pick(rng, self.ring.inner(), self.ring.outer());
+            let rho = pick(rng, self.ring.band().inner(), self.ring.band().outer());
             let x = pick(rng, self.swept.from(), self.swept.to());
-            let t = pick(rng, self.swept.inner(), self.swept.outer());
+            let t = pick(rng, self.swept.band().inner(), self.swept.band().outer());
             if rho == 0.0 {
                 continue;
             }

@@ -57,9 +57,9 @@ impl ExactRegion {
     /// predicates accept.
     pub fn sample(&self, rng: &mut impl Rng) -> Option<[f64; 2]> {
         for _ in 0..64 {
-            let rho = pick(rng, self.ring.inner(), self.ring.outer());
+            let rho = pick(rng, self.ring.band().inner(), self.ring.band().outer());
             let x = pick(rng, self.swept.from(), self.swept.to());
-            let t = pick(rng, self.swept.inner(), self.swept.outer());
+            let t = pick(rng, self.swept.band().inner(), self.swept.band().outer());
             if rho == 0.0 || x == 0.0 {
                 continue;
             }
