@@ -2,7 +2,10 @@
 //! regions (checked with the exact membership predicates) lies inside the
 //! reported bounds, and every exact point lies inside the outer polygons.
 //!
-//! `PROPTEST_CASES` raises the case count for long runs.
+//! The property test runs [`DEFAULT_CASES`] cases; for long runs set
+//! `AFALA_VERIFY_CASES` (the verify crate's variable, so one setting drives
+//! every suite) or `PROPTEST_CASES` to a positive count, the first one set
+//! winning. The seeded loops below always run their fixed counts.
 
 use afala_geom::{DistanceBounds, Region, Ring, Side, SweptRing, Tolerance};
 use proptest::prelude::*;
@@ -55,6 +58,24 @@ impl Exact {
         }
         None
     }
+}
+
+/// Cases of `bounds_enclose_exact_distances` when no variable is set.
+const DEFAULT_CASES: u32 = 400;
+
+/// The case count: `AFALA_VERIFY_CASES`, else `PROPTEST_CASES`, else
+/// [`DEFAULT_CASES`]. (afala-geom cannot depend on afala-verify, whose
+/// `cases` module reads the first variable the same way.)
+fn cases() -> u32 {
+    ["AFALA_VERIFY_CASES", "PROPTEST_CASES"]
+        .iter()
+        .find_map(|name| {
+            std::env::var(name)
+                .ok()
+                .and_then(|v| v.trim().parse::<u32>().ok())
+                .filter(|&n| n > 0)
+        })
+        .unwrap_or(DEFAULT_CASES)
 }
 
 #[derive(Debug, Clone)]
@@ -162,7 +183,7 @@ fn check_pair(a: &Exact, b: &Exact, seed: u64) -> Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
 
     #[test]
     fn bounds_enclose_exact_distances(c in case(), seed in any::<u64>()) {
