@@ -183,11 +183,12 @@ pub enum ConfigError {
 }
 
 impl LocalConfig {
-    /// Largest accepted distance or ε. The geometry squares distances and
+    /// Largest accepted distance or ε: the geometry's own limit,
+    /// [`afala_geom::MAX_VALUE`] (10¹⁵⁰). The geometry squares distances and
     /// multiplies them by small factors; 10¹⁵⁰ keeps every intermediate
     /// far from f64 overflow (~1.8·10³⁰⁸) while no physical network comes
     /// near it.
-    pub const MAX_VALUE: f64 = 1e150;
+    pub const MAX_VALUE: f64 = afala_geom::MAX_VALUE;
 
     /// Validates and builds a configuration.
     ///

@@ -13,16 +13,15 @@ use afala_core::localizer::{Localizer, NodeStatus};
 use afala_core::methods::{InitialTriangle, TriangleChoice};
 use afala_core::network::{Edge, Network, NetworkSpec};
 use afala_core::{LocalConfig, ThirdConstraint};
-use afala_geom::{DistanceBounds, Region, Ring, Side, SweptRing, Tolerance};
+use afala_geom::{DistanceBounds, MAX_VALUE, Region, Ring, Side, SweptRing, Tolerance};
 
-/// Above this scale squared distances overflow f64 (√f64::MAX ≈ 1.3e154).
-/// `LocalConfig` rejects such values (finding 1 of docs/verification.md,
-/// fixed), but the geometry API takes them; for regions built directly at
-/// that scale the harness only requires no panic and `min ≤ max`.
-pub const HUGE: f64 = 1e150;
-
+/// Above [`MAX_VALUE`] squared distances come near f64 overflow
+/// (√f64::MAX ≈ 1.3e154). The constructors reject such inputs (finding 1
+/// of docs/verification.md, fixed), but a region's scale (d + ε) can still
+/// pass it; at that scale the harness only requires no panic and
+/// `min ≤ max`.
 fn assert_bounds_at(b: &DistanceBounds, what: &str, scale: f64) {
-    if scale > HUGE {
+    if scale > MAX_VALUE {
         assert!(
             b.min.partial_cmp(&b.max) != Some(std::cmp::Ordering::Greater),
             "{what}: min > max: {b:?}"
@@ -141,7 +140,7 @@ pub fn region_bounds(data: &[u8]) {
             let scale = a.scale().max(b.scale());
             assert_bounds_at(&x, "a-b", scale);
             assert_bounds_at(&y, "b-a", scale);
-            if scale > HUGE {
+            if scale > MAX_VALUE {
                 return;
             }
             let tol = 1e-9 * scale.max(1.0);
