@@ -12,6 +12,7 @@
 //! println!("{:?}", decision.verdict);
 //! # Ok::<(), afala_core::ConfigError>(())
 //! ```
+#![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 pub mod batch;

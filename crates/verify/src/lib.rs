@@ -18,6 +18,7 @@
 //! * [`cases`]: case counts, raised with `AFALA_VERIFY_CASES`.
 //!
 //! The tests are in `crates/verify/tests/`; see `docs/verification.md`.
+#![forbid(unsafe_code)]
 
 pub mod cases;
 pub mod counterexample;
