@@ -5,7 +5,7 @@ use std::io::{BufRead, BufWriter, Write};
 use std::process::ExitCode;
 
 use afala_core::check::answer_line_cached;
-use afala_core::criterion::{Criterion, Exact, Grid, RegionCache};
+use afala_core::criterion::{Criterion, Exact, Grid};
 use afala_geom::Tolerance;
 use rayon::prelude::*;
 
@@ -45,16 +45,23 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
             args.tolerance
         ));
     }
-    let criterion: Box<dyn Criterion + Sync> = match args.method {
-        CheckMethod::Exact => Box::new(Exact::with_tolerance(Tolerance::RelativeToEps(
-            args.tolerance,
-        ))),
-        CheckMethod::Grid => Box::new(Grid),
-    };
+    match args.method {
+        CheckMethod::Exact => answer_all(
+            &Exact::with_tolerance(Tolerance::RelativeToEps(args.tolerance)),
+            args.batch,
+        ),
+        CheckMethod::Grid => answer_all(&Grid, args.batch),
+    }
+}
+
+/// Answers every line of standard input with `criterion`, in batches of
+/// `batch_size` lines. Generic rather than `dyn`, so each chunk can keep the
+/// criterion's own cache.
+fn answer_all<C: Criterion + Sync>(criterion: &C, batch_size: usize) -> Result<ExitCode, String> {
     let stdin = std::io::stdin().lock();
     let mut out = BufWriter::new(std::io::stdout().lock());
     let mut failed = false;
-    let mut batch: Vec<String> = Vec::with_capacity(args.batch.max(1));
+    let mut batch: Vec<String> = Vec::with_capacity(batch_size.max(1));
     let mut lines = stdin.lines();
     loop {
         batch.clear();
@@ -65,7 +72,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
                 continue;
             }
             batch.push(line);
-            if batch.len() >= args.batch.max(1) {
+            if batch.len() >= batch_size.max(1) {
                 break;
             }
         }
@@ -77,10 +84,10 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         let answers: Vec<Vec<_>> = batch
             .par_chunks(CHUNK)
             .map(|chunk| {
-                let mut cache = RegionCache::default();
+                let mut cache = C::Cache::default();
                 chunk
                     .iter()
-                    .map(|l| answer_line_cached(l, criterion.as_ref(), &mut cache))
+                    .map(|l| answer_line_cached(l, criterion, &mut cache))
                     .collect()
             })
             .collect();

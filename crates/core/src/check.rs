@@ -12,7 +12,7 @@
 //! assert!(!bad.ok && bad.json.starts_with(r#"{"error":"#));
 //! ```
 
-use crate::criterion::{Criterion, RegionCache};
+use crate::criterion::Criterion;
 use crate::{ConfigLine, Decision, LocalConfig};
 
 /// The answer to one line: its JSON text and whether it succeeded.
@@ -30,8 +30,12 @@ pub fn answer_line(line: &str, criterion: &dyn Criterion) -> Answer {
     answer(line, |cfg| criterion.decide(cfg))
 }
 
-/// [`answer_line`] through a [`RegionCache`]: lines that share a reference
-/// (o, p, q) with a recent one reuse its R_q. The answer is the same.
+/// [`answer_line`] through the criterion's cache (for [`Exact`], a
+/// [`RegionCache`](crate::criterion::RegionCache)): lines that share a
+/// reference (o, p, q) with a recent one reuse its R_q. The answer is the
+/// same.
+///
+/// [`Exact`]: crate::criterion::Exact
 ///
 /// ```
 /// use afala_core::check::{answer_line, answer_line_cached};
@@ -46,11 +50,7 @@ pub fn answer_line(line: &str, criterion: &dyn Criterion) -> Answer {
 /// }
 /// assert_eq!(cache.hits(), 1);
 /// ```
-pub fn answer_line_cached(
-    line: &str,
-    criterion: &dyn Criterion,
-    cache: &mut RegionCache,
-) -> Answer {
+pub fn answer_line_cached<C: Criterion>(line: &str, criterion: &C, cache: &mut C::Cache) -> Answer {
     answer(line, |cfg| criterion.decide_cached(cfg, cache))
 }
 

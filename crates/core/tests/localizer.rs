@@ -84,6 +84,8 @@ fn deterministic_given_a_seed() {
 struct Uncached(Exact);
 
 impl Criterion for Uncached {
+    type Cache = ();
+
     fn name(&self) -> &'static str {
         "exact, uncached"
     }

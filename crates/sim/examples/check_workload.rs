@@ -29,6 +29,8 @@ struct Recording {
 }
 
 impl Criterion for Recording {
+    type Cache = ();
+
     fn name(&self) -> &'static str {
         "exact"
     }

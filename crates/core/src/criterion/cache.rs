@@ -113,6 +113,33 @@ impl RegionCache {
     }
 }
 
+/// What a criterion keeps between checks ([`Criterion::Cache`](super::Criterion::Cache)):
+/// made empty with `Default`, and counting the checks it saved work on, for
+/// the localizer's statistics.
+///
+/// ```
+/// use afala_core::criterion::{CheckCache, RegionCache};
+/// assert_eq!(CheckCache::hits(&()), 0);
+/// assert_eq!(CheckCache::hits(&RegionCache::default()), 0);
+/// ```
+pub trait CheckCache: Default {
+    /// Checks that reused what the cache held.
+    fn hits(&self) -> u64;
+}
+
+/// Nothing kept, nothing reused.
+impl CheckCache for () {
+    fn hits(&self) -> u64 {
+        0
+    }
+}
+
+impl CheckCache for RegionCache {
+    fn hits(&self) -> u64 {
+        self.hits
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -102,6 +102,8 @@ fn excluded(bounds: Option<DistanceBounds>, third: ThirdConstraint, eps: f64) ->
 }
 
 impl Criterion for Exact {
+    type Cache = RegionCache;
+
     fn name(&self) -> &'static str {
         "exact"
     }

@@ -158,6 +158,10 @@ impl Grid {
 }
 
 impl Criterion for Grid {
+    /// The samples depend on every distance of the configuration, so there
+    /// is nothing to reuse between checks.
+    type Cache = ();
+
     fn name(&self) -> &'static str {
         "grid"
     }

@@ -5,7 +5,7 @@ mod cache;
 mod exact;
 mod grid;
 
-pub use cache::RegionCache;
+pub use cache::{CheckCache, RegionCache};
 pub use exact::Exact;
 pub use grid::Grid;
 
@@ -14,13 +14,32 @@ use crate::{ConfigError, Decision, LocalConfig};
 /// A test that decides on which side of line o–p node `i` lies.
 ///
 /// ```
-/// use afala_core::{criterion::{Criterion, Exact}, LocalConfig, ThirdConstraint, Verdict};
-/// let cfg = LocalConfig::new(0.2, 20.1, 18.0, 15.2, 17.3, 12.0, ThirdConstraint::Measured(10.4))?;
-/// let decision = Exact::default().decide(&cfg)?;
-/// assert!(matches!(decision.verdict, Verdict::Opposite | Verdict::Same | Verdict::Ambiguous | Verdict::Inconsistent));
+/// use afala_core::{criterion::{Criterion, Exact, Grid}, LocalConfig, ThirdConstraint, Verdict};
+/// // q ≈ (12.36, 13.08) and i ≈ (13.91, ±10.28): 2.9 apart on one side,
+/// // 23.4 across the line.
+/// let near = LocalConfig::new(0.2, 20.1, 18.0, 15.2, 17.3, 12.0, ThirdConstraint::Measured(2.9))?;
+/// let far = LocalConfig { third: ThirdConstraint::Measured(23.4), ..near };
+/// let criteria: [&dyn Criterion; 2] = [&Exact::default(), &Grid];
+/// for criterion in criteria {
+///     assert_eq!(criterion.decide(&near)?.verdict, Verdict::Same, "{}", criterion.name());
+///     assert_eq!(criterion.decide(&far)?.verdict, Verdict::Opposite, "{}", criterion.name());
+/// }
+/// // A q–i distance no side allows, and one both allow.
+/// let exact = Exact::default();
+/// let none = LocalConfig { third: ThirdConstraint::Measured(60.0), ..near };
+/// assert_eq!(exact.decide(&none)?.verdict, Verdict::Inconsistent);
+/// let both = LocalConfig { third: ThirdConstraint::RangeLower(1.0), ..near };
+/// assert_eq!(exact.decide(&both)?.verdict, Verdict::Ambiguous);
 /// # Ok::<(), afala_core::ConfigError>(())
 /// ```
 pub trait Criterion {
+    /// What [`Criterion::decide_cached`] keeps between checks
+    /// ([`RegionCache`] for [`Exact`], `()` for criteria with nothing to
+    /// reuse). Not part of a `dyn Criterion`, which only decides uncached.
+    type Cache: CheckCache
+    where
+        Self: Sized;
+
     /// Short name, as used by `afala check --method`.
     fn name(&self) -> &'static str;
 
@@ -37,13 +56,25 @@ pub trait Criterion {
     /// [`Criterion::decide`]; criteria with nothing to reuse keep this
     /// default, which ignores the cache.
     ///
+    /// ```
+    /// use afala_core::criterion::{Criterion, Grid};
+    /// use afala_core::{LocalConfig, ThirdConstraint};
+    /// let cfg = LocalConfig::new(0.2, 20.1, 18.0, 15.2, 17.3, 12.0, ThirdConstraint::Measured(23.4))?;
+    /// let mut cache = <Grid as Criterion>::Cache::default();
+    /// assert_eq!(Grid.decide_cached(&cfg, &mut cache)?, Grid.decide(&cfg)?);
+    /// # Ok::<(), afala_core::ConfigError>(())
+    /// ```
+    ///
     /// # Errors
     /// As [`Criterion::decide`].
     fn decide_cached(
         &self,
         cfg: &LocalConfig,
-        cache: &mut RegionCache,
-    ) -> Result<Decision, ConfigError> {
+        cache: &mut Self::Cache,
+    ) -> Result<Decision, ConfigError>
+    where
+        Self: Sized,
+    {
         let _ = cache;
         self.decide(cfg)
     }

@@ -6,7 +6,7 @@ use std::collections::BinaryHeap;
 use super::screen::{Base, Candidate, Screen, insert_top, norm, screen};
 use super::{Localization, LocalizeStats, Localizer, NodeStatus, UnlocalizedReason};
 use crate::bi_boundary::range_lower;
-use crate::criterion::{Criterion, RegionCache};
+use crate::criterion::{CheckCache, Criterion};
 use crate::estimate::{local_coordinates, place, refine};
 use crate::network::{Network, NodeId};
 use crate::point::{Point, orient};
@@ -43,7 +43,7 @@ impl NodeState {
 /// A decided reference, ready to be accepted.
 type Found = (Candidate, LocalConfig, Decision, Point);
 
-pub(super) struct Run<'a, C> {
+pub(super) struct Run<'a, C: Criterion> {
     pub loc: &'a Localizer<C>,
     pub net: &'a Network,
     /// max D¹ per node (D_qi needs nothing else of the bi-boundary model).
@@ -67,7 +67,7 @@ pub(super) struct Run<'a, C> {
     stamp: u64,
     /// R_q of recent references (many nodes are checked against the same
     /// one in quick succession).
-    cache: RegionCache,
+    cache: C::Cache,
 }
 
 impl<'a, C: Criterion> Run<'a, C> {
@@ -96,7 +96,7 @@ impl<'a, C: Criterion> Run<'a, C> {
             mark: vec![0; n],
             mark_d: vec![0.0; n],
             stamp: 0,
-            cache: RegionCache::default(),
+            cache: C::Cache::default(),
         };
         for (&v, &z) in tri.iter().zip(placed.iter()) {
             run.nodes[v].placed = Some((z, 1));
