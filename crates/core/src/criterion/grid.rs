@@ -266,15 +266,19 @@ fn sample_regions(cfg: &LocalConfig) -> [Vec<[f64; 2]>; 3] {
     if cfg.eps == 0.0 {
         return exact_points(cfg);
     }
-    let step = cfg.eps / 3.0;
-    let sm = cfg.op - cfg.eps;
-    let sp = cfg.op + cfg.eps;
-    let mut q = Vec::new();
-    let mut unused = Vec::new();
-    sample_pair(cfg.eps, step, cfg.oq, cfg.pq, sm, sp, &mut q, &mut unused);
-    let mut same = Vec::new();
-    let mut opp = Vec::new();
-    sample_pair(cfg.eps, step, cfg.oi, cfg.pi, sm, sp, &mut same, &mut opp);
+    let pair = |to_o: f64, to_p: f64| RingPair {
+        eps: cfg.eps,
+        step: cfg.eps / 3.0,
+        to_o,
+        to_p,
+        ends: (cfg.op - cfg.eps, cfg.op + cfg.eps),
+    };
+    // R_q is q's side only (H); R_i is sampled on both.
+    let q = pair(cfg.oq, cfg.pq).samples().upper;
+    let SideSamples {
+        upper: same,
+        lower: opp,
+    } = pair(cfg.oi, cfg.pi).samples();
     [q, same, opp]
 }
 
@@ -352,25 +356,40 @@ fn interpolate(a: (f64, f64), b: (f64, f64), x: f64) -> f64 {
     a.1 + t * (b.1 - a.1)
 }
 
-/// A sorted set of disjoint closed intervals (at most [`Intervals::CAP`]).
-#[derive(Debug, Clone, Copy)]
-struct Intervals {
-    n: usize,
-    v: [(f64, f64); Intervals::CAP],
+/// Intervals kept inline before [`Intervals`] spills to the heap.
+const INLINE: usize = 8;
+
+/// A sorted set of disjoint closed intervals. A column's cross-section has
+/// at most five (an annulus gives two, the union of two annuli four, and
+/// intersecting two with four adds at most three), so they live inline;
+/// were more ever to come, they spill to the heap instead of being dropped,
+/// so no sample can go missing.
+#[derive(Debug, Clone)]
+enum Intervals {
+    Inline { n: usize, v: [(f64, f64); INLINE] },
+    Heap(Vec<(f64, f64)>),
 }
 
 impl Intervals {
-    const CAP: usize = 8;
-
     fn new() -> Self {
-        Self {
+        Self::Inline {
             n: 0,
-            v: [(0.0, 0.0); Self::CAP],
+            v: [(0.0, 0.0); INLINE],
         }
     }
 
     fn as_slice(&self) -> &[(f64, f64)] {
-        &self.v[..self.n]
+        match self {
+            Self::Inline { n, v } => &v[..*n],
+            Self::Heap(v) => v,
+        }
+    }
+
+    fn last_mut(&mut self) -> Option<&mut (f64, f64)> {
+        match self {
+            Self::Inline { n, v } => v[..*n].last_mut(),
+            Self::Heap(v) => v.last_mut(),
+        }
     }
 
     /// Appends an interval that lies after every stored one (coalescing a
@@ -379,25 +398,43 @@ impl Intervals {
         if lo > hi {
             return;
         }
-        if self.n > 0 && lo <= self.v[self.n - 1].1 {
-            let last = &mut self.v[self.n - 1];
+        if let Some(last) = self.last_mut()
+            && lo <= last.1
+        {
             last.1 = last.1.max(hi);
             return;
         }
-        if self.n < Self::CAP {
-            self.v[self.n] = (lo, hi);
-            self.n += 1;
+        match self {
+            Self::Inline { n, v } if *n < INLINE => {
+                v[*n] = (lo, hi);
+                *n += 1;
+            }
+            Self::Inline { v, .. } => {
+                let mut all = Vec::with_capacity(2 * INLINE);
+                all.extend_from_slice(v);
+                all.push((lo, hi));
+                *self = Self::Heap(all);
+            }
+            Self::Heap(v) => v.push((lo, hi)),
         }
     }
 
     fn union(&self, other: &Self) -> Self {
-        let mut all: [(f64, f64); 2 * Self::CAP] = [(0.0, 0.0); 2 * Self::CAP];
-        let m = self.n + other.n;
-        all[..self.n].copy_from_slice(self.as_slice());
-        all[self.n..m].copy_from_slice(other.as_slice());
-        all[..m].sort_by(|a, b| a.0.total_cmp(&b.0));
+        let (a, b) = (self.as_slice(), other.as_slice());
+        let m = a.len() + b.len();
+        let mut inline = [(0.0, 0.0); 2 * INLINE];
+        let mut heap = Vec::new();
+        let all: &mut [(f64, f64)] = if m <= inline.len() {
+            &mut inline[..m]
+        } else {
+            heap.resize(m, (0.0, 0.0));
+            &mut heap
+        };
+        all[..a.len()].copy_from_slice(a);
+        all[a.len()..].copy_from_slice(b);
+        all.sort_by(|a, b| a.0.total_cmp(&b.0));
         let mut out = Self::new();
-        for &(lo, hi) in &all[..m] {
+        for &(lo, hi) in all.iter() {
             out.push(lo, hi);
         }
         out
@@ -455,106 +492,117 @@ impl Annulus {
     }
 }
 
-/// Samples the regions r_o ∩ (A(s⁻, b) ∪ A(s⁺, b)) with r_o = A(0, a), the
-/// part in H into `upper` and the part in H' into `lower`.
-#[allow(clippy::too_many_arguments)]
-fn sample_pair(
+/// One region pair to sample: `r_o ∩ (A(s⁻, b) ∪ A(s⁺, b))` with
+/// `r_o = A(0, a)`, on the columns `x = k·step`.
+#[derive(Debug, Clone, Copy)]
+struct RingPair {
     eps: f64,
+    /// Column spacing before any coarsening (ε/3).
     step: f64,
-    a: f64,
-    b: f64,
-    sm: f64,
-    sp: f64,
-    upper: &mut Vec<[f64; 2]>,
-    lower: &mut Vec<[f64; 2]>,
-) {
-    let ro = Annulus::new(0.0, a, eps);
-    let rm = Annulus::new(sm, b, eps);
-    let rp = Annulus::new(sp, b, eps);
-    // Where the polygonal region can be: points of the polygonal annuli have
-    // |z − c| in [r_in·cos(0.005), r_out] (an inscribed polygon contains the
-    // disk of radius r·cos(half its widest angular gap)), so on each crossing
-    // x = (|z|² − |z − s|² + s²)/(2s) lies in the range below.
-    let shrink = (0.5 * CIRCLE_STEP).cos();
-    let (a_in, a_out) = ((a - eps).max(0.0) * shrink, a + eps);
-    let (b_in, b_out) = ((b - eps).max(0.0) * shrink, b + eps);
-    let margin = 1e-9 * (a_out + b_out + sp);
-    let ranges: Vec<(f64, f64)> = [sm, sp]
-        .iter()
-        .map(|&s| {
-            let lo = ((a_in * a_in - b_out * b_out + s * s) / (2.0 * s))
-                .max(-a_out)
-                .max(s - b_out)
-                - margin;
-            let hi = ((a_out * a_out - b_in * b_in + s * s) / (2.0 * s))
-                .min(a_out)
-                .min(s + b_out)
-                + margin;
-            (lo, hi)
-        })
-        .filter(|&(lo, hi)| lo <= hi)
-        .collect();
-    let Some(hull_lo) = ranges.iter().map(|r| r.0).reduce(f64::min) else {
-        return;
-    };
-    let hull_hi = ranges.iter().map(|r| r.1).fold(hull_lo, f64::max);
-    // Coarsen to an integer multiple of ε/3 (still anchored at o) when the
-    // range needs more than MAX_COLUMNS columns, or when column indices
-    // would exceed 2^50 (ε below f64 resolution at this x).
-    let need = ((hull_hi - hull_lo) / MAX_COLUMNS as f64)
-        .max(hull_lo.abs().max(hull_hi.abs()) * 2f64.powi(-50));
-    let step = if need > step {
-        step * (need / step).ceil()
-    } else {
-        step
-    };
-    let mut columns: Vec<(i64, i64)> = ranges
-        .iter()
-        .map(|&(lo, hi)| {
-            (
-                (lo / step).ceil() as i64 - 1,
-                (hi / step).floor() as i64 + 1,
-            )
-        })
-        .collect();
-    columns.sort_unstable();
-    let mut merged: Vec<(i64, i64)> = Vec::with_capacity(2);
-    for (lo, hi) in columns {
-        match merged.last_mut() {
-            Some(last) if lo <= last.1.saturating_add(1) => last.1 = last.1.max(hi),
-            _ => merged.push((lo, hi)),
+    /// `a`: the measured distance to o.
+    to_o: f64,
+    /// `b`: the measured distance to p, at either end of S.
+    to_p: f64,
+    /// `(s⁻, s⁺)`.
+    ends: (f64, f64),
+}
+
+/// Samples split by the half-planes: `upper` in H = {y > 0}, `lower` in
+/// H' = {y ≤ 0}.
+#[derive(Debug, Clone, Default, PartialEq)]
+struct SideSamples {
+    upper: Vec<[f64; 2]>,
+    lower: Vec<[f64; 2]>,
+}
+
+impl RingPair {
+    /// The samples of the pair's region in H and in H'.
+    fn samples(&self) -> SideSamples {
+        let mut out = SideSamples::default();
+        let (eps, step, a, b) = (self.eps, self.step, self.to_o, self.to_p);
+        let (sm, sp) = self.ends;
+        let ro = Annulus::new(0.0, a, eps);
+        let rm = Annulus::new(sm, b, eps);
+        let rp = Annulus::new(sp, b, eps);
+        // Where the polygonal region can be: points of the polygonal annuli have
+        // |z − c| in [r_in·cos(0.005), r_out] (an inscribed polygon contains the
+        // disk of radius r·cos(half its widest angular gap)), so on each crossing
+        // x = (|z|² − |z − s|² + s²)/(2s) lies in the range below.
+        let shrink = (0.5 * CIRCLE_STEP).cos();
+        let (a_in, a_out) = ((a - eps).max(0.0) * shrink, a + eps);
+        let (b_in, b_out) = ((b - eps).max(0.0) * shrink, b + eps);
+        let margin = 1e-9 * (a_out + b_out + sp);
+        let ranges: Vec<(f64, f64)> = [sm, sp]
+            .iter()
+            .map(|&s| {
+                let lo = ((a_in * a_in - b_out * b_out + s * s) / (2.0 * s))
+                    .max(-a_out)
+                    .max(s - b_out)
+                    - margin;
+                let hi = ((a_out * a_out - b_in * b_in + s * s) / (2.0 * s))
+                    .min(a_out)
+                    .min(s + b_out)
+                    + margin;
+                (lo, hi)
+            })
+            .filter(|&(lo, hi)| lo <= hi)
+            .collect();
+        let Some(hull_lo) = ranges.iter().map(|r| r.0).reduce(f64::min) else {
+            return out;
+        };
+        let hull_hi = ranges.iter().map(|r| r.1).fold(hull_lo, f64::max);
+        // Coarsen to an integer multiple of ε/3 (still anchored at o) when the
+        // range needs more than MAX_COLUMNS columns, or when column indices
+        // would exceed 2^50 (ε below f64 resolution at this x).
+        let need = ((hull_hi - hull_lo) / MAX_COLUMNS as f64)
+            .max(hull_lo.abs().max(hull_hi.abs()) * 2f64.powi(-50));
+        let step = if need > step {
+            step * (need / step).ceil()
+        } else {
+            step
+        };
+        let mut columns: Vec<(i64, i64)> = ranges
+            .iter()
+            .map(|&(lo, hi)| {
+                (
+                    (lo / step).ceil() as i64 - 1,
+                    (hi / step).floor() as i64 + 1,
+                )
+            })
+            .collect();
+        columns.sort_unstable();
+        let mut merged: Vec<(i64, i64)> = Vec::with_capacity(2);
+        for (lo, hi) in columns {
+            match merged.last_mut() {
+                Some(last) if lo <= last.1.saturating_add(1) => last.1 = last.1.max(hi),
+                _ => merged.push((lo, hi)),
+            }
         }
-    }
-    for (lo, hi) in merged {
-        for k in lo..=hi {
-            sample_column(&ro, &rm, &rp, k as f64 * step, upper, lower);
+        for (lo, hi) in merged {
+            for k in lo..=hi {
+                sample_column(&ro, &rm, &rp, k as f64 * step, &mut out);
+            }
         }
+        out
     }
 }
 
 /// The samples of column `x`: end points of the cross-section of
 /// r_o ∩ (r⁻ ∪ r⁺), split by H / H'.
-fn sample_column(
-    ro: &Annulus,
-    rm: &Annulus,
-    rp: &Annulus,
-    x: f64,
-    upper: &mut Vec<[f64; 2]>,
-    lower: &mut Vec<[f64; 2]>,
-) {
+fn sample_column(ro: &Annulus, rm: &Annulus, rp: &Annulus, x: f64, out: &mut SideSamples) {
     let cross = ro.column(x);
-    if cross.n == 0 {
+    if cross.as_slice().is_empty() {
         return;
     }
     let region = cross.intersect(&rm.column(x).union(&rp.column(x)));
     for &(ylo, yhi) in region.as_slice() {
         // H = {y > 0}: the part of [ylo, yhi] above the axis.
         if yhi > 0.0 {
-            push_samples(upper, x, ylo.max(0.0), yhi);
+            push_samples(&mut out.upper, x, ylo.max(0.0), yhi);
         }
         // H' = {y <= 0}.
         if ylo <= 0.0 {
-            push_samples(lower, x, ylo, yhi.min(0.0));
+            push_samples(&mut out.lower, x, ylo, yhi.min(0.0));
         }
     }
 }
@@ -725,19 +773,63 @@ mod tests {
             let (a, b) = (1.0 + 45.0 * next(), 1.0 + 45.0 * next());
             let (sm, sp) = (op - eps, op + eps);
             let step = eps / 3.0;
-            let (mut up, mut low) = (Vec::new(), Vec::new());
-            sample_pair(eps, step, a, b, sm, sp, &mut up, &mut low);
+            let pair = RingPair {
+                eps,
+                step,
+                to_o: a,
+                to_p: b,
+                ends: (sm, sp),
+            };
+            let ranged = pair.samples();
             let ro = Annulus::new(0.0, a, eps);
             let rm = Annulus::new(sm, b, eps);
             let rp = Annulus::new(sp, b, eps);
-            let (mut up2, mut low2) = (Vec::new(), Vec::new());
+            let mut scanned = SideSamples::default();
             let kmax = ((a + eps) / step).ceil() as i64 + 2;
             for k in -kmax..=kmax {
-                sample_column(&ro, &rm, &rp, k as f64 * step, &mut up2, &mut low2);
+                sample_column(&ro, &rm, &rp, k as f64 * step, &mut scanned);
             }
-            assert_eq!(up, up2, "case {case}: a {a} b {b} op {op} eps {eps}");
-            assert_eq!(low, low2, "case {case}");
+            assert_eq!(
+                ranged, scanned,
+                "case {case}: a {a} b {b} op {op} eps {eps}"
+            );
         }
+    }
+
+    /// Past the inline capacity intervals spill to the heap: none is lost,
+    /// and union and intersection see them all.
+    #[test]
+    fn intervals_beyond_the_inline_capacity_are_kept() {
+        let mut many = Intervals::new();
+        for k in 0..3 * INLINE {
+            many.push(2.0 * k as f64, 2.0 * k as f64 + 1.0);
+        }
+        assert_eq!(many.as_slice().len(), 3 * INLINE);
+        assert!(matches!(many, Intervals::Heap(_)));
+        let mut shifted = Intervals::new();
+        for k in 0..3 * INLINE {
+            shifted.push(2.0 * k as f64 + 0.5, 2.0 * k as f64 + 2.0);
+        }
+        // [2k, 2k+1] ∪ [2k+.5, 2k+2] is one interval [0, 6·INLINE].
+        assert_eq!(
+            many.union(&shifted).as_slice(),
+            &[(0.0, 6.0 * INLINE as f64)]
+        );
+        // [2k, 2k+1] ∩ [2k+.5, 2k+2] = [2k+.5, 2k+1], and the touching
+        // [2k, 2k] where the previous shifted interval ends (k ≥ 1).
+        let both = many.intersect(&shifted);
+        assert_eq!(both.as_slice().len(), 6 * INLINE - 1);
+        assert!(
+            both.as_slice()
+                .iter()
+                .all(|&(lo, hi)| hi - lo == 0.5 || hi == lo)
+        );
+        // Coalescing and empty intervals.
+        let mut one = Intervals::new();
+        one.push(1.0, 2.0);
+        one.push(1.5, 3.0);
+        one.push(4.0, 3.9);
+        assert_eq!(one.as_slice(), &[(1.0, 3.0)]);
     }
 
     #[test]
