@@ -47,9 +47,9 @@ impl Region {
             // window, so no clip edge runs through a window vertex (such
             // touching produces zero-area slivers in the overlay).
             let pad = 0.01 * (max[0] - min[0]).max(max[1] - min[1]) + m;
-            let (min, max) = ([min[0] - pad, min[1] - pad], [max[0] + pad, max[1] + pad]);
-            let capsule = capsule_polygon(s, b[1] + m, tau, min, max);
-            let lens = lens_polygon(s, b[0] - m, tau, min, max);
+            let frame = ([min[0] - pad, min[1] - pad], [max[0] + pad, max[1] + pad]);
+            let capsule = capsule_polygon(s, b[1] + m, tau, frame);
+            let lens = lens_polygon(s, b[0] - m, tau, frame);
             // The capsule is convex: clip exactly in f64 (no snapping). The
             // convex lens is not subtracted into a polygon at all: the
             // bounds need only the boundary segments and the hull of

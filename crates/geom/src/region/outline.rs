@@ -10,7 +10,7 @@ use crate::arc::{
     seen_angles,
 };
 use crate::clip::clip_convex_to_box;
-use crate::planar::{bbox, disjoint};
+use crate::planar::{Aabb, bbox, disjoint};
 use crate::window::{Window, angular_window};
 
 /// Half the larger side of the exact window's bounding box.
@@ -105,15 +105,15 @@ fn arc_window(band: [f64; 2], s: [f64; 2], b: [f64; 2], scale: f64) -> Option<(f
     }
 }
 
-/// The capsule `Capsule(S, radius)` circumscribed, clipped to the box;
-/// `None` when the box lies inside the capsule (no cut needed).
+/// The capsule `Capsule(S, radius)` circumscribed, clipped to `frame`;
+/// `None` when the frame lies inside the capsule (no cut needed).
 pub(super) fn capsule_polygon(
     s: [f64; 2],
     radius: f64,
     tau: f64,
-    min: [f64; 2],
-    max: [f64; 2],
+    frame: Aabb,
 ) -> Option<Vec<[f64; 2]>> {
+    let (min, max) = frame;
     let corners = [
         [min[0], min[1]],
         [max[0], min[1]],
@@ -130,9 +130,9 @@ pub(super) fn capsule_polygon(
     let step = circumscribed_step(radius, tau);
     let (left, right) = ([s[0], 0.0], [s[1], 0.0]);
     let mut poly = Vec::new();
-    let angles = arc_angles(right, -FRAC_PI_2, FRAC_PI_2, step, min, max);
+    let angles = arc_angles(right, -FRAC_PI_2, FRAC_PI_2, step, frame);
     circumscribed(right, radius, &angles, &mut poly);
-    let angles = arc_angles(left, FRAC_PI_2, 3.0 * FRAC_PI_2, step, min, max);
+    let angles = arc_angles(left, FRAC_PI_2, 3.0 * FRAC_PI_2, step, frame);
     circumscribed(left, radius, &angles, &mut poly);
     let clipped = clip_convex_to_box(&poly, min, max);
     // An empty cut would mean the capsule misses the window, which the
@@ -141,47 +141,43 @@ pub(super) fn capsule_polygon(
 }
 
 /// The removed lens `D°(s⁻, radius) ∩ D°(s⁺, radius)` inscribed, clipped to
-/// the box; `None` when it is empty or misses the box.
+/// `frame`; `None` when it is empty or misses the frame.
 pub(super) fn lens_polygon(
     s: [f64; 2],
     radius: f64,
     tau: f64,
-    min: [f64; 2],
-    max: [f64; 2],
+    frame: Aabb,
 ) -> Option<Vec<[f64; 2]>> {
     let half = 0.5 * (s[1] - s[0]);
     if radius <= half * (1.0 + 1e-9) + 1e-300 {
         return None;
     }
     let h = (radius * radius - half * half).sqrt();
-    if disjoint(([s[1] - radius, -h], [s[0] + radius, h]), (min, max)) {
+    if disjoint(([s[1] - radius, -h], [s[0] + radius, h]), frame) {
         return None;
     }
     let alpha = h.atan2(half);
     let step = inscribed_step(radius, tau);
     let (left, right) = ([s[0], 0.0], [s[1], 0.0]);
     let mut poly = Vec::new();
-    let angles = arc_angles(left, -alpha, alpha, step, min, max);
+    let angles = arc_angles(left, -alpha, alpha, step, frame);
     inscribed(left, radius, &angles, &mut poly);
-    let angles = arc_angles(right, PI - alpha, PI + alpha, step, min, max);
+    let angles = arc_angles(right, PI - alpha, PI + alpha, step, frame);
     // The arcs meet at the lens's two corners, which the first arc holds.
     if angles.len() > 2 {
         inscribed(right, radius, &angles[1..angles.len() - 1], &mut poly);
     }
-    let clipped = clip_convex_to_box(&poly, min, max);
+    let clipped = clip_convex_to_box(&poly, frame.0, frame.1);
     (clipped.len() >= 3).then_some(clipped)
 }
 
 /// The angles of an arc around `centre` from `from` to `to`: pieces of at
-/// most `step` where the arc can be seen from the box `[min, max]`, coarse
-/// elsewhere.
-fn arc_angles(
-    centre: [f64; 2],
-    from: f64,
-    to: f64,
-    step: f64,
-    min: [f64; 2],
-    max: [f64; 2],
-) -> Vec<f64> {
-    partition(from, to, seen_angles(centre, min, max, from, to), step)
+/// most `step` where the arc can be seen from `frame`, coarse elsewhere.
+fn arc_angles(centre: [f64; 2], from: f64, to: f64, step: f64, frame: Aabb) -> Vec<f64> {
+    partition(
+        from,
+        to,
+        seen_angles(centre, frame.0, frame.1, from, to),
+        step,
+    )
 }
