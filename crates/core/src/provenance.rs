@@ -39,13 +39,18 @@ impl From<Theorem> for u8 {
     }
 }
 
+/// A theorem number other than 1 or 2.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+#[error("theorem must be 1 or 2, got {0}")]
+pub struct UnknownTheorem(pub u8);
+
 impl TryFrom<u8> for Theorem {
-    type Error = String;
-    fn try_from(v: u8) -> Result<Self, String> {
+    type Error = UnknownTheorem;
+    fn try_from(v: u8) -> Result<Self, UnknownTheorem> {
         match v {
             1 => Ok(Theorem::One),
             2 => Ok(Theorem::Two),
-            _ => Err(format!("theorem must be 1 or 2, got {v}")),
+            _ => Err(UnknownTheorem(v)),
         }
     }
 }
