@@ -7,6 +7,11 @@
 //! ```text
 //! afala sweep --figure 6 --instances 100 --out results
 //! ```
+//!
+//! On a cluster, `--shard K/N` runs only shard K (from 0) of N and writes
+//! `fig{N}.shard-K-of-N.json`; `afala sweep merge PARTS… --out DIR` turns
+//! the partials of all N shards into the same CSV and charts (see
+//! docs/cluster.md).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -15,15 +20,19 @@ use std::time::Instant;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use afala_sim::methods::MethodKind;
-use afala_sim::sweep::{self, Figure, SweepSpec};
+use afala_sim::sweep::{self, Figure, Partial, Row, Shard, SweepSpec};
 
 /// Arguments of `afala sweep`.
 #[derive(Debug, clap::Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
 pub struct Args {
+    /// `merge`: combine the partial files of a sharded sweep.
+    #[command(subcommand)]
+    pub command: Option<SweepCommand>,
     /// Which figure of the paper: 5 (initial triangle), 6 (measurement
     /// error), 7 (density), 8 (motion).
-    #[arg(long, value_parser = clap::value_parser!(u32).range(5..=8))]
-    pub figure: u32,
+    #[arg(long, required = true, value_parser = clap::value_parser!(u32).range(5..=8))]
+    pub figure: Option<u32>,
     /// Random instances per point.
     #[arg(long, default_value_t = 100)]
     pub instances: usize,
@@ -43,6 +52,34 @@ pub struct Args {
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Run only shard K of N (K from 0; task t goes to shard t mod N) and
+    /// write its partial file `fig{N}.shard-K-of-N.json` into --out instead
+    /// of the CSV and charts; combine all N with `afala sweep merge`.
+    #[arg(long, value_name = "K/N", value_parser = parse_shard)]
+    pub shard: Option<Shard>,
+}
+
+/// Subcommands of `afala sweep`.
+#[derive(Debug, clap::Subcommand)]
+pub enum SweepCommand {
+    /// Merge the partial files of every shard of one sweep into the CSV and
+    /// charts a single run writes.
+    Merge(MergeArgs),
+}
+
+/// Arguments of `afala sweep merge`.
+#[derive(Debug, clap::Args)]
+pub struct MergeArgs {
+    /// The partial files (`fig{N}.shard-K-of-N.json`), one per shard, any
+    /// order.
+    #[arg(required = true, value_name = "PARTIAL")]
+    pub parts: Vec<PathBuf>,
+    /// Output directory (created if missing).
+    #[arg(long, value_name = "DIR", default_value = "sweep-out")]
+    pub out: PathBuf,
+    /// Chart format.
+    #[arg(long, value_enum, default_value = "svg")]
+    pub format: Format,
 }
 
 /// Chart formats.
@@ -54,9 +91,26 @@ pub enum Format {
     Png,
 }
 
-/// Runs `afala sweep`.
+impl Format {
+    fn ext(self) -> &'static str {
+        match self {
+            Format::Svg => "svg",
+            Format::Png => "png",
+        }
+    }
+}
+
+fn parse_shard(s: &str) -> Result<Shard, String> {
+    s.parse().map_err(|e: sweep::ShardError| e.to_string())
+}
+
+/// Runs `afala sweep` (or `afala sweep merge`).
 pub fn run(args: Args) -> Result<ExitCode, String> {
-    let figure = Figure::from_number(args.figure).ok_or("--figure must be 5, 6, 7 or 8")?;
+    if let Some(SweepCommand::Merge(m)) = args.command {
+        return merge(m);
+    }
+    let number = args.figure.ok_or("--figure is required")?;
+    let figure = Figure::from_number(number).ok_or("--figure must be 5, 6, 7 or 8")?;
     let spec = SweepSpec::paper(figure);
     let methods = if args.methods.is_empty() {
         MethodKind::ALL.to_vec()
@@ -64,7 +118,8 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         args.methods.clone()
     };
     std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
-    let total = (spec.points.len() * args.instances) as u64;
+    let all = spec.points.len() * args.instances;
+    let total = args.shard.map_or(all, |s| s.tasks(all).len()) as u64;
     let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
     bar.set_style(
         ProgressStyle::with_template(
@@ -72,10 +127,18 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         )
         .map_err(|e| e.to_string())?,
     );
-    bar.set_message(format!("fig {}", args.figure));
+    bar.set_message(match args.shard {
+        Some(s) => format!("fig {number} shard {s}"),
+        None => format!("fig {number}"),
+    });
     let start = Instant::now();
-    let go = || sweep::run(&spec, &methods, args.instances, args.seed, &|| bar.inc(1));
-    let rows = match args.threads {
+    let tick = || bar.inc(1);
+    let go = || match args.shard {
+        Some(s) => sweep::run_shard(&spec, &methods, args.instances, args.seed, s, &tick)
+            .map(|p| Outcome::Partial(Box::new(p))),
+        None => sweep::run(&spec, &methods, args.instances, args.seed, &tick).map(Outcome::Rows),
+    };
+    let outcome = match args.threads {
         Some(t) => rayon::ThreadPoolBuilder::new()
             .num_threads(t)
             .build()
@@ -86,25 +149,75 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
     .map_err(|e| e.to_string())?;
     bar.finish_and_clear();
     let wall = start.elapsed().as_secs_f64();
-    let csv = args.out.join(format!("fig{}.csv", args.figure));
-    sweep::write_csv(&rows, &csv).map_err(|e| e.to_string())?;
-    let ext = match args.format {
-        Format::Svg => "svg",
-        Format::Png => "png",
-    };
-    let charts = sweep::plot(&spec, &rows, &args.out, ext).map_err(|e| e.to_string())?;
+    let threads = args.threads.unwrap_or_else(rayon::current_num_threads);
+    match outcome {
+        Outcome::Partial(part) => {
+            let path = args.out.join(part.file_name());
+            part.write(&path).map_err(|e| e.to_string())?;
+            eprintln!(
+                "fig {number} shard {}: {} of {} instances, {} methods, {wall:.1} s wall on {threads} threads; wrote {}",
+                part.shard,
+                part.tasks.len(),
+                all,
+                methods.len(),
+                path.display()
+            );
+        }
+        Outcome::Rows(rows) => {
+            let (csv, charts) = sweep::write_outputs(&spec, &rows, &args.out, args.format.ext())
+                .map_err(|e| e.to_string())?;
+            eprintln!(
+                "fig {}: {} points x {} instances, {} methods, {:.1} s wall on {} threads; wrote {} and {} charts",
+                number,
+                spec.points.len(),
+                args.instances,
+                methods.len(),
+                wall,
+                threads,
+                csv.display(),
+                charts.len()
+            );
+            summary(&methods, &rows);
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+enum Outcome {
+    Rows(Vec<Row>),
+    Partial(Box<Partial>),
+}
+
+/// Runs `afala sweep merge`.
+fn merge(args: MergeArgs) -> Result<ExitCode, String> {
+    let parts: Vec<Partial> = args
+        .parts
+        .iter()
+        .map(|p| Partial::read(p))
+        .collect::<Result<_, _>>()
+        .map_err(|e| e.to_string())?;
+    let merged = sweep::merge(&parts).map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
+    let (csv, charts) =
+        sweep::write_outputs(&merged.spec, &merged.rows, &args.out, args.format.ext())
+            .map_err(|e| e.to_string())?;
     eprintln!(
-        "fig {}: {} points x {} instances, {} methods, {:.1} s wall on {} threads; wrote {} and {} charts",
-        args.figure,
-        spec.points.len(),
-        args.instances,
-        methods.len(),
-        wall,
-        args.threads.unwrap_or_else(rayon::current_num_threads),
+        "fig {}: merged {} shards ({} points x {} instances, {} methods); wrote {} and {} charts",
+        merged.spec.figure.number(),
+        parts.len(),
+        merged.spec.points.len(),
+        merged.instances,
+        merged.methods.len(),
         csv.display(),
         charts.len()
     );
-    for m in &methods {
+    summary(&merged.methods, &merged.rows);
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Per-method totals on stderr.
+fn summary(methods: &[MethodKind], rows: &[Row]) {
+    for m in methods {
         let mine: Vec<_> = rows.iter().filter(|r| r.method == *m).collect();
         let flips: usize = mine.iter().map(|r| r.flips).sum();
         let gross: usize = mine.iter().map(|r| r.gross).sum();
@@ -119,5 +232,4 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
             cpu
         );
     }
-    Ok(ExitCode::SUCCESS)
 }

@@ -1,0 +1,218 @@
+//! Running a sweep: every (point, instance) task in parallel, each giving
+//! one [`Cell`] per triangle rule × method, then [`aggregate`] folds the
+//! cells of each point into [`Row`]s in instance order.
+//!
+//! A single run, a shard ([`super::shard`]) and a merge of shards all go
+//! through [`run_tasks`] and [`aggregate`]: the rows of a merge are the rows
+//! of a single run because they are computed by the same fold over the same
+//! per-instance values in the same order.
+
+use std::time::Instant;
+
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use afala_core::methods::TriangleChoice;
+
+use crate::SimError;
+use crate::instance::Instance;
+use crate::methods::MethodKind;
+use crate::metrics::Metrics;
+use crate::seed::instance_seed;
+
+use super::row::Row;
+use super::spec::SweepSpec;
+
+/// One method run on one instance: its metrics (`None` when the method
+/// could not start), the wall time it took and the instance seed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Cell {
+    /// Metrics of the run, `None` when the method could not start.
+    pub metrics: Option<Metrics>,
+    /// Wall time of the method, seconds.
+    pub seconds: f64,
+    /// The instance seed (the CSV's `worst_seed` candidates).
+    pub seed: u64,
+}
+
+/// The triangle rule × method combinations of a sweep, in row order.
+pub fn combos(spec: &SweepSpec, methods: &[MethodKind]) -> Vec<(TriangleChoice, MethodKind)> {
+    spec.triangles
+        .iter()
+        .flat_map(|&t| methods.iter().map(move |&m| (t, m)))
+        .collect()
+}
+
+/// Runs task `t` of the sweep (point `t / instances`, instance
+/// `t % instances`) for every combination: one [`Cell`] per
+/// [`combos`] entry.
+///
+/// # Errors
+/// [`SimError::BadParameter`] for a configuration out of range.
+pub fn run_task(
+    spec: &SweepSpec,
+    methods: &[MethodKind],
+    instances: usize,
+    base_seed: u64,
+    task: usize,
+) -> Result<Vec<Cell>, SimError> {
+    let (p, k) = (task / instances, task % instances);
+    let point = &spec.points[p];
+    let seed = instance_seed(base_seed, point.index as u64, k as u64);
+    let inst = Instance::generate(&point.config, seed)?;
+    Ok(combos(spec, methods)
+        .iter()
+        .map(|&(t, m)| {
+            let start = Instant::now();
+            let metrics = inst.run(m, t, seed).ok().map(|r| r.metrics);
+            Cell {
+                metrics,
+                seconds: start.elapsed().as_secs_f64(),
+                seed,
+            }
+        })
+        .collect())
+}
+
+/// Runs the given tasks in parallel (rayon) and returns their cells in the
+/// order of `tasks`, whatever the number of threads. `progress` is called
+/// once per finished task (from worker threads).
+///
+/// # Errors
+/// The first task error, in task order.
+pub fn run_tasks(
+    spec: &SweepSpec,
+    methods: &[MethodKind],
+    instances: usize,
+    base_seed: u64,
+    tasks: &[usize],
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<Vec<Cell>>, SimError> {
+    let results: Vec<Result<Vec<Cell>, SimError>> = tasks
+        .par_iter()
+        .map(|&t| {
+            let cells = run_task(spec, methods, instances, base_seed, t);
+            progress();
+            cells
+        })
+        .collect();
+    results.into_iter().collect()
+}
+
+/// Folds the cells of every task (`per_task[p * instances + k]`, all
+/// `points × instances` of them, in task order) into one [`Row`] per
+/// point × combination.
+///
+/// # Panics
+/// If `per_task` does not hold `points × instances` tasks of
+/// `combos.len()` cells each.
+pub fn aggregate(
+    spec: &SweepSpec,
+    methods: &[MethodKind],
+    instances: usize,
+    per_task: &[Vec<Cell>],
+) -> Vec<Row> {
+    let combos = combos(spec, methods);
+    assert_eq!(per_task.len(), spec.points.len() * instances);
+    let mut rows = Vec::new();
+    for (p, point) in spec.points.iter().enumerate() {
+        for (c, &(triangle, method)) in combos.iter().enumerate() {
+            let cells: Vec<&Cell> = (0..instances)
+                .map(|k| &per_task[p * instances + k][c])
+                .collect();
+            let ok: Vec<&Metrics> = cells.iter().filter_map(|c| c.metrics.as_ref()).collect();
+            let evaluated: usize = ok.iter().map(|m| m.evaluated).sum();
+            let error_sum: f64 = ok.iter().map(|m| m.error_sum).sum();
+            let flips: usize = ok.iter().map(|m| m.flips).sum();
+            let cfg = &point.config;
+            rows.push(Row {
+                figure: spec.figure.number(),
+                panel: point.panel.clone(),
+                point: point.index,
+                x: point.x,
+                nodes: cfg.nodes,
+                radius: cfg.radius(),
+                delta: cfg.delta,
+                epsilon: cfg.eps(),
+                d_max: cfg.d_max,
+                triangle,
+                method,
+                instances,
+                failed: instances - ok.len(),
+                fraction: if instances == 0 {
+                    0.0
+                } else {
+                    ok.iter().map(|m| m.fraction).sum::<f64>() / instances as f64
+                },
+                mean_error: (evaluated > 0).then(|| error_sum / evaluated as f64),
+                flips,
+                flips_per_instance: if instances == 0 {
+                    0.0
+                } else {
+                    flips as f64 / instances as f64
+                },
+                gross: ok.iter().map(|m| m.gross).sum(),
+                evaluated,
+                max_error: ok.iter().map(|m| m.max_error).fold(0.0, f64::max),
+                worst_seed: cells
+                    .iter()
+                    .filter_map(|c| {
+                        c.metrics
+                            .as_ref()
+                            .filter(|m| m.evaluated > 0)
+                            .map(|m| (m.max_error, c.seed))
+                    })
+                    .max_by(|a, b| a.0.total_cmp(&b.0))
+                    .map(|(_, s)| s),
+                method_seconds: cells.iter().map(|c| c.seconds).sum(),
+            });
+        }
+    }
+    rows
+}
+
+/// Runs `spec` for `methods` with `instances` per point. `progress` is called
+/// once per finished instance (from worker threads).
+///
+/// # Errors
+/// [`SimError::BadParameter`] for a configuration out of range.
+pub fn run(
+    spec: &SweepSpec,
+    methods: &[MethodKind],
+    instances: usize,
+    base_seed: u64,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<Row>, SimError> {
+    let tasks: Vec<usize> = (0..spec.points.len() * instances).collect();
+    let per_task = run_tasks(spec, methods, instances, base_seed, &tasks, progress)?;
+    Ok(aggregate(spec, methods, instances, &per_task))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sweep::Figure;
+
+    #[test]
+    fn small_sweep_is_deterministic() {
+        let mut spec = SweepSpec::paper(Figure::Fig5);
+        spec.points.retain(|p| p.config.nodes == 50 && p.x <= 0.2);
+        let methods = [MethodKind::Tla, MethodKind::Sela, MethodKind::RobustQuad];
+        let a = run(&spec, &methods, 3, 1, &|| {}).unwrap();
+        let b = run(&spec, &methods, 3, 1, &|| {}).unwrap();
+        assert_eq!(a.len(), 3 * 2 * 3);
+        let strip = |v: &[Row]| {
+            v.iter()
+                .map(|r| Row {
+                    method_seconds: 0.0,
+                    ..r.clone()
+                })
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(strip(&a), strip(&b));
+        assert!(
+            a.iter()
+                .all(|r| r.fraction > 0.0 || r.failed == r.instances)
+        );
+    }
+}
