@@ -14,13 +14,10 @@ use std::io::{Read, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use afala_core::localizer::{
-    Localization, LocalizeStats, Localizer, LocalizerOptions, NodeStatus, UnlocalizedReason,
-};
-use afala_core::methods::{InitialTriangle, Point, TriangleChoice};
-use afala_core::network::{Network, NetworkSpec, NodeId};
-use afala_core::provenance::Provenance;
-use serde::Serialize;
+use afala_core::localizer::{Localization, Localizer, LocalizerOptions};
+use afala_core::methods::{InitialTriangle, TriangleChoice};
+use afala_core::network::{Network, NetworkSpec};
+use afala_core::report::{LocalizeReport, ReportSettings, TriangleRule};
 
 /// Arguments of `afala localize`.
 #[derive(Debug, clap::Args)]
@@ -86,7 +83,17 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
     let result = Localizer::new(options)
         .localize(&net, initial)
         .map_err(|e| e.to_string())?;
-    let out = report(&args, &net, &result);
+    let settings = ReportSettings {
+        input: args.input.display().to_string(),
+        triangle: match args.given {
+            Some(_) => TriangleRule::Given,
+            None => args.triangle.into(),
+        },
+        range: args.range,
+        seed: args.seed,
+        refine: !args.no_refine,
+    };
+    let out = LocalizeReport::new(&settings, &net, &result);
     if result.stats.inconsistent > 0 {
         eprintln!(
             "afala: warning: {} reference(s) were inconsistent: some measurement is outside ±ε, \
@@ -125,100 +132,6 @@ fn read_input(path: &PathBuf) -> Result<String, String> {
         Ok(s)
     } else {
         std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))
-    }
-}
-
-#[derive(Serialize)]
-struct NodeOut {
-    id: NodeId,
-    estimate: Option<Point>,
-    reference: Option<[NodeId; 3]>,
-    initial: bool,
-    provenance: Option<Provenance>,
-    unlocalized_reason: Option<UnlocalizedReason>,
-}
-
-#[derive(Serialize)]
-struct Params {
-    input: String,
-    nodes: usize,
-    edges: usize,
-    eps: f64,
-    triangle: &'static str,
-    range: Option<f64>,
-    seed: u64,
-    refine: bool,
-    initial: [NodeId; 3],
-}
-
-#[derive(Serialize)]
-struct Unlocalized {
-    too_few_localized_neighbors: usize,
-    always_ambiguous: usize,
-    inconsistent: usize,
-}
-
-#[derive(Serialize)]
-struct Metrics {
-    localized: usize,
-    fraction: f64,
-    unlocalized: Unlocalized,
-    stats: LocalizeStats,
-}
-
-#[derive(Serialize)]
-struct Report {
-    params: Params,
-    nodes: Vec<NodeOut>,
-    metrics: Metrics,
-}
-
-fn report(args: &Args, net: &Network, result: &Localization) -> Report {
-    let nodes = (0..net.len())
-        .map(|i| {
-            let (provenance, unlocalized_reason) = match &result.status[i] {
-                NodeStatus::Initial => (None, None),
-                NodeStatus::Localized(p) => (Some(*p), None),
-                NodeStatus::Unlocalized(r) => (None, Some(*r)),
-            };
-            NodeOut {
-                id: i,
-                estimate: result.estimates[i],
-                reference: result.provenance(i).map(|p| p.reference),
-                initial: result.initial.contains(&i),
-                provenance,
-                unlocalized_reason,
-            }
-        })
-        .collect();
-    let count =
-        |reason: UnlocalizedReason| result.unlocalized().filter(|&(_, r)| r == reason).count();
-    Report {
-        params: Params {
-            input: args.input.display().to_string(),
-            nodes: net.len(),
-            edges: net.edge_count(),
-            eps: net.eps(),
-            triangle: match (&args.given, args.triangle) {
-                (Some(_), _) => "given",
-                (None, choice) => choice.as_str(),
-            },
-            range: args.range,
-            seed: args.seed,
-            refine: !args.no_refine,
-            initial: result.initial,
-        },
-        nodes,
-        metrics: Metrics {
-            localized: result.localized(),
-            fraction: result.fraction(),
-            unlocalized: Unlocalized {
-                too_few_localized_neighbors: count(UnlocalizedReason::TooFewLocalizedNeighbors),
-                always_ambiguous: count(UnlocalizedReason::AlwaysAmbiguous),
-                inconsistent: count(UnlocalizedReason::Inconsistent),
-            },
-            stats: result.stats,
-        },
     }
 }
 

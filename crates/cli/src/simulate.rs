@@ -15,16 +15,14 @@
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::Instant;
 
-use afala_core::methods::{Point, TriangleChoice};
+use afala_core::methods::TriangleChoice;
 use afala_core::network::NodeId;
-use afala_sim::instance::{Instance, InstanceConfig};
 use afala_sim::methods::MethodKind;
 use afala_sim::metrics::flipped_nodes;
 use afala_sim::plot::{NetworkPicture, network_figure};
-use afala_sim::scenario::{DEFAULT_SIDE, Ranges};
-use serde::Serialize;
+use afala_sim::scenario::DEFAULT_SIDE;
+use afala_sim::simulate::SimulateParams;
 
 /// Arguments of `afala simulate`.
 #[derive(Debug, clap::Args)]
@@ -67,96 +65,21 @@ pub struct Args {
     pub plot: Option<PathBuf>,
 }
 
-#[derive(Serialize)]
-struct Params {
-    nodes: usize,
-    radius: f64,
-    delta: f64,
-    epsilon: f64,
-    dmax: f64,
-    eps: f64,
-    triangle: &'static str,
-    method: &'static str,
-    seed: u64,
-    side: f64,
-    initial: [NodeId; 3],
-    links: usize,
-}
-
-#[derive(Serialize)]
-struct NodeOut {
-    id: NodeId,
-    truth: Point,
-    estimate: Option<Point>,
-    reference: Option<[NodeId; 3]>,
-}
-
-#[derive(Serialize)]
-struct MetricsOut {
-    localized: usize,
-    fraction: f64,
-    mean_error: Option<f64>,
-    flips: usize,
-    gross: usize,
-}
-
-#[derive(Serialize)]
-struct Output {
-    params: Params,
-    nodes: Vec<NodeOut>,
-    metrics: MetricsOut,
-}
-
 /// Runs `afala simulate`.
 pub fn run(args: Args) -> Result<ExitCode, String> {
-    let config = InstanceConfig {
+    let params = SimulateParams {
         nodes: args.nodes,
-        side: args.side,
-        ranges: Ranges::Common(args.radius),
+        radius: args.radius,
         delta: args.delta,
-        e_max: args.epsilon,
-        d_max: args.dmax,
+        epsilon: args.epsilon,
+        dmax: args.dmax,
+        triangle: args.triangle,
+        method: args.method,
+        seed: args.seed,
+        side: args.side,
     };
-    let inst = Instance::generate(&config, args.seed).map_err(|e| e.to_string())?;
-    let start = Instant::now();
-    let run = inst
-        .run(args.method, args.triangle, args.seed)
-        .map_err(|e| e.to_string())?;
-    let elapsed = start.elapsed();
-    let truth = &inst.scenario.positions;
-    let m = &run.metrics;
-    let out = Output {
-        params: Params {
-            nodes: args.nodes,
-            radius: args.radius,
-            delta: args.delta,
-            epsilon: config.e_max(),
-            dmax: args.dmax,
-            eps: config.eps(),
-            triangle: args.triangle.as_str(),
-            method: args.method.name(),
-            seed: args.seed,
-            side: args.side,
-            initial: run.outcome.initial,
-            links: inst.network.edge_count(),
-        },
-        nodes: (0..truth.len())
-            .map(|i| NodeOut {
-                id: i,
-                truth: truth[i],
-                estimate: run.aligned[i],
-                reference: run.outcome.references[i],
-            })
-            .collect(),
-        metrics: MetricsOut {
-            localized: m.localized,
-            fraction: m.fraction,
-            mean_error: m.mean_error,
-            flips: m.flips,
-            gross: m.gross,
-        },
-    };
-    let json = serde_json::to_string(&out).map_err(|e| e.to_string())?;
+    let sim = params.run().map_err(|e| e.to_string())?;
+    let json = serde_json::to_string(&sim.report()).map_err(|e| e.to_string())?;
     let target = match (&args.json, &args.plot) {
         (Some(p), _) => Some(p.as_str()),
         (None, None) => Some("-"),
@@ -173,26 +96,12 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         None => {}
     }
     if let Some(path) = &args.plot {
+        let (inst, run) = (&sim.instance, &sim.run);
+        let truth = &inst.scenario.positions;
         let links: Vec<(NodeId, NodeId)> = inst.network.edges().map(|e| (e.a, e.b)).collect();
         let flipped = flipped_nodes(truth, &inst.network, &run.outcome);
-        let title = format!(
-            "{}: n = {}, r = {}, δ = {}, ε = {}{} — {} localized ({:.0}%), {} flips",
-            args.method,
-            args.nodes,
-            args.radius,
-            args.delta,
-            config.eps(),
-            if args.dmax > 0.0 {
-                format!(", d_max = {}", args.dmax)
-            } else {
-                String::new()
-            },
-            m.localized,
-            100.0 * m.fraction,
-            m.flips
-        );
         let pic = NetworkPicture {
-            title,
+            title: sim.title(),
             side: args.side,
             truth,
             estimates: &run.aligned,
@@ -202,24 +111,6 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         };
         network_figure(path, &pic).map_err(|e| e.to_string())?;
     }
-    eprintln!(
-        "{} on n={} r={} δ={} ε={} ({} triangle {:?}, seed {}): localized {}/{} ({:.1}%), mean error {}, flips {}, gross {}, {:.1} ms",
-        args.method,
-        args.nodes,
-        args.radius,
-        args.delta,
-        config.eps(),
-        args.triangle.as_str(),
-        run.outcome.initial,
-        args.seed,
-        m.localized,
-        m.nodes,
-        100.0 * m.fraction,
-        m.mean_error
-            .map_or("n/a".to_string(), |e| format!("{e:.4}")),
-        m.flips,
-        m.gross,
-        elapsed.as_secs_f64() * 1e3
-    );
+    eprintln!("{}", sim.summary());
     Ok(ExitCode::SUCCESS)
 }

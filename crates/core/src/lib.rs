@@ -28,6 +28,7 @@ pub mod network;
 mod outcome;
 pub mod point;
 pub mod provenance;
+pub mod report;
 pub mod rigid;
 pub mod triangle;
 mod verdict;

@@ -36,6 +36,7 @@ pub mod motion;
 pub mod plot;
 pub mod scenario;
 pub mod seed;
+pub mod simulate;
 pub mod sweep;
 
 use thiserror::Error;

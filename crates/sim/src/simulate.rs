@@ -1,0 +1,265 @@
+//! One random network of the paper's §V, generated, localized by one method
+//! and reported: what `afala simulate` and the Python package's
+//! `afala.simulate` both run, so the same seed gives the same network, the
+//! same triangle and the same JSON.
+//!
+//! ```
+//! use afala_core::methods::TriangleChoice;
+//! use afala_sim::methods::MethodKind;
+//! use afala_sim::simulate::SimulateParams;
+//! let params = SimulateParams { seed: 3, ..SimulateParams::new(60, 30.0, 0.2) };
+//! let sim = params.run()?;
+//! let json = serde_json::to_string(&sim.report())?;
+//! assert!(json.starts_with(r#"{"params":{"nodes":60,"radius":30.0,"#));
+//! assert_eq!(sim.report().metrics.flips, 0);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+use std::time::{Duration, Instant};
+
+use serde::{Deserialize, Serialize};
+
+use afala_core::methods::{Point, TriangleChoice};
+use afala_core::network::NodeId;
+
+use crate::SimError;
+use crate::instance::{Instance, InstanceConfig, Run};
+use crate::methods::MethodKind;
+use crate::scenario::{DEFAULT_SIDE, Ranges};
+
+/// The parameters of `afala simulate` (same names, same defaults).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SimulateParams {
+    /// Number of nodes, uniform in the side × side square.
+    pub nodes: usize,
+    /// Common communication range.
+    pub radius: f64,
+    /// Standard deviation δ of the measurement error.
+    pub delta: f64,
+    /// Clip bound e_max (`None`: δ).
+    pub epsilon: Option<f64>,
+    /// Largest motion per time unit.
+    pub dmax: f64,
+    /// Initial triangle rule.
+    pub triangle: TriangleChoice,
+    /// Localization method.
+    pub method: MethodKind,
+    /// Seed of the scenario, the errors and the triangle choice.
+    pub seed: u64,
+    /// Side of the square.
+    pub side: f64,
+}
+
+impl SimulateParams {
+    /// `nodes` nodes, range `radius`, error `delta`; every other parameter
+    /// at the CLI's default (special triangle, afala, seed 0, side 100, no
+    /// motion, e_max = δ).
+    pub fn new(nodes: usize, radius: f64, delta: f64) -> Self {
+        Self {
+            nodes,
+            radius,
+            delta,
+            epsilon: None,
+            dmax: 0.0,
+            triangle: TriangleChoice::Special,
+            method: MethodKind::Afala,
+            seed: 0,
+            side: DEFAULT_SIDE,
+        }
+    }
+
+    /// The instance configuration.
+    pub fn config(&self) -> InstanceConfig {
+        InstanceConfig {
+            nodes: self.nodes,
+            side: self.side,
+            ranges: Ranges::Common(self.radius),
+            delta: self.delta,
+            e_max: self.epsilon,
+            d_max: self.dmax,
+        }
+    }
+
+    /// Generates the instance and runs the method on it.
+    ///
+    /// # Errors
+    /// [`SimError::BadParameter`] naming a parameter out of range, or
+    /// [`SimError::Method`] when the method cannot start.
+    pub fn run(&self) -> Result<Simulation, SimError> {
+        let instance = Instance::generate(&self.config(), self.seed)?;
+        let start = Instant::now();
+        let run = instance.run(self.method, self.triangle, self.seed)?;
+        Ok(Simulation {
+            params: self.clone(),
+            elapsed: start.elapsed(),
+            instance,
+            run,
+        })
+    }
+}
+
+/// A generated instance and one method's run on it.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    /// The parameters.
+    pub params: SimulateParams,
+    /// The instance (truth and measured network).
+    pub instance: Instance,
+    /// The method's run (estimates aligned to the truth, metrics).
+    pub run: Run,
+    /// Wall time of the method.
+    pub elapsed: Duration,
+}
+
+/// `params` of the simulate report.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SimParamsReport {
+    /// Nodes.
+    pub nodes: usize,
+    /// Range.
+    pub radius: f64,
+    /// δ.
+    pub delta: f64,
+    /// e_max actually used.
+    pub epsilon: f64,
+    /// d_max.
+    pub dmax: f64,
+    /// ε told to the methods.
+    pub eps: f64,
+    /// Triangle rule.
+    pub triangle: TriangleChoice,
+    /// Method name.
+    pub method: &'static str,
+    /// Seed.
+    pub seed: u64,
+    /// Side.
+    pub side: f64,
+    /// The initial triangle used.
+    pub initial: [NodeId; 3],
+    /// Measured links.
+    pub links: usize,
+}
+
+/// One node of the simulate report.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SimNodeReport {
+    /// Node id.
+    pub id: NodeId,
+    /// True position.
+    pub truth: Point,
+    /// Estimate in the truth frame, `null` when unlocalized.
+    pub estimate: Option<Point>,
+    /// The reference that decided its side.
+    pub reference: Option<[NodeId; 3]>,
+}
+
+/// `metrics` of the simulate report.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SimMetricsReport {
+    /// Localized nodes.
+    pub localized: usize,
+    /// Localized fraction.
+    pub fraction: f64,
+    /// Mean error of localized non-initial nodes.
+    pub mean_error: Option<f64>,
+    /// Flipped nodes.
+    pub flips: usize,
+    /// Gross errors (> r/2).
+    pub gross: usize,
+}
+
+/// The JSON report of `afala simulate`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SimulateReport {
+    /// Parameters and what they resolved to.
+    pub params: SimParamsReport,
+    /// Per node, by id.
+    pub nodes: Vec<SimNodeReport>,
+    /// Metrics.
+    pub metrics: SimMetricsReport,
+}
+
+impl Simulation {
+    /// The report `afala simulate` writes.
+    pub fn report(&self) -> SimulateReport {
+        let (p, config) = (&self.params, self.params.config());
+        let truth = &self.instance.scenario.positions;
+        let m = &self.run.metrics;
+        SimulateReport {
+            params: SimParamsReport {
+                nodes: p.nodes,
+                radius: p.radius,
+                delta: p.delta,
+                epsilon: config.e_max(),
+                dmax: p.dmax,
+                eps: config.eps(),
+                triangle: p.triangle,
+                method: p.method.name(),
+                seed: p.seed,
+                side: p.side,
+                initial: self.run.outcome.initial,
+                links: self.instance.network.edge_count(),
+            },
+            nodes: (0..truth.len())
+                .map(|i| SimNodeReport {
+                    id: i,
+                    truth: truth[i],
+                    estimate: self.run.aligned[i],
+                    reference: self.run.outcome.references[i],
+                })
+                .collect(),
+            metrics: SimMetricsReport {
+                localized: m.localized,
+                fraction: m.fraction,
+                mean_error: m.mean_error,
+                flips: m.flips,
+                gross: m.gross,
+            },
+        }
+    }
+
+    /// The title of the network picture.
+    pub fn title(&self) -> String {
+        let (p, m) = (&self.params, &self.run.metrics);
+        format!(
+            "{}: n = {}, r = {}, δ = {}, ε = {}{} — {} localized ({:.0}%), {} flips",
+            p.method,
+            p.nodes,
+            p.radius,
+            p.delta,
+            p.config().eps(),
+            if p.dmax > 0.0 {
+                format!(", d_max = {}", p.dmax)
+            } else {
+                String::new()
+            },
+            m.localized,
+            100.0 * m.fraction,
+            m.flips
+        )
+    }
+
+    /// The one-line summary `afala simulate` prints on stderr.
+    pub fn summary(&self) -> String {
+        let (p, m) = (&self.params, &self.run.metrics);
+        format!(
+            "{} on n={} r={} δ={} ε={} ({} triangle {:?}, seed {}): localized {}/{} ({:.1}%), mean error {}, flips {}, gross {}, {:.1} ms",
+            p.method,
+            p.nodes,
+            p.radius,
+            p.delta,
+            p.config().eps(),
+            p.triangle.as_str(),
+            self.run.outcome.initial,
+            p.seed,
+            m.localized,
+            m.nodes,
+            100.0 * m.fraction,
+            m.mean_error
+                .map_or("n/a".to_string(), |e| format!("{e:.4}")),
+            m.flips,
+            m.gross,
+            self.elapsed.as_secs_f64() * 1e3
+        )
+    }
+}
