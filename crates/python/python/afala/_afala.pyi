@@ -1,0 +1,155 @@
+"""Type stubs of the extension module afala._afala (see the docstrings)."""
+
+from os import PathLike
+from typing import Any, Dict, List, Literal, Optional, Sequence, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+Triangle = Union[Literal["special", "random"], Tuple[int, int, int]]
+Refine = Union[bool, Literal["local", "none", "global"]]
+Verdict = Literal["same", "opposite", "ambiguous", "inconsistent"]
+
+class Localization:
+    """The result of :func:`localize`."""
+
+    @property
+    def estimates(self) -> npt.NDArray[np.float64]:
+        """n × 2 estimates in the network frame, NaN rows where unlocalized."""
+    @property
+    def status(self) -> List[Literal["initial", "localized", "unlocalized"]]: ...
+    @property
+    def reason(
+        self,
+    ) -> List[Optional[Literal["too_few_localized_neighbors", "always_ambiguous", "inconsistent"]]]: ...
+    @property
+    def provenance(self) -> List[Optional[Dict[str, Any]]]:
+        """Per node: reference, theorem, verdict, same, opposite, config, step."""
+    @property
+    def initial(self) -> Tuple[int, int, int]: ...
+    @property
+    def stats(self) -> Dict[str, int]: ...
+    @property
+    def localized(self) -> int: ...
+    @property
+    def fraction(self) -> float: ...
+    def to_dict(self) -> Dict[str, Any]:
+        """Equal to the parsed JSON of ``afala localize``."""
+    def to_json(self) -> str:
+        """The JSON ``afala localize`` writes, without the final newline."""
+
+def localize(
+    n: int,
+    edges: npt.ArrayLike,
+    distances: npt.ArrayLike,
+    eps: Optional[float] = None,
+    *,
+    e_max: Optional[float] = None,
+    d_max: Optional[float] = None,
+    bounds: Optional[npt.ArrayLike] = None,
+    ranges: Optional[npt.ArrayLike] = None,
+    triangle: Optional[Triangle] = None,
+    seed: int = 0,
+    range: Optional[float] = None,
+    refine: Optional[Refine] = None,
+    input: str = "<numpy>",
+) -> Localization:
+    """Localize a measured network (edges m × 2 ids, distances m floats).
+
+    ``bounds``, ``ranges`` and ``refine="global"`` raise NotImplementedError
+    until the library supports them.
+    """
+
+def check(
+    eps: float,
+    op: float,
+    oq: float,
+    pq: float,
+    oi: float,
+    pi: float,
+    qi: Optional[float] = None,
+    range_lower: Optional[float] = None,
+    *,
+    method: Literal["exact", "grid"] = "exact",
+    tolerance: float = 0.0025,
+) -> Dict[str, Any]:
+    """One side decision: {"verdict", "same", "opposite"} as ``afala check``."""
+
+def check_many(
+    eps: npt.ArrayLike,
+    op: npt.ArrayLike,
+    oq: npt.ArrayLike,
+    pq: npt.ArrayLike,
+    oi: npt.ArrayLike,
+    pi: npt.ArrayLike,
+    qi: Optional[npt.ArrayLike] = None,
+    range_lower: Optional[npt.ArrayLike] = None,
+    *,
+    method: Literal["exact", "grid"] = "exact",
+    tolerance: float = 0.0025,
+) -> Dict[str, npt.NDArray[Any]]:
+    """Vectorized :func:`check`: "verdict" (str array), "same"/"opposite" (k × 2)."""
+
+class Simulation:
+    """A simulated network and one method's result (see :func:`simulate`)."""
+
+    @property
+    def nodes(self) -> int: ...
+    @property
+    def truth(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def edges(self) -> npt.NDArray[np.int64]: ...
+    @property
+    def distances(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def eps(self) -> float: ...
+    @property
+    def estimates(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def references(self) -> List[Optional[Tuple[int, int, int]]]: ...
+    @property
+    def initial(self) -> Tuple[int, int, int]: ...
+    @property
+    def metrics(self) -> Dict[str, Any]: ...
+    @property
+    def summary(self) -> str: ...
+    def to_dict(self) -> Dict[str, Any]:
+        """Equal to the parsed JSON of ``afala simulate``."""
+    def to_json(self) -> str: ...
+
+def simulate(
+    nodes: int,
+    radius: float,
+    delta: float,
+    *,
+    epsilon: Optional[float] = None,
+    dmax: float = 0.0,
+    triangle: Literal["special", "random"] = "special",
+    method: Literal["afala", "afala-grid", "tla", "sela", "robust-quad"] = "afala",
+    seed: int = 0,
+    side: float = 100.0,
+) -> Simulation:
+    """One random network, as ``afala simulate`` (same seed, same network)."""
+
+def sweep_shard(
+    figure: int,
+    shard: int,
+    count: int,
+    *,
+    instances: int = 100,
+    seed: int = 1,
+    methods: Optional[Sequence[str]] = None,
+    out: Union[str, PathLike[str]] = ".",
+    threads: Optional[int] = None,
+) -> str:
+    """Run shard ``shard`` of ``count`` of a figure; returns the partial file's path."""
+
+def sweep_merge(
+    parts: Sequence[Union[str, PathLike[str]]],
+    *,
+    out: Union[str, PathLike[str]] = ".",
+    format: Literal["svg", "png"] = "svg",
+) -> str:
+    """Merge the partials of all shards into fig{N}.csv and charts; returns the CSV path."""

@@ -1,0 +1,194 @@
+//! `afala.check` and `afala.check_many`: side decisions of single local
+//! configurations, with the library's criteria and the `afala check`
+//! request/response types.
+
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray2};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use rayon::prelude::*;
+
+use afala_core::check::{Request, Response};
+use afala_core::criterion::{Criterion, Exact, Grid, RegionCache};
+use afala_geom::{DistanceBounds, Tolerance};
+
+use crate::arrays::{floats, json_value};
+use crate::errors::value_error;
+
+/// Configurations decided in order by one thread, sharing a region cache
+/// (as `afala check` does).
+const CHUNK: usize = 64;
+
+fn criterion(method: &str, tolerance: f64) -> PyResult<Box<dyn Criterion + Sync>> {
+    if !(tolerance.is_finite() && tolerance > 0.0) {
+        return Err(value_error(format!(
+            "tolerance must be a positive number, got {tolerance}"
+        )));
+    }
+    match method {
+        "exact" => Ok(Box::new(Exact::with_tolerance(Tolerance::RelativeToEps(
+            tolerance,
+        )))),
+        "grid" => Ok(Box::new(Grid)),
+        other => Err(value_error(format!(
+            "method {other:?}: expected \"exact\" or \"grid\""
+        ))),
+    }
+}
+
+fn decide(
+    criterion: &dyn Criterion,
+    req: &Request,
+    cache: &mut RegionCache,
+) -> Result<Response, String> {
+    let cfg = req.config()?;
+    criterion
+        .decide_cached(&cfg, cache)
+        .map(Response::from)
+        .map_err(|e| e.to_string())
+}
+
+/// Decides one configuration: where node i lies relative to q across line
+/// o–p. Give exactly one of `qi` (q and i are neighbours: Theorem 2) and
+/// `range_lower` (D_qi, they are not: Theorem 1). Returns the dict
+/// `afala check` prints: verdict ("same", "opposite", "ambiguous",
+/// "inconsistent") and the certified bounds "same"/"opposite"
+/// ({"min", "max"} or None). A provenance's "config" is a valid input:
+/// `afala.check(**prov["config"])`.
+///
+/// `method="grid"` is the paper's sampled test (not certified);
+/// `tolerance` the polygonization tolerance as a fraction of eps.
+///
+/// >>> import afala
+/// >>> afala.check(eps=0.2, op=20.1, oq=18.0, pq=15.2, oi=17.3, pi=12.0, range_lower=19.5)["verdict"]
+/// 'opposite'
+#[pyfunction]
+#[pyo3(signature = (eps, op, oq, pq, oi, pi, qi=None, range_lower=None, *, method="exact", tolerance=1.0/400.0))]
+#[allow(clippy::too_many_arguments)] // mirrors the check protocol's fields
+pub fn check<'py>(
+    py: Python<'py>,
+    eps: f64,
+    op: f64,
+    oq: f64,
+    pq: f64,
+    oi: f64,
+    pi: f64,
+    qi: Option<f64>,
+    range_lower: Option<f64>,
+    method: &str,
+    tolerance: f64,
+) -> PyResult<Bound<'py, PyAny>> {
+    let c = criterion(method, tolerance)?;
+    let req = Request {
+        eps,
+        op,
+        oq,
+        pq,
+        oi,
+        pi,
+        qi,
+        range_lower,
+    };
+    let response = py
+        .detach(|| decide(c.as_ref(), &req, &mut RegionCache::default()))
+        .map_err(value_error)?;
+    json_value(py, &response)
+}
+
+fn bounds_row(a: &mut Array2<f64>, k: usize, b: Option<DistanceBounds>) {
+    if let Some(b) = b {
+        a[[k, 0]] = b.min;
+        a[[k, 1]] = b.max;
+    }
+}
+
+/// Decides many configurations at once (in parallel, GIL released).
+///
+/// Every argument is an array (or a scalar), broadcast together by numpy.
+/// Per row give exactly one of `qi` and `range_lower`: NaN (or None for a
+/// whole argument) marks "not given". Returns a dict with "verdict" (array
+/// of str), "same" and "opposite" (k × 2 arrays of [min, max], NaN where
+/// that region is empty). Raises ValueError naming the first invalid row.
+///
+/// >>> import afala, numpy as np
+/// >>> r = afala.check_many(0.2, 20.1, 18.0, 15.2, 17.3, 12.0,
+/// ...                      range_lower=np.array([19.5, np.nan]), qi=np.array([np.nan, 3.2]))
+/// >>> list(r["verdict"])
+/// ['opposite', 'same']
+#[pyfunction]
+#[pyo3(signature = (eps, op, oq, pq, oi, pi, qi=None, range_lower=None, *, method="exact", tolerance=1.0/400.0))]
+#[allow(clippy::too_many_arguments)] // mirrors the check protocol's fields
+pub fn check_many<'py>(
+    py: Python<'py>,
+    eps: &Bound<'py, PyAny>,
+    op: &Bound<'py, PyAny>,
+    oq: &Bound<'py, PyAny>,
+    pq: &Bound<'py, PyAny>,
+    oi: &Bound<'py, PyAny>,
+    pi: &Bound<'py, PyAny>,
+    qi: Option<&Bound<'py, PyAny>>,
+    range_lower: Option<&Bound<'py, PyAny>>,
+    method: &str,
+    tolerance: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let c = criterion(method, tolerance)?;
+    let nan = f64::NAN.into_pyobject(py)?.into_any();
+    let qi = qi.cloned().unwrap_or_else(|| nan.clone());
+    let range_lower = range_lower.cloned().unwrap_or(nan);
+    // numpy broadcasts; the values are then plain columns.
+    let np = py.import("numpy")?;
+    let args = (eps, op, oq, pq, oi, pi, &qi, &range_lower);
+    let cols = np
+        .call_method1("broadcast_arrays", args)
+        .map_err(|e| value_error(format!("the arguments do not broadcast together: {e}")))?;
+    let names = ["eps", "op", "oq", "pq", "oi", "pi", "qi", "range_lower"];
+    let cols: Vec<Vec<f64>> = names
+        .iter()
+        .enumerate()
+        .map(|(k, name)| floats(&cols.get_item(k)?, name))
+        .collect::<PyResult<_>>()?;
+    let given = |v: f64| (!v.is_nan()).then_some(v);
+    let requests: Vec<Request> = (0..cols[0].len())
+        .map(|k| Request {
+            eps: cols[0][k],
+            op: cols[1][k],
+            oq: cols[2][k],
+            pq: cols[3][k],
+            oi: cols[4][k],
+            pi: cols[5][k],
+            qi: given(cols[6][k]),
+            range_lower: given(cols[7][k]),
+        })
+        .collect();
+    let c = c.as_ref();
+    let answers: Vec<Result<Response, String>> = py.detach(|| {
+        requests
+            .par_chunks(CHUNK)
+            .flat_map_iter(|chunk| {
+                let mut cache = RegionCache::default();
+                chunk
+                    .iter()
+                    .map(|r| decide(c, r, &mut cache))
+                    .collect::<Vec<_>>()
+            })
+            .collect()
+    });
+    let k = answers.len();
+    let (mut same, mut opposite) = (
+        Array2::from_elem((k, 2), f64::NAN),
+        Array2::from_elem((k, 2), f64::NAN),
+    );
+    let mut verdicts = Vec::with_capacity(k);
+    for (row, a) in answers.into_iter().enumerate() {
+        let r = a.map_err(|e| value_error(format!("configuration {row}: {e}")))?;
+        verdicts.push(r.verdict.as_str());
+        bounds_row(&mut same, row, r.same);
+        bounds_row(&mut opposite, row, r.opposite);
+    }
+    let out = PyDict::new(py);
+    out.set_item("verdict", np.call_method1("array", (verdicts, "U12"))?)?;
+    let same: Bound<'py, PyArray2<f64>> = same.into_pyarray(py);
+    out.set_item("same", same)?;
+    out.set_item("opposite", opposite.into_pyarray(py))?;
+    Ok(out)
+}

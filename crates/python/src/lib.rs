@@ -1,0 +1,40 @@
+//! Python bindings of afala: the extension module `afala._afala`, re-exported
+//! as `afala` by `python/afala/__init__.py`.
+//!
+//! Every function converts its numpy/Python arguments, calls the Rust
+//! library with the GIL released, and converts the result back; nothing of
+//! the method is re-implemented here. The JSON a result's `to_dict()`
+//! returns is the library's report type, the same one the `afala` command
+//! writes ([`afala_core::report`], [`afala_sim::simulate`]).
+//!
+//! Errors: invalid input raises `ValueError` with the library's message
+//! (which names the offending edge, node or parameter); an option the
+//! library does not support yet raises `NotImplementedError` naming it.
+// pyo3's macros expand to unsafe FFI glue inside this crate, so
+// `forbid(unsafe_code)` cannot compile; `deny` still rejects any unsafe
+// block written by hand here (the macro output carries its own allow).
+#![deny(unsafe_code)]
+
+use pyo3::prelude::*;
+
+mod arrays;
+mod check;
+mod errors;
+mod localize;
+mod simulate;
+mod sweep;
+
+/// The extension module.
+#[pymodule]
+fn _afala(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add_function(wrap_pyfunction!(localize::localize, m)?)?;
+    m.add_class::<localize::Localization>()?;
+    m.add_function(wrap_pyfunction!(check::check, m)?)?;
+    m.add_function(wrap_pyfunction!(check::check_many, m)?)?;
+    m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
+    m.add_class::<simulate::Simulation>()?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_shard, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_merge, m)?)?;
+    Ok(())
+}

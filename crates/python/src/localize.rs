@@ -1,0 +1,283 @@
+//! `afala.localize`: a measured network from numpy arrays, localized by the
+//! library's [`Localizer`]; the result carries the library's report, the
+//! same value `afala localize` writes as JSON.
+
+use numpy::PyArray2;
+use pyo3::exceptions::PyTypeError;
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyString};
+
+use afala_core::localizer::{Localizer, LocalizerOptions, NodeStatus};
+use afala_core::methods::{InitialTriangle, TriangleChoice};
+use afala_core::network::{Edge, ErrorBound, Network, NetworkSpec};
+use afala_core::report::{LocalizeReport, ReportSettings, TriangleRule};
+
+use crate::arrays::{floats, id_pairs, json_value, points};
+use crate::errors::{not_yet, value_error};
+
+/// The result of [`localize`]: estimates, per-node status, provenance and
+/// the full report.
+#[pyclass(frozen, module = "afala")]
+pub struct Localization {
+    report: LocalizeReport,
+    status: Vec<&'static str>,
+}
+
+#[pymethods]
+impl Localization {
+    /// n × 2 float array of estimates in the network frame (o of the
+    /// initial triangle at the origin, p on +x, q above); NaN rows for
+    /// unlocalized nodes.
+    #[getter]
+    fn estimates<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let e: Vec<_> = self.report.nodes.iter().map(|n| n.estimate).collect();
+        points(py, &e)
+    }
+
+    /// Per node: "initial", "localized" or "unlocalized".
+    #[getter]
+    fn status(&self) -> Vec<&'static str> {
+        self.status.clone()
+    }
+
+    /// Per node: why it is unlocalized ("too_few_localized_neighbors",
+    /// "always_ambiguous", "inconsistent"), None otherwise.
+    #[getter]
+    fn reason(&self) -> Vec<Option<&'static str>> {
+        self.report
+            .nodes
+            .iter()
+            .map(|n| n.unlocalized_reason)
+            .collect()
+    }
+
+    /// Per node: the decision that placed it (dict with reference, theorem,
+    /// verdict, same, opposite, config, step), None for the initial
+    /// triangle and unlocalized nodes. `afala.check(**p["config"])`
+    /// re-decides it.
+    #[getter]
+    fn provenance<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let p: Vec<_> = self.report.nodes.iter().map(|n| &n.provenance).collect();
+        json_value(py, &p)
+    }
+
+    /// The initial triangle (o, p, q).
+    #[getter]
+    fn initial(&self) -> (usize, usize, usize) {
+        let [o, p, q] = self.report.params.initial;
+        (o, p, q)
+    }
+
+    /// Work counters of the localizer (dict).
+    #[getter]
+    fn stats<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        json_value(py, &self.report.metrics.stats)
+    }
+
+    /// Number of localized nodes (initial triangle included).
+    #[getter]
+    fn localized(&self) -> usize {
+        self.report.metrics.localized
+    }
+
+    /// Localized fraction.
+    #[getter]
+    fn fraction(&self) -> f64 {
+        self.report.metrics.fraction
+    }
+
+    /// The report as a dict: equal to the parsed JSON of `afala localize`
+    /// for the same network and options.
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        json_value(py, &self.report)
+    }
+
+    /// The report as JSON text, byte for byte what `afala localize` writes
+    /// (without the trailing newline).
+    fn to_json(&self) -> PyResult<String> {
+        serde_json::to_string(&self.report).map_err(value_error)
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "<afala.Localization: {} of {} nodes localized, initial {:?}>",
+            self.report.metrics.localized, self.report.params.nodes, self.report.params.initial
+        )
+    }
+}
+
+/// The initial triangle argument: "special", "random" or (o, p, q).
+fn initial_triangle(
+    triangle: &Bound<'_, PyAny>,
+    seed: u64,
+    range: Option<f64>,
+) -> PyResult<(InitialTriangle, TriangleRule)> {
+    if triangle.is_instance_of::<PyString>() {
+        let name: String = triangle.extract()?;
+        let (choice, rule) = match name.as_str() {
+            "special" => (TriangleChoice::Special, TriangleRule::Special),
+            "random" => (TriangleChoice::Random, TriangleRule::Random),
+            other => {
+                return Err(value_error(format!(
+                    "triangle {other:?}: expected \"special\", \"random\" or three node ids (o, p, q)"
+                )));
+            }
+        };
+        return Ok((
+            InitialTriangle::Choose {
+                choice,
+                seed,
+                range,
+            },
+            rule,
+        ));
+    }
+    let (o, p, q): (usize, usize, usize) = triangle.extract().map_err(|_| {
+        PyTypeError::new_err("triangle must be \"special\", \"random\" or three node ids (o, p, q)")
+    })?;
+    Ok((InitialTriangle::Given([o, p, q]), TriangleRule::Given))
+}
+
+/// The refine argument: True/"local" (least-squares refinement and
+/// polishing, the library's default), False/"none"; "global" is issue 10.
+fn refine_mode(refine: &Bound<'_, PyAny>) -> PyResult<bool> {
+    if let Ok(b) = refine.cast::<PyBool>() {
+        return Ok(b.is_true());
+    }
+    match refine.extract::<String>().ok().as_deref() {
+        Some("local") => Ok(true),
+        Some("none") => Ok(false),
+        Some("global") => Err(not_yet(
+            "refine=\"global\" (a global side-keeping solve)",
+            "issue 10",
+        )),
+        _ => Err(value_error(format!(
+            "refine {}: expected True, False, \"local\" or \"none\"",
+            refine.repr()?
+        ))),
+    }
+}
+
+/// Localizes a measured network.
+///
+/// `edges` is an m × 2 integer array of node ids (0..n), `distances` the m
+/// measured distances, each within ±eps of the truth. Every pair within
+/// range must be measured: Theorem 1 reads a missing edge as "out of
+/// range". Give `eps`, or `e_max` and `d_max` (eps = e_max + d_max).
+///
+/// `triangle` is "special" (acute, edges > 4/5 of `range`, by default the
+/// largest distance), "random" (drawn with `seed`) or (o, p, q).
+/// `refine`: True or "local" (default), False or "none".
+///
+/// Not in the library yet, accepted and refused with NotImplementedError:
+/// `bounds` (per-edge error intervals, issue 14), `ranges` (per-node
+/// ranges, issue 14), `refine="global"` (issue 10).
+///
+/// `input` is recorded as `params.input` (the CLI records its `--input`
+/// path there). Raises ValueError naming the offending edge or node.
+///
+/// >>> import afala
+/// >>> sim = afala.simulate(nodes=60, radius=30, delta=0.2, seed=3)
+/// >>> res = afala.localize(sim.nodes, sim.edges, sim.distances, eps=sim.eps)
+/// >>> res.estimates.shape
+/// (60, 2)
+#[pyfunction]
+#[pyo3(signature = (n, edges, distances, eps=None, *, e_max=None, d_max=None, bounds=None,
+                    ranges=None, triangle=None, seed=0, range=None, refine=None, input="<numpy>"))]
+#[allow(clippy::too_many_arguments)] // mirrors the Python keyword arguments
+pub fn localize(
+    py: Python<'_>,
+    n: usize,
+    edges: &Bound<'_, PyAny>,
+    distances: &Bound<'_, PyAny>,
+    eps: Option<f64>,
+    e_max: Option<f64>,
+    d_max: Option<f64>,
+    bounds: Option<&Bound<'_, PyAny>>,
+    ranges: Option<&Bound<'_, PyAny>>,
+    triangle: Option<&Bound<'_, PyAny>>,
+    seed: u64,
+    range: Option<f64>,
+    refine: Option<&Bound<'_, PyAny>>,
+    input: &str,
+) -> PyResult<Localization> {
+    if bounds.is_some_and(|b| !b.is_none()) {
+        return Err(not_yet("bounds (per-edge error intervals)", "issue 14"));
+    }
+    if ranges.is_some_and(|r| !r.is_none()) {
+        return Err(not_yet(
+            "ranges (per-node communication ranges)",
+            "issue 14",
+        ));
+    }
+    let bound = match (eps, e_max, d_max) {
+        (Some(eps), None, None) => ErrorBound::Eps { eps },
+        (None, Some(e_max), d_max) => ErrorBound::Motion {
+            e_max,
+            d_max: d_max.unwrap_or(0.0),
+        },
+        (None, None, _) => return Err(value_error("give eps, or e_max (and d_max)")),
+        _ => return Err(value_error("give eps or e_max/d_max, not both")),
+    };
+    let pairs = id_pairs(edges, "edges")?;
+    let dist = floats(distances, "distances")?;
+    if pairs.len() != dist.len() {
+        return Err(value_error(format!(
+            "edges has {} rows but distances has {} values",
+            pairs.len(),
+            dist.len()
+        )));
+    }
+    let spec = NetworkSpec {
+        nodes: n,
+        bound,
+        edges: pairs
+            .iter()
+            .zip(&dist)
+            .map(|(&[a, b], &distance)| Edge { a, b, distance })
+            .collect(),
+    };
+    let refine = match refine {
+        Some(r) => refine_mode(r)?,
+        None => true,
+    };
+    let (initial, rule) = match triangle {
+        Some(t) => initial_triangle(t, seed, range)?,
+        None => (
+            InitialTriangle::Choose {
+                choice: TriangleChoice::Special,
+                seed,
+                range,
+            },
+            TriangleRule::Special,
+        ),
+    };
+    let settings = ReportSettings {
+        input: input.to_string(),
+        triangle: rule,
+        range,
+        seed,
+        refine,
+    };
+    let options = LocalizerOptions {
+        refine,
+        ..LocalizerOptions::default()
+    };
+    let report = py.detach(|| {
+        let net = Network::from_spec(&spec).map_err(|e| e.to_string())?;
+        let result = Localizer::new(options)
+            .localize(&net, initial)
+            .map_err(|e| e.to_string())?;
+        Ok::<_, String>((LocalizeReport::new(&settings, &net, &result), result.status))
+    });
+    let (report, status) = report.map_err(value_error)?;
+    let status = status
+        .iter()
+        .map(|s| match s {
+            NodeStatus::Initial => "initial",
+            NodeStatus::Localized(_) => "localized",
+            NodeStatus::Unlocalized(_) => "unlocalized",
+        })
+        .collect();
+    Ok(Localization { report, status })
+}
