@@ -10,10 +10,9 @@
 //! Errors: invalid input raises `ValueError` with the library's message
 //! (which names the offending edge, node or parameter); an option the
 //! library does not support yet raises `NotImplementedError` naming it.
-// pyo3's macros expand to unsafe FFI glue inside this crate, so
-// `forbid(unsafe_code)` cannot compile; `deny` still rejects any unsafe
-// block written by hand here (the macro output carries its own allow).
-#![deny(unsafe_code)]
+// pyo3's macros keep their FFI glue's unsafe code out of this crate's
+// own lint scope, so the crate itself can forbid it.
+#![forbid(unsafe_code)]
 
 use pyo3::prelude::*;
 
