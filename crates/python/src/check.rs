@@ -8,8 +8,8 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
 
-use afala_core::check::{Request, Response};
 use afala_core::criterion::{Criterion, Exact, Grid, RegionCache};
+use afala_core::{ConfigLine, Decision, LocalConfig};
 use afala_geom::{DistanceBounds, Tolerance};
 
 use crate::arrays::{floats, json_value};
@@ -36,15 +36,15 @@ fn criterion(method: &str, tolerance: f64) -> PyResult<Box<dyn Criterion + Sync>
     }
 }
 
+/// Validates one check line and decides it, as `afala check` does.
 fn decide(
     criterion: &dyn Criterion,
-    req: &Request,
+    line: &ConfigLine,
     cache: &mut RegionCache,
-) -> Result<Response, String> {
-    let cfg = req.config()?;
+) -> Result<Decision, String> {
+    let cfg = LocalConfig::try_from(line.clone()).map_err(|e| e.to_string())?;
     criterion
         .decide_cached(&cfg, cache)
-        .map(Response::from)
         .map_err(|e| e.to_string())
 }
 
@@ -79,7 +79,7 @@ pub fn check<'py>(
     tolerance: f64,
 ) -> PyResult<Bound<'py, PyAny>> {
     let c = criterion(method, tolerance)?;
-    let req = Request {
+    let req = ConfigLine {
         eps,
         op,
         oq,
@@ -148,8 +148,8 @@ pub fn check_many<'py>(
         .map(|(k, name)| floats(&cols.get_item(k)?, name))
         .collect::<PyResult<_>>()?;
     let given = |v: f64| (!v.is_nan()).then_some(v);
-    let requests: Vec<Request> = (0..cols[0].len())
-        .map(|k| Request {
+    let requests: Vec<ConfigLine> = (0..cols[0].len())
+        .map(|k| ConfigLine {
             eps: cols[0][k],
             op: cols[1][k],
             oq: cols[2][k],
@@ -161,7 +161,7 @@ pub fn check_many<'py>(
         })
         .collect();
     let c = c.as_ref();
-    let answers: Vec<Result<Response, String>> = py.detach(|| {
+    let answers: Vec<Result<Decision, String>> = py.detach(|| {
         requests
             .par_chunks(CHUNK)
             .flat_map_iter(|chunk| {

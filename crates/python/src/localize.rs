@@ -47,7 +47,7 @@ impl Localization {
         self.report
             .nodes
             .iter()
-            .map(|n| n.unlocalized_reason)
+            .map(|n| n.unlocalized_reason.map(|r| r.as_str()))
             .collect()
     }
 
