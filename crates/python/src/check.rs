@@ -42,7 +42,7 @@ fn decide(
     line: &ConfigLine,
     cache: &mut RegionCache,
 ) -> Result<Decision, String> {
-    let cfg = LocalConfig::try_from(line.clone()).map_err(|e| e.to_string())?;
+    let cfg = LocalConfig::try_from(*line).map_err(|e| e.to_string())?;
     criterion
         .decide_cached(&cfg, cache)
         .map_err(|e| e.to_string())
