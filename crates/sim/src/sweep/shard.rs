@@ -11,12 +11,12 @@
 //!
 //! ```
 //! use afala_sim::methods::MethodKind;
-//! use afala_sim::sweep::{self, Figure, Shard, SweepSpec};
+//! use afala_sim::sweep::{self, Figure, Shard, ShardError, SweepSpec};
 //! let mut spec = SweepSpec::paper(Figure::Fig7);
 //! spec.points.truncate(1); // n = 50 only, to keep the example quick
 //! let methods = [MethodKind::Tla];
 //! let parts: Vec<_> = (0..2)
-//!     .map(|k| sweep::run_shard(&spec, &methods, 3, 1, Shard::new(k, 2)?, &|| {}))
+//!     .map(|k| Ok::<_, ShardError>(sweep::run_shard(&spec, &methods, 3, 1, Shard::new(k, 2)?, &|| {})?))
 //!     .collect::<Result<_, _>>()?;
 //! let merged = sweep::merge(&parts)?;
 //! let single = sweep::run(&spec, &methods, 3, 1, &|| {})?;
