@@ -113,7 +113,7 @@ fn bounds_row(a: &mut Array2<f64>, k: usize, b: Option<DistanceBounds>) {
 /// >>> import afala, numpy as np
 /// >>> r = afala.check_many(0.2, 20.1, 18.0, 15.2, 17.3, 12.0,
 /// ...                      range_lower=np.array([19.5, np.nan]), qi=np.array([np.nan, 3.2]))
-/// >>> list(r["verdict"])
+/// >>> r["verdict"].tolist()
 /// ['opposite', 'same']
 #[pyfunction]
 #[pyo3(signature = (eps, op, oq, pq, oi, pi, qi=None, range_lower=None, *, method="exact", tolerance=1.0/400.0))]
