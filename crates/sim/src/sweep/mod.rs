@@ -20,7 +20,7 @@
 //! its triangle from `--seed` the same way, so the CSV's `worst_seed` of a
 //! row can be re-run (and drawn) alone with the row's parameters.
 //!
-//! The module is split along its seams: [`spec`] (the grids), [`run`]
+//! The module is split along its seams: [`spec`] (the grids), [`mod@run`]
 //! (tasks, cells and their fold into rows), [`row`] (the row type and its
 //! CSV, header and cells from one table), [`chart`] (the charts) and
 //! [`shard`] (slices of a sweep for other machines, and their merge).

@@ -203,7 +203,7 @@ pub struct Partial {
     pub tasks: Vec<TaskCells>,
 }
 
-/// The result of [`merge`]: the sweep and its rows, as [`super::run`]
+/// The result of [`merge`]: the sweep and its rows, as [`super::run()`]
 /// would have returned them.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Merged {
