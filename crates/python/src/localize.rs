@@ -169,9 +169,13 @@ fn refine_mode(refine: &Bound<'_, PyAny>) -> PyResult<bool> {
 /// largest distance), "random" (drawn with `seed`) or (o, p, q).
 /// `refine`: True or "local" (default), False or "none".
 ///
+/// `ranges`: the communication range of each node, when known (n values;
+/// neighbours iff d ≤ min(r_i, r_j), and Theorem 1 then uses min(r_q, r_i)),
+/// as the `"ranges"` field of the CLI's input.
+///
 /// Not in the library yet, accepted and refused with NotImplementedError:
-/// `bounds` (per-edge error intervals, issue 14), `ranges` (per-node
-/// ranges, issue 14), `refine="global"` (issue 10).
+/// `bounds` (per-edge error intervals, issue 14), `refine="global"`
+/// (issue 10).
 ///
 /// `input` is recorded as `params.input` (the CLI records its `--input`
 /// path there). Raises ValueError naming the offending edge or node.
@@ -204,12 +208,6 @@ pub fn localize(
     if bounds.is_some_and(|b| !b.is_none()) {
         return Err(not_yet("bounds (per-edge error intervals)", "issue 14"));
     }
-    if ranges.is_some_and(|r| !r.is_none()) {
-        return Err(not_yet(
-            "ranges (per-node communication ranges)",
-            "issue 14",
-        ));
-    }
     let bound = match (eps, e_max, d_max) {
         (Some(eps), None, None) => ErrorBound::Eps { eps },
         (None, Some(e_max), d_max) => ErrorBound::Motion {
@@ -228,9 +226,14 @@ pub fn localize(
             dist.len()
         )));
     }
+    let ranges = match ranges {
+        Some(r) if !r.is_none() => Some(floats(r, "ranges")?),
+        _ => None,
+    };
     let spec = NetworkSpec {
         nodes: n,
         bound,
+        ranges,
         edges: pairs
             .iter()
             .zip(&dist)

@@ -46,7 +46,7 @@ def write_network():
     return _write_network
 
 
-def _write_network(path: pathlib.Path, n: int, edges, distances, eps: float) -> None:
+def _write_network(path: pathlib.Path, n: int, edges, distances, eps: float, ranges=None) -> None:
     spec = {
         "nodes": n,
         "eps": eps,
@@ -54,4 +54,6 @@ def _write_network(path: pathlib.Path, n: int, edges, distances, eps: float) -> 
             {"a": int(a), "b": int(b), "distance": float(d)} for (a, b), d in zip(edges, distances)
         ],
     }
+    if ranges is not None:
+        spec["ranges"] = [float(r) for r in ranges]
     path.write_text(json.dumps(spec))

@@ -63,6 +63,21 @@ def test_simulated_networks_equal_cli_json(run_cli, write_network, tmp_path, see
     assert res.stats == d["metrics"]["stats"]
 
 
+def test_per_node_ranges_equal_cli_json(run_cli, write_network, tmp_path):
+    sim = afala.simulate(nodes=100, radius=25, delta=0.5, seed=7)
+    ranges = np.full(sim.nodes, 25.0)
+    path = tmp_path / "net.json"
+    write_network(path, sim.nodes, sim.edges, sim.distances, sim.eps, ranges=ranges)
+    res = afala.localize(
+        sim.nodes, sim.edges, sim.distances, eps=sim.eps, ranges=ranges, input=str(path)
+    )
+    assert res.to_dict() == json.loads(run_cli("localize", "--input", str(path)))
+    with pytest.raises(ValueError, match="range"):
+        afala.localize(sim.nodes, sim.edges, sim.distances, eps=sim.eps, ranges=ranges[:-1])
+    with pytest.raises(ValueError, match="range"):
+        afala.localize(sim.nodes, sim.edges, sim.distances, eps=sim.eps, ranges=-ranges)
+
+
 def test_edges_accept_int32_and_lists():
     n, edges, dist, eps = load_example()
     a = afala.localize(n, edges.astype(np.int32), dist, eps=eps)
@@ -118,7 +133,6 @@ def test_bad_options_raise():
     "kwargs,needle",
     [
         ({"bounds": np.zeros((3, 2))}, "bounds"),
-        ({"ranges": np.ones(14)}, "ranges"),
         ({"refine": "global"}, "global"),
     ],
 )

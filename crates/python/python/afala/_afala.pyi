@@ -58,8 +58,9 @@ def localize(
 ) -> Localization:
     """Localize a measured network (edges m × 2 ids, distances m floats).
 
-    ``bounds``, ``ranges`` and ``refine="global"`` raise NotImplementedError
-    until the library supports them.
+    ``ranges``: per-node communication ranges (n values), when known.
+    ``bounds`` and ``refine="global"`` raise NotImplementedError until the
+    library supports them.
     """
 
 def check(
