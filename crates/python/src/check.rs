@@ -8,7 +8,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
 
-use afala_core::criterion::{Criterion, Exact, Grid, RegionCache};
+use afala_core::criterion::{Criterion, Exact, Grid};
 use afala_core::{ConfigLine, Decision, LocalConfig};
 use afala_geom::{DistanceBounds, Tolerance};
 
@@ -19,33 +19,60 @@ use crate::errors::value_error;
 /// (as `afala check` does).
 const CHUNK: usize = 64;
 
-fn criterion(method: &str, tolerance: f64) -> PyResult<Box<dyn Criterion + Sync>> {
+/// The criterion named by `method`.
+enum Choice {
+    Exact(Exact),
+    Grid,
+}
+
+fn criterion(method: &str, tolerance: f64) -> PyResult<Choice> {
     if !(tolerance.is_finite() && tolerance > 0.0) {
         return Err(value_error(format!(
             "tolerance must be a positive number, got {tolerance}"
         )));
     }
     match method {
-        "exact" => Ok(Box::new(Exact::with_tolerance(Tolerance::RelativeToEps(
-            tolerance,
-        )))),
-        "grid" => Ok(Box::new(Grid)),
+        "exact" => Ok(Choice::Exact(Exact::with_tolerance(
+            Tolerance::RelativeToEps(tolerance),
+        ))),
+        "grid" => Ok(Choice::Grid),
         other => Err(value_error(format!(
             "method {other:?}: expected \"exact\" or \"grid\""
         ))),
     }
 }
 
-/// Validates one check line and decides it, as `afala check` does.
-fn decide(
-    criterion: &dyn Criterion,
-    line: &ConfigLine,
-    cache: &mut RegionCache,
-) -> Result<Decision, String> {
-    let cfg = LocalConfig::try_from(*line).map_err(|e| e.to_string())?;
-    criterion
-        .decide_cached(&cfg, cache)
-        .map_err(|e| e.to_string())
+impl Choice {
+    /// Decides every line, in parallel chunks (as `afala check` does).
+    fn decide_all(&self, lines: &[ConfigLine]) -> Vec<Result<Decision, String>> {
+        match self {
+            Choice::Exact(c) => decide_all(c, lines),
+            Choice::Grid => decide_all(&Grid, lines),
+        }
+    }
+}
+
+/// Validates and decides each line; consecutive lines of one chunk share
+/// the criterion's cache (generic, not `dyn`, so the cache type is known).
+fn decide_all<C: Criterion + Sync>(
+    criterion: &C,
+    lines: &[ConfigLine],
+) -> Vec<Result<Decision, String>> {
+    lines
+        .par_chunks(CHUNK)
+        .flat_map_iter(|chunk| {
+            let mut cache = C::Cache::default();
+            chunk
+                .iter()
+                .map(|line| {
+                    let cfg = LocalConfig::try_from(*line).map_err(|e| e.to_string())?;
+                    criterion
+                        .decide_cached(&cfg, &mut cache)
+                        .map_err(|e| e.to_string())
+                })
+                .collect::<Vec<_>>()
+        })
+        .collect()
 }
 
 /// Decides one configuration: where node i lies relative to q across line
@@ -90,7 +117,7 @@ pub fn check<'py>(
         range_lower,
     };
     let response = py
-        .detach(|| decide(c.as_ref(), &req, &mut RegionCache::default()))
+        .detach(|| c.decide_all(std::slice::from_ref(&req)).remove(0))
         .map_err(value_error)?;
     json_value(py, &response)
 }
@@ -160,19 +187,7 @@ pub fn check_many<'py>(
             range_lower: given(cols[7][k]),
         })
         .collect();
-    let c = c.as_ref();
-    let answers: Vec<Result<Decision, String>> = py.detach(|| {
-        requests
-            .par_chunks(CHUNK)
-            .flat_map_iter(|chunk| {
-                let mut cache = RegionCache::default();
-                chunk
-                    .iter()
-                    .map(|r| decide(c, r, &mut cache))
-                    .collect::<Vec<_>>()
-            })
-            .collect()
-    });
+    let answers = py.detach(|| c.decide_all(&requests));
     let k = answers.len();
     let (mut same, mut opposite) = (
         Array2::from_elem((k, 2), f64::NAN),
