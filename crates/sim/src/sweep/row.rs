@@ -75,13 +75,6 @@ pub struct Column {
     pub cell: fn(&Row) -> String,
 }
 
-fn triangle_name(t: TriangleChoice) -> &'static str {
-    match t {
-        TriangleChoice::Special => "special",
-        TriangleChoice::Random => "random",
-    }
-}
-
 /// The CSV columns in order. Precision is fixed per column (six decimals
 /// for fractions and errors, four for per-instance rates and seconds) so
 /// that the file is stable text; `mean_error` and `worst_seed` are empty
@@ -126,7 +119,7 @@ pub const COLUMNS: [Column; 22] = [
     },
     Column {
         name: "triangle",
-        cell: |r| triangle_name(r.triangle).to_string(),
+        cell: |r| r.triangle.as_str().to_string(),
     },
     Column {
         name: "method",
