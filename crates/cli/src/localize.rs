@@ -14,6 +14,7 @@ use std::io::{Read, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use crate::refine::RefineArg;
 use afala_core::ThirdConstraint;
 use afala_core::localizer::{
     Localization, LocalizeStats, Localizer, LocalizerOptions, NodeStatus, UnlocalizedReason,
@@ -52,9 +53,24 @@ pub struct Args {
     /// Seed for the triangle choice.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// Skip the least-squares refinement (and polishing) of estimates.
+    /// Estimation after the certified decisions: `global` (joint
+    /// side-keeping least squares, the default), `local` (per-node
+    /// refinement and polishing only) or `none` (bilateration only).
+    #[arg(long, value_enum, default_value = "global")]
+    pub refine: RefineArg,
+    /// Same as `--refine none` (kept for old scripts).
     #[arg(long)]
     pub no_refine: bool,
+}
+
+impl Args {
+    fn refinement(&self) -> RefineArg {
+        if self.no_refine {
+            RefineArg::None
+        } else {
+            self.refine
+        }
+    }
 }
 
 /// `--triangle` values.
@@ -94,7 +110,8 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         },
     };
     let options = LocalizerOptions {
-        refine: !args.no_refine,
+        refine: args.refinement() != RefineArg::None,
+        refinement: args.refinement().mode(),
         ..LocalizerOptions::default()
     };
     let result = Localizer::new(options)
@@ -187,7 +204,7 @@ struct Params {
     triangle: &'static str,
     range: Option<f64>,
     seed: u64,
-    refine: bool,
+    refine: &'static str,
     initial: [NodeId; 3],
 }
 
@@ -272,7 +289,7 @@ fn report(args: &Args, net: &Network, result: &Localization) -> Report {
             },
             range: args.range,
             seed: args.seed,
-            refine: !args.no_refine,
+            refine: args.refinement().name(),
             initial: result.initial,
         },
         nodes,

@@ -9,6 +9,7 @@ use clap::{Parser, Subcommand};
 
 mod check;
 mod localize;
+mod refine;
 mod simulate;
 mod sweep;
 

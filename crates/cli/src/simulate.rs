@@ -7,8 +7,12 @@
 //! ```
 //! JSON: `{"params":{…},"nodes":[{"id":0,"truth":[x,y],"estimate":[x,y]|null,
 //! "reference":[o,p,q]|null},…],"metrics":{"localized":k,"fraction":f,
-//! "mean_error":e|null,"flips":k,"gross":k}}`, estimates in the truth frame
-//! (rigid motion, reflection allowed, fitted on the initial triangle).
+//! "mean_error":e|null,"flips":k,"gross":k,"rms_fit":e|null,"mean_fit":e|null,
+//! "max_fit":e,"gross_fit":k,"rigid":k,"crlb":b|null,"crlb_absent":why|null,
+//! "rms_over_crlb":x|null}}`, estimates in the truth frame (rigid motion,
+//! reflection allowed, fitted on the initial triangle, as the paper's mean
+//! error); the `*_fit` metrics refit all localized nodes and compare with
+//! the Cramér–Rao bound (`afala_sim::accuracy`).
 //! `reference` is `null` for the initial triangle, unlocalized nodes and
 //! nodes a method placed without a side decision.
 
@@ -19,12 +23,15 @@ use std::time::Instant;
 
 use afala_core::methods::{Point, TriangleChoice};
 use afala_core::network::NodeId;
+use afala_sim::accuracy::CrlbAbsent;
 use afala_sim::instance::{Instance, InstanceConfig};
 use afala_sim::methods::MethodKind;
 use afala_sim::metrics::flipped_nodes;
 use afala_sim::plot::{NetworkPicture, network_figure};
 use afala_sim::scenario::{DEFAULT_SIDE, Ranges};
 use serde::Serialize;
+
+use crate::refine::RefineArg;
 
 /// Arguments of `afala simulate`.
 #[derive(Debug, clap::Args)]
@@ -65,6 +72,9 @@ pub struct Args {
     /// Draw the network (true vs estimated positions) as .svg or .png.
     #[arg(long, value_name = "PATH.svg|PATH.png")]
     pub plot: Option<PathBuf>,
+    /// `afala`'s estimation after the certified decisions.
+    #[arg(long, value_enum, default_value = "global")]
+    pub refine: RefineArg,
 }
 
 /// `--triangle` values.
@@ -91,6 +101,10 @@ impl TriangleArg {
     }
 }
 
+fn fmt4(v: Option<f64>) -> String {
+    v.map_or("n/a".to_string(), |e| format!("{e:.4}"))
+}
+
 fn parse_method(s: &str) -> Result<MethodKind, String> {
     s.parse()
 }
@@ -105,6 +119,7 @@ struct Params {
     eps: f64,
     triangle: &'static str,
     method: &'static str,
+    refine: &'static str,
     seed: u64,
     side: f64,
     initial: [NodeId; 3],
@@ -126,6 +141,15 @@ struct MetricsOut {
     mean_error: Option<f64>,
     flips: usize,
     gross: usize,
+    /// After the rigid fit of all localized nodes, against the CRLB.
+    rms_fit: Option<f64>,
+    mean_fit: Option<f64>,
+    max_fit: f64,
+    gross_fit: usize,
+    rigid: usize,
+    crlb: Option<f64>,
+    crlb_absent: Option<CrlbAbsent>,
+    rms_over_crlb: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -145,7 +169,8 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         e_max: args.epsilon,
         d_max: args.dmax,
     };
-    let inst = Instance::generate(&config, args.seed).map_err(|e| e.to_string())?;
+    let mut inst = Instance::generate(&config, args.seed).map_err(|e| e.to_string())?;
+    inst.refinement = args.refine.mode();
     let start = Instant::now();
     let run = inst
         .run(args.method, args.triangle.choice(), args.seed)
@@ -163,6 +188,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
             eps: config.eps(),
             triangle: args.triangle.name(),
             method: args.method.name(),
+            refine: args.refine.name(),
             seed: args.seed,
             side: args.side,
             initial: run.outcome.initial,
@@ -182,6 +208,14 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
             mean_error: m.mean_error,
             flips: m.flips,
             gross: m.gross,
+            rms_fit: m.accuracy.rms_fit,
+            mean_fit: m.accuracy.mean_fit,
+            max_fit: m.accuracy.max_fit,
+            gross_fit: m.accuracy.gross_fit,
+            rigid: m.accuracy.rigid,
+            crlb: m.accuracy.crlb,
+            crlb_absent: m.accuracy.crlb_absent,
+            rms_over_crlb: m.accuracy.ratio,
         },
     };
     let json = serde_json::to_string(&out).map_err(|e| e.to_string())?;
@@ -231,7 +265,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         network_figure(path, &pic).map_err(|e| e.to_string())?;
     }
     eprintln!(
-        "{} on n={} r={} δ={} ε={} ({} triangle {:?}, seed {}): localized {}/{} ({:.1}%), mean error {}, flips {}, gross {}, {:.1} ms",
+        "{} on n={} r={} δ={} ε={} ({} triangle {:?}, seed {}): localized {}/{} ({:.1}%), mean error {}, flips {}, gross {}; after rigid fit: RMS {}, gross {}, CRLB {}, RMS/CRLB {}; {:.1} ms",
         args.method,
         args.nodes,
         args.radius,
@@ -247,6 +281,13 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
             .map_or("n/a".to_string(), |e| format!("{e:.4}")),
         m.flips,
         m.gross,
+        fmt4(m.accuracy.rms_fit),
+        m.accuracy.gross_fit,
+        m.accuracy.crlb.map_or_else(
+            || format!("n/a ({:?})", m.accuracy.crlb_absent),
+            |b| format!("{b:.4}")
+        ),
+        fmt4(m.accuracy.ratio),
         elapsed.as_secs_f64() * 1e3
     );
     Ok(ExitCode::SUCCESS)

@@ -17,6 +17,8 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use afala_sim::methods::MethodKind;
 use afala_sim::sweep::{self, Figure, SweepSpec};
 
+use crate::refine::RefineArg;
+
 /// Arguments of `afala sweep`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -43,6 +45,9 @@ pub struct Args {
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
+    /// `afala`'s estimation after the certified decisions.
+    #[arg(long, value_enum, default_value = "global")]
+    pub refine: RefineArg,
 }
 
 /// Chart formats.
@@ -61,7 +66,8 @@ fn parse_method(s: &str) -> Result<MethodKind, String> {
 /// Runs `afala sweep`.
 pub fn run(args: Args) -> Result<ExitCode, String> {
     let figure = Figure::from_number(args.figure).ok_or("--figure must be 5, 6, 7 or 8")?;
-    let spec = SweepSpec::paper(figure);
+    let mut spec = SweepSpec::paper(figure);
+    spec.refinement = args.refine.mode();
     let methods = if args.methods.is_empty() {
         MethodKind::ALL.to_vec()
     } else {

@@ -22,9 +22,14 @@
 //! assert!((i[0] - 6.0).abs() < 1e-9 && (i[1] - 6.0).abs() < 1e-9);
 //! ```
 
+// Negated float comparisons are deliberate: they reject NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use nalgebra::{Matrix2, Vector2};
 
+use crate::Verdict;
 use crate::methods::Point;
+use crate::provenance::Provenance;
 
 /// Twice the signed area of triangle (a, b, c): positive when c is to the
 /// left of the directed line a → b.
@@ -73,6 +78,63 @@ pub fn place(o: Point, p: Point, side: f64, x: f64, y: f64) -> Point {
         }
         h *= 2.0;
     }
+}
+
+/// True when the estimates of `j` and of its reference show the certified
+/// side (DESIGN.md §1: the orientation product equals the verdict's), with
+/// both ĵ and q̂ at least [`side_margin`] off line ô–p̂. True for a node
+/// without provenance (nothing certified); false when a point involved is
+/// missing or the base is degenerate.
+///
+/// ```
+/// use afala_core::estimate::side_holds;
+/// use afala_core::localizer::Localizer;
+/// use afala_core::methods::InitialTriangle;
+/// use afala_core::network::{Edge, Network};
+/// let pts = [[0.0, 0.0], [20.0, 0.0], [9.0, 16.0], [11.0, -9.0]];
+/// let mut edges = Vec::new();
+/// for a in 0..4 { for b in a + 1..4 {
+///     let d = ((pts[a][0] - pts[b][0]) as f64).hypot(pts[a][1] - pts[b][1]);
+///     edges.push(Edge { a, b, distance: d });
+/// } }
+/// let net = Network::new(4, 0.05, &edges)?;
+/// let res = Localizer::default().localize(&net, InitialTriangle::Given([0, 1, 2]))?;
+/// let prov = res.provenance(3).unwrap();
+/// assert!(side_holds(&res.estimates, 3, Some(prov)));
+/// // Mirror node 3 across line 0-1: its side no longer holds.
+/// let mut est = res.estimates.clone();
+/// let [x, y] = est[3].unwrap();
+/// let (o, p) = (est[0].unwrap(), est[1].unwrap());
+/// let (ux, uy) = ((p[0] - o[0]) / 20.0, (p[1] - o[1]) / 20.0);
+/// let t = (x - o[0]) * ux + (y - o[1]) * uy;
+/// let foot = [o[0] + t * ux, o[1] + t * uy];
+/// est[3] = Some([2.0 * foot[0] - x, 2.0 * foot[1] - y]);
+/// assert!(!side_holds(&est, 3, Some(prov)));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn side_holds(est: &[Option<Point>], j: usize, prov: Option<&Provenance>) -> bool {
+    let Some(prov) = prov else {
+        return true;
+    };
+    let [o, p, q] = prov.reference;
+    let get = |v: usize| est.get(v).copied().flatten();
+    let (Some(oh), Some(ph), Some(qh), Some(zj)) = (get(o), get(p), get(q), get(j)) else {
+        return false;
+    };
+    let norm = |dx: f64, dy: f64| (dx * dx + dy * dy).sqrt();
+    let len = norm(ph[0] - oh[0], ph[1] - oh[1]);
+    if !(len > 0.0) {
+        return false;
+    }
+    let (sq, sj) = (orient(oh, ph, qh) / len, orient(oh, ph, zj) / len);
+    let scale = len + norm(qh[0] - oh[0], qh[1] - oh[1]) + norm(zj[0] - oh[0], zj[1] - oh[1]);
+    let margin = side_margin(scale);
+    let want = if prov.verdict == Verdict::Same {
+        1.0
+    } else {
+        -1.0
+    };
+    sq.abs() >= margin && sj.abs() >= margin && sq.signum() * sj.signum() == want
 }
 
 /// Least-squares refinement of `start` against measured distances to placed

@@ -19,11 +19,13 @@ pub mod bi_boundary;
 pub mod check;
 mod config;
 pub mod criterion;
+pub mod crlb;
 pub mod estimate;
 pub mod localizer;
 pub mod methods;
 pub mod network;
 pub mod provenance;
+pub mod solve;
 pub mod triangle;
 mod verdict;
 

@@ -113,6 +113,7 @@ use crate::estimate::{local_coordinates, orient, place, refine};
 use crate::methods::{InitialTriangle, MethodError, Outcome, Point};
 use crate::network::{Network, NodeId};
 use crate::provenance::{Provenance, Theorem};
+use crate::solve::global::{GlobalOptions, GlobalStats, solve_global};
 use crate::triangle::{choose_triangle, frame};
 use crate::{LocalConfig, ThirdConstraint, Verdict};
 
@@ -171,6 +172,28 @@ pub struct LocalizerOptions {
     /// node *and* of every node whose reference contains it. Initial nodes
     /// stay fixed (they define the frame).
     pub polish_passes: usize,
+    /// What estimation runs after the certified decisions
+    /// ([`Refinement`]; default [`Refinement::Global`]).
+    pub refinement: Refinement,
+    /// Tuning of the global solve ([`crate::solve::global`]).
+    pub global: GlobalOptions,
+}
+
+/// Estimation after the certified decisions. None of them reads back into
+/// a decision; all keep every certified side.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Refinement {
+    /// Bilateration only (`refine` and `polish_passes` are ignored).
+    None,
+    /// Per-node refinement when placed and polishing at the end, as set by
+    /// [`LocalizerOptions::refine`] and [`LocalizerOptions::polish_passes`].
+    Local,
+    /// `Local`, then the joint side-keeping least-squares solve of all
+    /// rigidly determined nodes ([`crate::solve::global`]): positions near
+    /// the Cramér–Rao bound (docs/accuracy.md).
+    #[default]
+    Global,
 }
 
 impl Default for LocalizerOptions {
@@ -183,6 +206,8 @@ impl Default for LocalizerOptions {
             max_sweeps: 3,
             early_score: 3.0,
             polish_passes: 2,
+            refinement: Refinement::Global,
+            global: GlobalOptions::default(),
         }
     }
 }
@@ -265,6 +290,9 @@ pub struct Localization {
     pub status: Vec<NodeStatus>,
     /// Counters.
     pub stats: LocalizeStats,
+    /// What the global solve did (`None` when it did not run).
+    #[serde(default)]
+    pub global: Option<GlobalStats>,
 }
 
 impl Localization {
@@ -385,7 +413,22 @@ impl<C: Criterion> Localizer<C> {
         let mut run = Run::new(self, net, tri, placed);
         run.run();
         run.polish();
-        Ok(run.finish())
+        let mut out = run.finish();
+        if self.options.refinement == Refinement::Global {
+            let provenance: Vec<_> = (0..out.status.len())
+                .map(|i| out.provenance(i).copied())
+                .collect();
+            let (est, stats) = solve_global(
+                net,
+                &out.estimates,
+                &provenance,
+                out.initial,
+                &self.options.global,
+            );
+            out.estimates = est;
+            out.global = Some(stats);
+        }
+        Ok(out)
     }
 }
 
@@ -758,7 +801,7 @@ impl<'a, C: Criterion> Run<'a, C> {
         if !(z[0].is_finite() && z[1].is_finite()) {
             return None;
         }
-        if self.loc.options.refine {
+        if self.loc.options.refine && self.loc.options.refinement != Refinement::None {
             let mut anchors = std::mem::take(&mut self.anchors);
             self.anchors_of(i, &mut anchors);
             let refined = refine(
@@ -804,7 +847,7 @@ impl<'a, C: Criterion> Run<'a, C> {
     /// [`LocalizerOptions::polish_passes`]).
     fn polish(&mut self) {
         let opts = self.loc.options;
-        if opts.polish_passes == 0 || !opts.refine {
+        if opts.polish_passes == 0 || !opts.refine || opts.refinement == Refinement::None {
             return;
         }
         let n = self.net.len();
@@ -866,28 +909,7 @@ impl<'a, C: Criterion> Run<'a, C> {
     /// side (DESIGN.md §1: the orientation product equals the verdict's),
     /// with both points clearly off line ô–p̂.
     fn side_holds(&self, j: NodeId) -> bool {
-        let Some(prov) = &self.provenance[j] else {
-            return true;
-        };
-        let [o, p, q] = prov.reference;
-        let (Some(oh), Some(ph), Some(qh), Some(zj)) =
-            (self.est[o], self.est[p], self.est[q], self.est[j])
-        else {
-            return false;
-        };
-        let len = norm(ph[0] - oh[0], ph[1] - oh[1]);
-        if !(len > 0.0) {
-            return false;
-        }
-        let (sq, sj) = (orient(oh, ph, qh) / len, orient(oh, ph, zj) / len);
-        let scale = len + norm(qh[0] - oh[0], qh[1] - oh[1]) + norm(zj[0] - oh[0], zj[1] - oh[1]);
-        let margin = crate::estimate::side_margin(scale);
-        let want = if prov.verdict == Verdict::Same {
-            1.0
-        } else {
-            -1.0
-        };
-        sq.abs() >= margin && sj.abs() >= margin && sq.signum() * sj.signum() == want
+        crate::estimate::side_holds(&self.est, j, self.provenance[j].as_ref())
     }
 
     fn finish(self) -> Localization {
@@ -915,6 +937,7 @@ impl<'a, C: Criterion> Run<'a, C> {
             estimates: self.est,
             status,
             stats,
+            global: None,
         }
     }
 }

@@ -16,6 +16,10 @@ use afala_core::methods::{InitialTriangle, Method, Outcome, Point, TriangleChoic
 use afala_core::network::{Edge, ErrorBound, Network};
 
 use crate::SimError;
+use afala_core::crlb::ErrorVariance;
+use afala_core::localizer::Refinement;
+
+use crate::accuracy::accuracy;
 use crate::align::RigidMotion;
 use crate::measurement::MeasurementModel;
 use crate::methods::MethodKind;
@@ -81,6 +85,11 @@ pub struct Instance {
     pub scenario: Scenario,
     /// The measured network the methods see.
     pub network: Network,
+    /// The Cramér–Rao bound is computed up to this many rigid nodes
+    /// (default: all; its cost grows faster than the localization's).
+    pub crlb_max_nodes: usize,
+    /// `afala`'s estimation after the decisions (default: global).
+    pub refinement: Refinement,
 }
 
 /// One method run on one instance.
@@ -141,7 +150,17 @@ impl Instance {
             seed,
             scenario,
             network,
+            crlb_max_nodes: usize::MAX,
+            refinement: Refinement::default(),
         })
+    }
+
+    /// σ² of one measured distance under this instance's error model: the
+    /// clipped Gaussian's variance plus d_max²/3 for the motion
+    /// ([`afala_core::crlb::ErrorVariance`]).
+    pub fn variance(&self) -> f64 {
+        ErrorVariance::new(self.config.delta, self.config.e_max(), self.config.d_max)
+            .map_or(0.0, |v| v.total())
     }
 
     /// The initial-triangle rule for this instance.
@@ -164,7 +183,7 @@ impl Instance {
         choice: TriangleChoice,
         triangle_seed: u64,
     ) -> Result<Run, SimError> {
-        let method = kind.build(self.config.radius());
+        let method = kind.build_with(self.config.radius(), self.refinement);
         self.run_method(method.as_ref(), self.initial(choice, triangle_seed))
     }
 
@@ -195,12 +214,20 @@ impl Instance {
             .iter()
             .map(|e| e.map(|p| motion.apply(p)))
             .collect();
-        let metrics = evaluate(
+        let mut metrics = evaluate(
             truth,
             &self.network,
             &outcome,
             &aligned,
             self.config.radius() / 2.0,
+        );
+        metrics.accuracy = accuracy(
+            truth,
+            &self.network,
+            &outcome,
+            self.variance(),
+            self.config.radius() / 2.0,
+            self.crlb_max_nodes,
         );
         Ok(Run {
             method: method.name(),

@@ -19,6 +19,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod accuracy;
 pub mod align;
 pub mod instance;
 pub mod measurement;

@@ -5,6 +5,7 @@ use std::str::FromStr;
 
 use serde::{Deserialize, Serialize};
 
+use afala_core::localizer::{LocalizerOptions, Refinement};
 use afala_core::methods::Method;
 use afala_core::methods::afala::Afala;
 use afala_core::methods::afala_grid::AfalaGrid;
@@ -56,8 +57,20 @@ impl MethodKind {
     /// The method, for a network with communication range `range` (SELA
     /// needs it; the others ignore it).
     pub fn build(self, range: f64) -> Box<dyn Method> {
+        self.build_with(range, Refinement::default())
+    }
+
+    /// As [`MethodKind::build`], with `afala`'s estimation after the
+    /// decisions set to `refinement` (the other methods ignore it).
+    pub fn build_with(self, range: f64, refinement: Refinement) -> Box<dyn Method> {
         match self {
-            MethodKind::Afala => Box::new(Afala::default()),
+            MethodKind::Afala => Box::new(Afala {
+                options: LocalizerOptions {
+                    refine: refinement != Refinement::None,
+                    refinement,
+                    ..LocalizerOptions::default()
+                },
+            }),
             MethodKind::AfalaGrid => Box::new(AfalaGrid),
             MethodKind::Tla => Box::new(Tla::new()),
             MethodKind::Sela => Box::new(Sela::new(range)),

@@ -33,6 +33,7 @@ use serde::{Deserialize, Serialize};
 use afala_core::methods::{Outcome, Point};
 use afala_core::network::{Network, NodeId};
 
+use crate::accuracy::Accuracy;
 use crate::scenario::dist;
 
 /// The metrics of one run.
@@ -56,6 +57,10 @@ pub struct Metrics {
     pub gross: usize,
     /// Largest error (0 when none).
     pub max_error: f64,
+    /// Error after the rigid fit of all localized nodes, against the
+    /// Cramér–Rao bound ([`crate::accuracy`]).
+    #[serde(default)]
+    pub accuracy: Accuracy,
 }
 
 /// Twice the signed area of (a, b, c).
@@ -197,6 +202,7 @@ pub fn evaluate(
         flips,
         gross,
         max_error,
+        accuracy: Accuracy::default(),
     }
 }
 

@@ -27,6 +27,7 @@ use std::time::Instant;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
+use afala_core::localizer::Refinement;
 use afala_core::methods::TriangleChoice;
 
 use crate::SimError;
@@ -103,6 +104,8 @@ pub struct SweepSpec {
     pub points: Vec<SweepPoint>,
     /// Triangle rules run on every instance.
     pub triangles: Vec<TriangleChoice>,
+    /// `afala`'s estimation after the decisions.
+    pub refinement: Refinement,
 }
 
 impl SweepSpec {
@@ -133,6 +136,7 @@ impl SweepSpec {
                     x_label: "measurement error δ (units)".into(),
                     points,
                     triangles: vec![TriangleChoice::Random, TriangleChoice::Special],
+                    refinement: Refinement::default(),
                 }
             }
             Figure::Fig6 => {
@@ -149,6 +153,7 @@ impl SweepSpec {
                     x_label: "measurement error δ (units)".into(),
                     points,
                     triangles: special,
+                    refinement: Refinement::default(),
                 }
             }
             Figure::Fig7 => {
@@ -163,6 +168,7 @@ impl SweepSpec {
                     x_label: "number of nodes n (in 100 × 100 units²)".into(),
                     points,
                     triangles: special,
+                    refinement: Refinement::default(),
                 }
             }
             Figure::Fig8 => {
@@ -179,6 +185,7 @@ impl SweepSpec {
                     x_label: "maximum motion d_max (units per time unit)".into(),
                     points,
                     triangles: special,
+                    refinement: Refinement::default(),
                 }
             }
         }
@@ -248,6 +255,20 @@ pub struct Row {
     /// Wall time spent in the method, summed over instances (seconds; with
     /// more threads than free cores this includes time descheduled).
     pub method_seconds: f64,
+    /// RMS error after the rigid fit of all localized nodes, pooled over
+    /// instances ([`crate::accuracy`]).
+    pub rms_fit: Option<f64>,
+    /// The Cramér–Rao bound on that RMS, pooled the same way over the
+    /// instances that have one.
+    pub crlb: Option<f64>,
+    /// Median over instances of RMS / CRLB (instances with a ratio).
+    pub ratio_median: Option<f64>,
+    /// Largest RMS / CRLB of an instance.
+    pub ratio_worst: Option<f64>,
+    /// Instances with a ratio.
+    pub ratio_instances: usize,
+    /// Nodes with error above r/2 after the rigid fit, total.
+    pub gross_fit: usize,
 }
 
 /// Runs `spec` for `methods` with `instances` per point. `progress` is called
@@ -276,7 +297,8 @@ pub fn run(
         .map(|&(p, k)| {
             let point = &spec.points[p];
             let seed = instance_seed(base_seed, point.index as u64, k as u64);
-            let inst = Instance::generate(&point.config, seed)?;
+            let mut inst = Instance::generate(&point.config, seed)?;
+            inst.refinement = spec.refinement;
             let cells = combos
                 .iter()
                 .map(|&(t, m)| {
@@ -343,10 +365,66 @@ pub fn run(
                     .max_by(|a, b| a.0.total_cmp(&b.0))
                     .map(|(_, s)| s),
                 method_seconds: cells.iter().map(|c| c.1).sum(),
+                ..pooled_accuracy(&ok)
             });
         }
     }
     Ok(rows)
+}
+
+/// The accuracy columns of a row (the other fields are placeholders that
+/// the caller overwrites).
+fn pooled_accuracy(ok: &[&Metrics]) -> Row {
+    let acc: Vec<_> = ok.iter().map(|m| m.accuracy).collect();
+    let fitted: usize = acc.iter().map(|a| a.fitted).sum();
+    let sq: f64 = acc.iter().map(|a| a.sq_sum).sum();
+    let (mut bound_sq, mut bound_n) = (0.0, 0usize);
+    for a in &acc {
+        if let Some(b) = a.crlb {
+            bound_sq += b * b * a.rigid as f64;
+            bound_n += a.rigid;
+        }
+    }
+    let mut ratios: Vec<f64> = acc.iter().filter_map(|a| a.ratio).collect();
+    ratios.sort_by(f64::total_cmp);
+    let median = (!ratios.is_empty()).then(|| {
+        let k = ratios.len();
+        if k % 2 == 1 {
+            ratios[k / 2]
+        } else {
+            0.5 * (ratios[k / 2 - 1] + ratios[k / 2])
+        }
+    });
+    Row {
+        figure: 0,
+        panel: String::new(),
+        point: 0,
+        x: 0.0,
+        nodes: 0,
+        radius: 0.0,
+        delta: 0.0,
+        epsilon: 0.0,
+        d_max: 0.0,
+        triangle: TriangleChoice::Special,
+        method: MethodKind::Afala,
+        instances: 0,
+        failed: 0,
+        fraction: 0.0,
+        mean_error: None,
+        flips: 0,
+        flips_per_instance: 0.0,
+        gross: 0,
+        evaluated: 0,
+        max_error: 0.0,
+        worst_seed: None,
+        method_seconds: 0.0,
+        rms_fit: (fitted > 0).then(|| (sq / fitted as f64).sqrt()),
+        crlb: (bound_n > 0).then(|| (bound_sq / bound_n as f64).sqrt()),
+        ratio_median: median,
+        ratio_worst: ratios.last().copied(),
+        ratio_instances: ratios.len(),
+        gross_fit: acc.iter().map(|a| a.gross_fit).sum(),
+    }
 }
 
 fn triangle_name(t: TriangleChoice) -> &'static str {
@@ -357,7 +435,11 @@ fn triangle_name(t: TriangleChoice) -> &'static str {
 }
 
 /// The CSV header written by [`write_csv`].
-pub const CSV_HEADER: &str = "figure,panel,point,x,nodes,radius,delta,epsilon,d_max,triangle,method,instances,failed,fraction,mean_error,flips,flips_per_instance,gross,evaluated,max_error,worst_seed,method_seconds";
+pub const CSV_HEADER: &str = "figure,panel,point,x,nodes,radius,delta,epsilon,d_max,triangle,method,instances,failed,fraction,mean_error,flips,flips_per_instance,gross,evaluated,max_error,worst_seed,method_seconds,rms_fit,crlb,ratio_median,ratio_worst,ratio_instances,gross_fit";
+
+fn opt(v: Option<f64>) -> String {
+    v.map(|e| format!("{e:.6}")).unwrap_or_default()
+}
 
 /// Writes rows as CSV (header [`CSV_HEADER`]; empty `mean_error` when none).
 ///
@@ -373,7 +455,7 @@ pub fn write_csv(rows: &[Row], path: &Path) -> Result<(), SimError> {
     for r in rows {
         writeln!(
             f,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{:.6},{},{},{:.4},{},{},{:.6},{},{:.4}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{:.6},{},{},{:.4},{},{},{:.6},{},{:.4},{},{},{},{},{},{}",
             r.figure,
             r.panel.replace(' ', ""),
             r.point,
@@ -395,7 +477,13 @@ pub fn write_csv(rows: &[Row], path: &Path) -> Result<(), SimError> {
             r.evaluated,
             r.max_error,
             r.worst_seed.map(|s| s.to_string()).unwrap_or_default(),
-            r.method_seconds
+            r.method_seconds,
+            opt(r.rms_fit),
+            opt(r.crlb),
+            opt(r.ratio_median),
+            opt(r.ratio_worst),
+            r.ratio_instances,
+            r.gross_fit
         )
         .map_err(io)?;
     }
@@ -413,15 +501,19 @@ pub enum Quantity {
     Flips,
     /// Gross errors per instance.
     Gross,
+    /// RMS error after the rigid fit over the Cramér–Rao bound (median
+    /// over instances).
+    RmsOverCrlb,
 }
 
 impl Quantity {
     /// All charted quantities.
-    pub const ALL: [Quantity; 4] = [
+    pub const ALL: [Quantity; 5] = [
         Quantity::Fraction,
         Quantity::MeanError,
         Quantity::Flips,
         Quantity::Gross,
+        Quantity::RmsOverCrlb,
     ];
 
     fn file(self) -> &'static str {
@@ -430,6 +522,7 @@ impl Quantity {
             Quantity::MeanError => "mean_error",
             Quantity::Flips => "flips",
             Quantity::Gross => "gross",
+            Quantity::RmsOverCrlb => "rms_over_crlb",
         }
     }
 
@@ -439,6 +532,7 @@ impl Quantity {
             Quantity::MeanError => "mean estimation error (units, log scale)",
             Quantity::Flips => "flipped nodes per instance",
             Quantity::Gross => "gross errors (> r/2) per instance",
+            Quantity::RmsOverCrlb => "RMS error after rigid fit / CRLB (median)",
         }
     }
 
@@ -448,6 +542,7 @@ impl Quantity {
             Quantity::MeanError => r.mean_error.unwrap_or(f64::NAN),
             Quantity::Flips => r.flips_per_instance,
             Quantity::Gross => r.gross as f64 / r.instances.max(1) as f64,
+            Quantity::RmsOverCrlb => r.ratio_median.unwrap_or(f64::NAN),
         }
     }
 }

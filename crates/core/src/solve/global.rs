@@ -1,0 +1,338 @@
+//! The global, side-keeping solve: all rigidly determined placed nodes are
+//! refined jointly by nonlinear least squares over every measured distance
+//! among them, `min Σ_links (|ẑ_a − ẑ_b| − d̂_ab)²`, by Levenberg–Marquardt
+//! on the sparse normal equations (`faer` sparse Cholesky,
+//! [`crate::solve::sparse`]; the pattern is analysed once).
+//!
+//! **Sides.** A step is accepted only if the cost decreases *and* every
+//! placed node with a provenance still shows its certified side
+//! ([`crate::estimate::side_holds`]); a step that lowers the cost but breaks
+//! a side is halved (up to [`GlobalOptions::max_halvings`] times), one that
+//! does not lower the cost raises the damping. So the result never costs
+//! more than the start and keeps every certified side; decisions never read
+//! it. Non-finite candidates are never accepted, so no NaN or infinity can
+//! come out of finite input.
+//!
+//! **Rigidity.** Only the nodes of the bilateration closure of the initial
+//! triangle ([`crate::solve::rigidity`]) move; other placed nodes keep their
+//! certified placement and are reported in [`GlobalStats::not_rigid`].
+//!
+//! **Frame.** The result is moved back (a proper rigid motion, which keeps
+//! every orientation product) to the localizer's frame: o at the origin,
+//! p on +x.
+//!
+//! ```
+//! use afala_core::localizer::{Localizer, LocalizerOptions, Refinement};
+//! use afala_core::methods::InitialTriangle;
+//! use afala_core::network::{Edge, Network};
+//! let pts = [[0.0, 0.0], [20.0, 0.0], [9.0, 16.0], [11.0, -9.0], [25.0, 12.0], [3.0, 12.0]];
+//! let mut edges = Vec::new();
+//! for a in 0..pts.len() { for b in a + 1..pts.len() {
+//!     let d = ((pts[a][0] - pts[b][0]) as f64).hypot(pts[a][1] - pts[b][1]);
+//!     // ±0.05 of error, alternating.
+//!     let e = if (a + b) % 2 == 0 { 0.05 } else { -0.05 };
+//!     if d < 25.0 { edges.push(Edge { a, b, distance: d + e }); }
+//! } }
+//! let net = Network::new(pts.len(), 0.05, &edges)?;
+//! let local = LocalizerOptions { refinement: Refinement::Local, ..Default::default() };
+//! let a = Localizer::new(local).localize(&net, InitialTriangle::Given([0, 1, 2]))?;
+//! let b = Localizer::default().localize(&net, InitialTriangle::Given([0, 1, 2]))?;
+//! let stats = b.global.as_ref().expect("the default runs the global solve");
+//! assert!(stats.final_cost <= stats.initial_cost);
+//! assert!(stats.not_rigid.is_empty());
+//! assert_eq!(a.localized(), b.localized());
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+use serde::{Deserialize, Serialize};
+
+use crate::estimate::{orient, side_holds};
+use crate::methods::Point;
+use crate::network::{Network, NodeId};
+use crate::provenance::Provenance;
+use crate::solve::rigidity::rigid_closure;
+use crate::solve::sparse::SpdPattern;
+
+/// Tuning of the global solve.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct GlobalOptions {
+    /// Levenberg–Marquardt iterations, at most.
+    pub max_iterations: usize,
+    /// Stop when an accepted step lowers the cost by less than this
+    /// fraction.
+    pub tolerance: f64,
+    /// Halvings of a step that breaks a certified side before it is given
+    /// up (and the damping raised).
+    pub max_halvings: usize,
+}
+
+impl Default for GlobalOptions {
+    fn default() -> Self {
+        Self {
+            max_iterations: 30,
+            tolerance: 1e-9,
+            max_halvings: 12,
+        }
+    }
+}
+
+/// What the global solve did.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct GlobalStats {
+    /// Nodes that moved jointly (the rigid closure).
+    pub nodes: usize,
+    /// Measured links among them.
+    pub links: usize,
+    /// Levenberg–Marquardt iterations (factorizations included).
+    pub iterations: usize,
+    /// Accepted steps.
+    pub accepted: usize,
+    /// Candidate steps shortened because they broke a certified side.
+    pub side_halvings: usize,
+    /// Σ (|ẑ_a − ẑ_b| − d̂)² before.
+    pub initial_cost: f64,
+    /// … and after (never more than before).
+    pub final_cost: f64,
+    /// Entries of the Cholesky factor (its fill).
+    pub factor_len: usize,
+    /// Placed nodes that are not rigidly determined by the test of
+    /// [`crate::solve::rigidity`]: they kept their certified placement.
+    pub not_rigid: Vec<NodeId>,
+}
+
+/// The global solve of `estimates` (see the module docs); `provenance[i]`
+/// is node i's certified decision (`None` for the initial triangle and
+/// unplaced nodes). Returns the new estimates (unplaced nodes stay `None`)
+/// and what was done.
+pub fn solve_global(
+    net: &Network,
+    estimates: &[Option<Point>],
+    provenance: &[Option<Provenance>],
+    initial: [NodeId; 3],
+    options: &GlobalOptions,
+) -> (Vec<Option<Point>>, GlobalStats) {
+    let n = net.len().min(estimates.len());
+    let mut est: Vec<Option<Point>> = estimates.to_vec();
+    let placed: Vec<bool> = (0..net.len())
+        .map(|i| {
+            estimates
+                .get(i)
+                .copied()
+                .flatten()
+                .is_some_and(|z| z[0].is_finite() && z[1].is_finite())
+        })
+        .collect();
+    let rigid = rigid_closure(net, &placed, initial);
+    let mut stats = GlobalStats {
+        not_rigid: (0..n).filter(|&i| placed[i] && !rigid[i]).collect(),
+        ..GlobalStats::default()
+    };
+    let ids: Vec<NodeId> = (0..n).filter(|&i| rigid[i]).collect();
+    let mut index = vec![usize::MAX; n];
+    for (k, &i) in ids.iter().enumerate() {
+        index[i] = k;
+    }
+    let links: Vec<(usize, usize, f64)> = net
+        .edges()
+        .filter(|e| e.a < n && e.b < n && index[e.a] != usize::MAX && index[e.b] != usize::MAX)
+        .map(|e| (index[e.a], index[e.b], e.distance))
+        .collect();
+    let m = ids.len();
+    stats.nodes = m;
+    stats.links = links.len();
+    if m < 3 || links.is_empty() {
+        return (est, stats);
+    }
+    let mut z: Vec<f64> = ids
+        .iter()
+        .flat_map(|&i| est[i].map_or([0.0; 2], |p| p))
+        .collect();
+    let checked: Vec<NodeId> = (0..n)
+        .filter(|&i| provenance.get(i).is_some_and(|p| p.is_some()))
+        .collect();
+    let [o, p, q] = initial;
+    let frame_side = match (est[o], est[p], est[q]) {
+        (Some(a), Some(b), Some(c)) => orient(a, b, c).signum(),
+        _ => 0.0,
+    };
+    let sides_ok = |est: &[Option<Point>]| -> bool {
+        let frame = match (est[o], est[p], est[q]) {
+            (Some(a), Some(b), Some(c)) => orient(a, b, c).signum() == frame_side,
+            _ => true,
+        };
+        frame
+            && checked
+                .iter()
+                .all(|&j| side_holds(est, j, provenance[j].as_ref()))
+    };
+    let cost = |z: &[f64]| -> f64 {
+        links
+            .iter()
+            .map(|&(a, b, d)| {
+                let (dx, dy) = (z[2 * a] - z[2 * b], z[2 * a + 1] - z[2 * b + 1]);
+                let r = (dx * dx + dy * dy).sqrt() - d;
+                r * r
+            })
+            .sum()
+    };
+    // Pattern of JᵀJ (upper triangle): per link the 2×2 blocks aa, bb, ab;
+    // values are produced in the same order every iteration.
+    let mut entries = Vec::with_capacity(10 * links.len() + 2 * m);
+    for &(a, b, _) in &links {
+        let (lo, hi) = (a.min(b), a.max(b));
+        for (r, c) in [(lo, lo), (hi, hi)] {
+            entries.extend([(2 * r, 2 * c), (2 * r, 2 * c + 1), (2 * r + 1, 2 * c + 1)]);
+        }
+        entries.extend([
+            (2 * lo, 2 * hi),
+            (2 * lo, 2 * hi + 1),
+            (2 * lo + 1, 2 * hi),
+            (2 * lo + 1, 2 * hi + 1),
+        ]);
+    }
+    let diag_start = entries.len();
+    entries.extend((0..2 * m).map(|v| (v, v)));
+    let Ok(pattern) = SpdPattern::new(2 * m, &entries) else {
+        return (est, stats);
+    };
+    stats.factor_len = pattern.factor_len();
+    let mut f = cost(&z);
+    stats.initial_cost = f;
+    stats.final_cost = f;
+    if !f.is_finite() {
+        return (est, stats);
+    }
+    let mut lambda = 1e-6;
+    let mut values = vec![0.0; entries.len()];
+    let mut grad = vec![0.0; 2 * m];
+    let mut diag = vec![0.0; 2 * m];
+    let mut trial = est.clone();
+    'outer: while stats.iterations < options.max_iterations {
+        // Jᵀ J and Jᵀ r at z.
+        values.iter_mut().for_each(|v| *v = 0.0);
+        grad.iter_mut().for_each(|v| *v = 0.0);
+        diag.iter_mut().for_each(|v| *v = 0.0);
+        for (k, &(a, b, d)) in links.iter().enumerate() {
+            let (dx, dy) = (z[2 * a] - z[2 * b], z[2 * a + 1] - z[2 * b + 1]);
+            let len = (dx * dx + dy * dy).sqrt();
+            let base = 10 * k;
+            if !(len > 0.0) {
+                continue; // coincident estimates: no direction to move
+            }
+            let u = [dx / len, dy / len];
+            let r = len - d;
+            for c in 0..2 {
+                grad[2 * a + c] += u[c] * r;
+                grad[2 * b + c] -= u[c] * r;
+            }
+            let (xx, xy, yy) = (u[0] * u[0], u[0] * u[1], u[1] * u[1]);
+            values[base..base + 6].copy_from_slice(&[xx, xy, yy, xx, xy, yy]);
+            // Off-diagonal block −u uᵀ (symmetric, so the order of a, b
+            // does not matter).
+            values[base + 6..base + 10].copy_from_slice(&[-xx, -xy, -xy, -yy]);
+            for (v, w) in [(2 * a, xx), (2 * a + 1, yy), (2 * b, xx), (2 * b + 1, yy)] {
+                diag[v] += w;
+            }
+        }
+        let scale = diag.iter().sum::<f64>() / (2 * m) as f64;
+        loop {
+            stats.iterations += 1;
+            if stats.iterations > options.max_iterations {
+                break 'outer;
+            }
+            for v in 0..2 * m {
+                // Marquardt's scaling plus a floor, so that the damped
+                // matrix is positive definite even with the gauge free.
+                values[diag_start + v] = lambda * (diag[v] + 1e-9 * scale) + 1e-12 * scale;
+            }
+            let Ok(factor) = pattern.factor(&values) else {
+                lambda *= 10.0;
+                if lambda > 1e12 {
+                    break 'outer;
+                }
+                continue;
+            };
+            let mut step: Vec<f64> = grad.iter().map(|g| -g).collect();
+            factor.solve_in_place(&mut step);
+            if step.iter().any(|s| !s.is_finite()) {
+                lambda *= 10.0;
+                continue;
+            }
+            let mut t = 1.0;
+            let mut halvings = 0;
+            let accepted = loop {
+                let cand: Vec<f64> = z.iter().zip(&step).map(|(a, s)| a + t * s).collect();
+                let fc = cost(&cand);
+                if !(fc < f) || cand.iter().any(|c| !c.is_finite()) {
+                    break None;
+                }
+                for (k, &i) in ids.iter().enumerate() {
+                    trial[i] = Some([cand[2 * k], cand[2 * k + 1]]);
+                }
+                if sides_ok(&trial) {
+                    break Some((cand, fc));
+                }
+                stats.side_halvings += 1;
+                halvings += 1;
+                if halvings > options.max_halvings {
+                    break None;
+                }
+                t *= 0.5;
+            };
+            match accepted {
+                Some((cand, fc)) => {
+                    stats.accepted += 1;
+                    let gain = f - fc;
+                    z = cand;
+                    f = fc;
+                    lambda = (lambda / 3.0).max(1e-12);
+                    if gain <= options.tolerance * f.max(f64::MIN_POSITIVE) {
+                        break 'outer;
+                    }
+                    continue 'outer;
+                }
+                None => {
+                    for (k, &i) in ids.iter().enumerate() {
+                        trial[i] = Some([z[2 * k], z[2 * k + 1]]);
+                    }
+                    lambda *= 10.0;
+                    if lambda > 1e12 {
+                        break 'outer;
+                    }
+                }
+            }
+        }
+    }
+    stats.final_cost = f;
+    for (k, &i) in ids.iter().enumerate() {
+        est[i] = Some([z[2 * k], z[2 * k + 1]]);
+    }
+    let reframed = reframe(&est, o, p);
+    if sides_ok(&reframed) {
+        est = reframed;
+    }
+    (est, stats)
+}
+
+/// The estimates moved by the proper rigid motion that takes ô to the
+/// origin and p̂ onto +x (unchanged when o or p is missing or they meet).
+fn reframe(est: &[Option<Point>], o: NodeId, p: NodeId) -> Vec<Option<Point>> {
+    let (Some(a), Some(b)) = (est[o], est[p]) else {
+        return est.to_vec();
+    };
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let len = dx.hypot(dy);
+    if !(len > 0.0) {
+        return est.to_vec();
+    }
+    let (c, s) = (dx / len, dy / len);
+    est.iter()
+        .map(|e| {
+            e.map(|z| {
+                let (x, y) = (z[0] - a[0], z[1] - a[1]);
+                [c * x + s * y, -s * x + c * y]
+            })
+        })
+        .collect()
+}

@@ -1,0 +1,9 @@
+//! Estimation after the certified decisions: the global side-keeping
+//! least-squares solve ([`global`]), the rigidity test that says which
+//! nodes it may move ([`rigidity`]), and the sparse symmetric positive
+//! definite algebra both it and the Cramér–Rao bound ([`crate::crlb`]) use
+//! ([`sparse`]).
+
+pub mod global;
+pub mod rigidity;
+pub mod sparse;

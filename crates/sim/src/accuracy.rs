@@ -1,0 +1,199 @@
+//! Accuracy the way the localization literature measures it: the error
+//! after the best rigid fit (rotation, translation, reflection) of *all*
+//! localized nodes to the truth, against the Cramér–Rao lower bound of the
+//! same graph and error model ([`afala_core::crlb`]).
+//!
+//! The paper's mean error (estimates aligned by the initial triangle only,
+//! [`crate::metrics`]) is kept for the figures; it grows with the distance
+//! from the triangle (a small rotation error of the triangle is a large
+//! error far away), so it exaggerates good runs and hides real failures.
+//!
+//! * `rms_fit`, `mean_fit`, `max_fit`, `gross_fit`: over all localized
+//!   nodes after their best rigid fit; `gross_fit` counts errors above the
+//!   gross threshold (r/2).
+//! * `crlb`: √(tr J⁺ / m) over the `rigid` localized nodes (the
+//!   bilateration closure of the initial triangle,
+//!   [`afala_core::solve::rigidity`]), σ² = clipped-Gaussian variance +
+//!   d_max²/3. `None` with `crlb_absent` saying why.
+//! * `ratio` = `rms_fit / crlb`, only when every localized node is rigid
+//!   (the two are then over the same nodes).
+//!
+//! ```
+//! use afala_sim::instance::{Instance, InstanceConfig};
+//! use afala_sim::methods::MethodKind;
+//! use afala_core::methods::TriangleChoice;
+//! let inst = Instance::generate(&InstanceConfig::new(100, 30.0, 0.5), 1)?;
+//! let run = inst.run(MethodKind::Afala, TriangleChoice::Special, 1)?;
+//! let acc = run.metrics.accuracy;
+//! assert!(acc.ratio.unwrap() > 0.5 && acc.ratio.unwrap() < 2.0);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+use serde::{Deserialize, Serialize};
+
+use afala_core::crlb::{CrlbError, crlb};
+use afala_core::methods::{Outcome, Point};
+use afala_core::network::{Network, NodeId};
+use afala_core::solve::rigidity::rigid_closure;
+
+use crate::align::RigidMotion;
+use crate::scenario::dist;
+
+/// Why there is no bound.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CrlbAbsent {
+    /// Fewer than three rigid nodes.
+    TooFewRigidNodes,
+    /// The rigid subgraph's Fisher information is singular at the truth
+    /// (degenerate geometry), or the factorization failed.
+    NotRigid,
+    /// No measurement noise (σ = 0): the bound is 0 and a ratio is
+    /// meaningless.
+    ExactMeasurements,
+    /// The network is larger than the limit given for the bound.
+    TooLarge,
+}
+
+/// The fit-based accuracy of one run (see the module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Accuracy {
+    /// RMS error after the rigid fit of all localized nodes.
+    pub rms_fit: Option<f64>,
+    /// Mean error after that fit.
+    pub mean_fit: Option<f64>,
+    /// Largest error after that fit.
+    pub max_fit: f64,
+    /// Localized nodes with error above the gross threshold after the fit.
+    pub gross_fit: usize,
+    /// Σ squared fit errors (for pooling).
+    pub sq_sum: f64,
+    /// Localized nodes in the fit.
+    pub fitted: usize,
+    /// Localized nodes that are rigidly determined.
+    pub rigid: usize,
+    /// √(tr J⁺ / rigid).
+    pub crlb: Option<f64>,
+    /// Why `crlb` is `None`.
+    pub crlb_absent: Option<CrlbAbsent>,
+    /// `rms_fit / crlb` when every localized node is rigid.
+    pub ratio: Option<f64>,
+}
+
+/// Computes the accuracy of `outcome` against `truth`; `variance` is σ² of
+/// one measured distance; the bound is skipped (`TooLarge`) above
+/// `crlb_max_nodes` rigid nodes.
+pub fn accuracy(
+    truth: &[Point],
+    network: &Network,
+    outcome: &Outcome,
+    variance: f64,
+    gross_threshold: f64,
+    crlb_max_nodes: usize,
+) -> Accuracy {
+    let ids: Vec<NodeId> = (0..truth.len())
+        .filter(|&i| outcome.estimates.get(i).copied().flatten().is_some())
+        .collect();
+    let from: Vec<Point> = ids.iter().filter_map(|&i| outcome.estimates[i]).collect();
+    let to: Vec<Point> = ids.iter().map(|&i| truth[i]).collect();
+    let mut acc = Accuracy::default();
+    if let Some(fit) = RigidMotion::fit(&from, &to) {
+        let errs: Vec<f64> = from
+            .iter()
+            .zip(&to)
+            .map(|(&e, &t)| dist(fit.apply(e), t))
+            .collect();
+        let k = errs.len() as f64;
+        acc.fitted = errs.len();
+        acc.sq_sum = errs.iter().map(|e| e * e).sum();
+        acc.rms_fit = Some((acc.sq_sum / k).sqrt());
+        acc.mean_fit = Some(errs.iter().sum::<f64>() / k);
+        acc.max_fit = errs.iter().copied().fold(0.0, f64::max);
+        acc.gross_fit = errs.iter().filter(|&&e| e > gross_threshold).count();
+    }
+    let placed: Vec<bool> = (0..truth.len())
+        .map(|i| outcome.estimates.get(i).copied().flatten().is_some())
+        .collect();
+    let rigid = rigid_closure(network, &placed, outcome.initial);
+    acc.rigid = rigid.iter().filter(|&&r| r).count();
+    let links: Vec<(NodeId, NodeId)> = network.edges().map(|e| (e.a, e.b)).collect();
+    let bound = if acc.rigid < 3 {
+        Err(CrlbAbsent::TooFewRigidNodes)
+    } else if !(variance > 0.0) {
+        Err(CrlbAbsent::ExactMeasurements)
+    } else if acc.rigid > crlb_max_nodes {
+        Err(CrlbAbsent::TooLarge)
+    } else {
+        crlb(truth, &links, &rigid, variance).map_err(|e| match e {
+            CrlbError::TooSmall => CrlbAbsent::TooFewRigidNodes,
+            CrlbError::Variance(_) => CrlbAbsent::ExactMeasurements,
+            _ => CrlbAbsent::NotRigid,
+        })
+    };
+    match bound {
+        Ok(b) => {
+            acc.crlb = Some(b.rms);
+            if acc.rigid == acc.fitted && b.rms > 0.0 {
+                acc.ratio = acc.rms_fit.map(|r| r / b.rms);
+            }
+        }
+        Err(why) => acc.crlb_absent = Some(why),
+    }
+    acc
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use afala_core::network::Edge;
+
+    #[test]
+    fn a_rigid_motion_of_the_truth_has_no_error_and_a_known_bound() {
+        let truth = [
+            [0.0, 0.0],
+            [10.0, 0.0],
+            [5.0, 8.0],
+            [5.0, -3.0],
+            [12.0, 7.0],
+        ];
+        let mut edges = Vec::new();
+        for a in 0..5 {
+            for b in a + 1..5 {
+                edges.push(Edge {
+                    a,
+                    b,
+                    distance: dist(truth[a], truth[b]),
+                });
+            }
+        }
+        let net = Network::new(5, 0.1, &edges).unwrap();
+        // Estimates: the truth mirrored and shifted.
+        let est: Vec<Option<Point>> = truth
+            .iter()
+            .map(|p| Some([-p[0] + 3.0, p[1] + 1.0]))
+            .collect();
+        let outcome = Outcome {
+            initial: [0, 1, 2],
+            estimates: est,
+            references: vec![None; 5],
+        };
+        let a = accuracy(&truth, &net, &outcome, 0.01, 5.0, usize::MAX);
+        assert!(a.rms_fit.unwrap() < 1e-12 && a.gross_fit == 0);
+        assert_eq!(a.rigid, 5);
+        assert!(a.crlb.unwrap() > 0.0 && a.ratio.unwrap() < 1e-9);
+        // One node moved by 4: the best fit does at least as well as the
+        // exact motion (RMS 4/√5) and cannot absorb it.
+        let mut moved = outcome.clone();
+        moved.estimates[4] = Some([-12.0 + 3.0 + 4.0, 8.0]);
+        let b = accuracy(&truth, &net, &moved, 0.01, 5.0, usize::MAX);
+        assert!(b.rms_fit.unwrap() > 0.1 && b.rms_fit.unwrap() <= 4.0 / 5f64.sqrt() + 1e-12);
+        // Bound skipped, with the reason.
+        let c = accuracy(&truth, &net, &outcome, 0.0, 5.0, usize::MAX);
+        assert_eq!(
+            (c.crlb, c.crlb_absent),
+            (None, Some(CrlbAbsent::ExactMeasurements))
+        );
+        let d = accuracy(&truth, &net, &outcome, 0.01, 5.0, 4);
+        assert_eq!(d.crlb_absent, Some(CrlbAbsent::TooLarge));
+    }
+}
