@@ -480,6 +480,10 @@ struct Run<'a, C> {
     /// R_q of recent references (many nodes are checked against the same
     /// one in quick succession).
     cache: RegionCache,
+    /// Placed nodes, and the count at which the next incremental global
+    /// re-solve runs ([`Refinement::Global`]).
+    placed: usize,
+    next_resolve: usize,
 }
 
 impl<'a, C: Criterion> Run<'a, C> {
@@ -509,6 +513,8 @@ impl<'a, C: Criterion> Run<'a, C> {
             mark_d: vec![0.0; n],
             stamp: 0,
             cache: RegionCache::default(),
+            placed: 3,
+            next_resolve: 8,
         };
         for (&v, &z) in tri.iter().zip(placed.iter()) {
             run.est[v] = Some(z);
@@ -841,6 +847,24 @@ impl<'a, C: Criterion> Run<'a, C> {
             step: self.clock,
         });
         self.announce(i);
+        self.placed += 1;
+        if self.loc.options.refinement == Refinement::Global && self.placed >= self.next_resolve {
+            self.resolve();
+        }
+    }
+
+    /// Incremental re-solve: the global side-keeping solve of everything
+    /// placed so far, on a geometric schedule (every time the placed set
+    /// has grown by [`GlobalOptions::resolve_growth`]), so that an
+    /// ill-conditioned early placement is corrected by the redundancy of
+    /// its later neighbours before the nodes placed from it turn it into a
+    /// folded region (docs/accuracy.md). Moves keep every certified side.
+    fn resolve(&mut self) {
+        let opts = self.loc.options.global;
+        let (est, _) = solve_global(self.net, &self.est, &self.provenance, self.tri, &opts);
+        self.est = est;
+        let grown = (self.placed as f64 * opts.resolve_growth.max(1.0)).ceil() as usize;
+        self.next_resolve = grown.max(self.placed + 1);
     }
 
     /// Side-preserving global re-refinement (see

@@ -65,6 +65,9 @@ pub struct GlobalOptions {
     /// Halvings of a step that breaks a certified side before it is given
     /// up (and the damping raised).
     pub max_halvings: usize,
+    /// The localizer re-solves everything placed so far each time the
+    /// placed set has grown by this factor (≤ 1: after every node).
+    pub resolve_growth: f64,
 }
 
 impl Default for GlobalOptions {
@@ -73,6 +76,7 @@ impl Default for GlobalOptions {
             max_iterations: 30,
             tolerance: 1e-9,
             max_halvings: 12,
+            resolve_growth: 1.2,
         }
     }
 }
