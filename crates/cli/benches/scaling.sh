@@ -20,7 +20,7 @@ for n in "${ns[@]}"; do
   /usr/bin/time -f "%e %M" -o "$log.time" ./target/release/afala simulate --nodes "$n" --radius 30 --delta 0.2 \
       --side "$side" --seed 1 --json /dev/null > /dev/null 2> "$log"
   summary=$(grep -m1 '^afala on' "$log")
-  ms=$(sed -E 's/.* ([0-9.]+) ms$/\1/' <<<"$summary")
+  ms=$(sed -E 's/.* ([0-9.]+) ms \(metrics.*$/\1/' <<<"$summary")
   loc=$(sed -E 's/.*localized ([0-9]+\/[0-9]+).*/\1/' <<<"$summary")
   flips=$(sed -E 's/.*flips ([0-9]+).*/\1/' <<<"$summary")
   read -r wall kb < "$log.time"

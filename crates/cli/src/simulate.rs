@@ -75,6 +75,10 @@ pub struct Args {
     /// `afala`'s estimation after the certified decisions.
     #[arg(long, value_enum, default_value = "global")]
     pub refine: RefineArg,
+    /// Compute the Cramér–Rao bound only up to this many rigid nodes (it
+    /// costs far more than the localization at large n).
+    #[arg(long, value_name = "N", default_value_t = afala_sim::instance::DEFAULT_CRLB_MAX_NODES)]
+    pub crlb_max_nodes: usize,
 }
 
 /// `--triangle` values.
@@ -171,11 +175,13 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
     };
     let mut inst = Instance::generate(&config, args.seed).map_err(|e| e.to_string())?;
     inst.refinement = args.refine.mode();
+    inst.crlb_max_nodes = args.crlb_max_nodes;
     let start = Instant::now();
     let run = inst
         .run(args.method, args.triangle.choice(), args.seed)
         .map_err(|e| e.to_string())?;
-    let elapsed = start.elapsed();
+    let elapsed = std::time::Duration::from_secs_f64(run.seconds);
+    let metrics_time = start.elapsed().saturating_sub(elapsed);
     let truth = &inst.scenario.positions;
     let m = &run.metrics;
     let out = Output {
@@ -265,7 +271,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         network_figure(path, &pic).map_err(|e| e.to_string())?;
     }
     eprintln!(
-        "{} on n={} r={} δ={} ε={} ({} triangle {:?}, seed {}): localized {}/{} ({:.1}%), mean error {}, flips {}, gross {}; after rigid fit: RMS {}, gross {}, CRLB {}, RMS/CRLB {}; {:.1} ms",
+        "{} on n={} r={} δ={} ε={} ({} triangle {:?}, seed {}): localized {}/{} ({:.1}%), mean error {}, flips {}, gross {}; after rigid fit: RMS {}, gross {}, CRLB {}, RMS/CRLB {}; {:.1} ms (metrics {:.1} ms)",
         args.method,
         args.nodes,
         args.radius,
@@ -288,7 +294,8 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
             |b| format!("{b:.4}")
         ),
         fmt4(m.accuracy.ratio),
-        elapsed.as_secs_f64() * 1e3
+        elapsed.as_secs_f64() * 1e3,
+        metrics_time.as_secs_f64() * 1e3
     );
     Ok(ExitCode::SUCCESS)
 }

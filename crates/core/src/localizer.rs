@@ -848,7 +848,10 @@ impl<'a, C: Criterion> Run<'a, C> {
         });
         self.announce(i);
         self.placed += 1;
-        if self.loc.options.refinement == Refinement::Global && self.placed >= self.next_resolve {
+        if self.loc.options.refinement == Refinement::Global
+            && self.placed >= self.next_resolve
+            && self.placed <= self.loc.options.global.resolve_max_nodes
+        {
             self.resolve();
         }
     }

@@ -27,6 +27,10 @@ use crate::metrics::{Metrics, evaluate};
 use crate::motion::MotionModel;
 use crate::scenario::{DEFAULT_SIDE, Ranges, Scenario};
 
+/// Above this many rigid nodes the bound is skipped (reported as
+/// `too_large`) unless the caller raises [`Instance::crlb_max_nodes`].
+pub const DEFAULT_CRLB_MAX_NODES: usize = 3000;
+
 /// Parameters of an instance.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct InstanceConfig {
@@ -86,7 +90,9 @@ pub struct Instance {
     /// The measured network the methods see.
     pub network: Network,
     /// The Cramér–Rao bound is computed up to this many rigid nodes
-    /// (default: all; its cost grows faster than the localization's).
+    /// (default [`DEFAULT_CRLB_MAX_NODES`]; its cost, the selected inverse
+    /// of a simplicial Cholesky factor, grows much faster than the
+    /// localization's: 6 min at 10,000 nodes of the scaling bench).
     pub crlb_max_nodes: usize,
     /// `afala`'s estimation after the decisions (default: global).
     pub refinement: Refinement,
@@ -105,6 +111,8 @@ pub struct Run {
     pub motion: RigidMotion,
     /// The metrics.
     pub metrics: Metrics,
+    /// Wall time of the method alone (seconds), without the metrics.
+    pub seconds: f64,
 }
 
 fn stream(seed: u64, s: u64) -> ChaCha8Rng {
@@ -150,7 +158,7 @@ impl Instance {
             seed,
             scenario,
             network,
-            crlb_max_nodes: usize::MAX,
+            crlb_max_nodes: DEFAULT_CRLB_MAX_NODES,
             refinement: Refinement::default(),
         })
     }
@@ -196,7 +204,9 @@ impl Instance {
         method: &dyn Method,
         initial: InitialTriangle,
     ) -> Result<Run, SimError> {
+        let start = std::time::Instant::now();
         let outcome = method.localize(&self.network, initial)?;
+        let seconds = start.elapsed().as_secs_f64();
         let truth = &self.scenario.positions;
         let from: Vec<Point> = outcome
             .initial
@@ -235,6 +245,7 @@ impl Instance {
             aligned,
             motion,
             metrics,
+            seconds,
         })
     }
 }

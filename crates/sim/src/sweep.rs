@@ -22,7 +22,6 @@
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::time::Instant;
 
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -302,9 +301,12 @@ pub fn run(
             let cells = combos
                 .iter()
                 .map(|&(t, m)| {
-                    let start = Instant::now();
-                    let r = inst.run(m, t, seed).ok().map(|r| r.metrics);
-                    (r, start.elapsed().as_secs_f64(), seed)
+                    // The method's own time, without the metrics (the
+                    // Cramér–Rao bound is not part of the method).
+                    match inst.run(m, t, seed) {
+                        Ok(r) => (Some(r.metrics), r.seconds, seed),
+                        Err(_) => (None, 0.0, seed),
+                    }
                 })
                 .collect();
             progress();

@@ -68,6 +68,10 @@ pub struct GlobalOptions {
     /// The localizer re-solves everything placed so far each time the
     /// placed set has grown by this factor (≤ 1: after every node).
     pub resolve_growth: f64,
+    /// … while at most this many nodes are placed (early ill-conditioned
+    /// placements are what fold a network; past this size only the final
+    /// solve runs, which keeps the cost near one solve at large n).
+    pub resolve_max_nodes: usize,
 }
 
 impl Default for GlobalOptions {
@@ -77,6 +81,7 @@ impl Default for GlobalOptions {
             tolerance: 1e-9,
             max_halvings: 12,
             resolve_growth: 1.2,
+            resolve_max_nodes: 1000,
         }
     }
 }
@@ -250,17 +255,12 @@ pub fn solve_global(
                 // matrix is positive definite even with the gauge free.
                 values[diag_start + v] = lambda * (diag[v] + 1e-9 * scale) + 1e-12 * scale;
             }
-            let Ok(factor) = pattern.factor(&values) else {
+            let mut step: Vec<f64> = grad.iter().map(|g| -g).collect();
+            if pattern.solve(&values, &mut step).is_err() {
                 lambda *= 10.0;
                 if lambda > 1e12 {
                     break 'outer;
                 }
-                continue;
-            };
-            let mut step: Vec<f64> = grad.iter().map(|g| -g).collect();
-            factor.solve_in_place(&mut step);
-            if step.iter().any(|s| !s.is_finite()) {
-                lambda *= 10.0;
                 continue;
             }
             let mut t = 1.0;

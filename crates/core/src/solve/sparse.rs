@@ -65,6 +65,10 @@ pub struct SpdPattern {
     /// Position in the permuted values of each input entry.
     slot: Vec<usize>,
     symbolic: simplicial::SymbolicSimplicialCholesky<usize>,
+    /// faer's supernodal analysis of the same (permuted) pattern, for
+    /// [`SpdPattern::solve`]: much faster on large factors than the
+    /// simplicial one, which is kept for the selected inverse.
+    supernodal: faer::sparse::linalg::solvers::SymbolicLlt<usize>,
 }
 
 /// A Cholesky factor `P A Pᵀ = L Lᵀ` of an [`SpdPattern`].
@@ -148,6 +152,11 @@ impl SpdPattern {
             simplicial::factorize_simplicial_symbolic_cholesky(sym, tree, &counts, stack)
                 .map_err(faer_err)?
         };
+        let supernodal = faer::sparse::linalg::solvers::SymbolicLlt::try_new(
+            SymbolicSparseColMatRef::new_checked(n, n, &col_ptr, None, &row_idx),
+            faer::Side::Upper,
+        )
+        .map_err(faer_err)?;
         Ok(Self {
             n,
             perm_inv,
@@ -156,7 +165,46 @@ impl SpdPattern {
             row_idx,
             slot,
             symbolic,
+            supernodal,
         })
+    }
+
+    /// Solves `A x = b` for `b` (in place) with the matrix of `values` (as
+    /// in [`SpdPattern::factor`]) by faer's supernodal Cholesky factor.
+    ///
+    /// # Errors
+    /// As [`SpdPattern::factor`] (a non-positive pivot, non-finite input or
+    /// output).
+    pub fn solve(&self, values: &[f64], b: &mut [f64]) -> Result<(), SparseError> {
+        use faer::linalg::solvers::Solve;
+        if values.len() != self.slot.len() || b.len() != self.n {
+            return Err(SparseError::Length(values.len(), self.slot.len()));
+        }
+        if values.iter().chain(b.iter()).any(|v| !v.is_finite()) {
+            return Err(SparseError::NonFinite);
+        }
+        let n = self.n;
+        let mut a = vec![0.0; self.row_idx.len()];
+        for (&s, &v) in self.slot.iter().zip(values) {
+            a[s] += v;
+        }
+        let sym = SymbolicSparseColMatRef::new_checked(n, n, &self.col_ptr, None, &self.row_idx);
+        let mat = SparseColMatRef::new(sym, &a);
+        let llt = faer::sparse::linalg::solvers::Llt::try_new_with_symbolic(
+            self.supernodal.clone(),
+            mat,
+            faer::Side::Upper,
+        )
+        .map_err(|_| SparseError::NotPositiveDefinite(0))?;
+        let mut y = faer::Mat::<f64>::from_fn(n, 1, |k, _| b[self.perm[k]]);
+        llt.solve_in_place(y.as_mut());
+        for k in 0..n {
+            b[self.perm[k]] = y[(k, 0)];
+        }
+        if b.iter().any(|v| !v.is_finite()) {
+            return Err(SparseError::NonFinite);
+        }
+        Ok(())
     }
 
     /// Entries of the factor L (its fill), a measure of the cost.
@@ -403,8 +451,13 @@ mod tests {
                 assert!((z.get(i, j).unwrap() - inv[(i, j)]).abs() < 1e-12);
             }
             let b: Vec<f64> = (0..n).map(|k| k as f64 - 2.0).collect();
+            let mut x2 = b.clone();
+            SpdPattern::new(n, &e).unwrap().solve(&v, &mut x2).unwrap();
             let mut x = b.clone();
             f.solve_in_place(&mut x);
+            for (p, q) in x.iter().zip(&x2) {
+                assert!((p - q).abs() < 1e-10, "{p} {q}");
+            }
             let r = &dense * nalgebra::DVector::from_vec(x) - nalgebra::DVector::from_vec(b);
             assert!(r.norm() < 1e-10);
         }
