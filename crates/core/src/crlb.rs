@@ -38,6 +38,9 @@
 //! assert!(crlb(&truth, &links[..4], &[true; 4], var.total()).is_err());
 //! ```
 
+// Negated float comparisons are deliberate: they reject NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use thiserror::Error;
 
 use crate::methods::Point;
@@ -276,6 +279,7 @@ pub fn crlb(
     };
     // C G, column by column.
     let mut cg = vec![[0.0; 3]; 2 * m];
+    #[allow(clippy::needless_range_loop)] // k indexes columns of CG and G
     for k in 0..3 {
         let mut rhs: Vec<f64> = (0..2 * m)
             .filter(|&v| red[v] != usize::MAX)
@@ -289,6 +293,7 @@ pub fn crlb(
         }
     }
     let mut gcg = [[0.0; 3]; 3];
+    #[allow(clippy::needless_range_loop)] // v, k, l index G, CG and GᵀCG alike
     for v in 0..2 * m {
         for k in 0..3 {
             for l in 0..3 {

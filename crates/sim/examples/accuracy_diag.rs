@@ -57,7 +57,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         let g = res.global.clone().unwrap_or_default();
         println!(
-            "  global: nodes {}, links {}, iterations {}, accepted {}, side halvings {}, cost {:.3} -> {:.3}, factor {}",
+            "  global: nodes {}, links {}, iterations {}, accepted {}, side halvings {}, cost {:.3} -> {:.3}, matrix {}",
             g.nodes,
             g.links,
             g.iterations,
@@ -65,7 +65,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             g.side_halvings,
             g.initial_cost,
             g.final_cost,
-            g.factor_len
+            g.matrix_len
         );
         // The same solve from the truth (in the estimates' frame): the
         // cost of the optimum near the truth.

@@ -119,7 +119,7 @@ pub fn accuracy(
     let links: Vec<(NodeId, NodeId)> = network.edges().map(|e| (e.a, e.b)).collect();
     let bound = if acc.rigid < 3 {
         Err(CrlbAbsent::TooFewRigidNodes)
-    } else if !(variance > 0.0) {
+    } else if variance.is_nan() || variance <= 0.0 {
         Err(CrlbAbsent::ExactMeasurements)
     } else if acc.rigid > crlb_max_nodes {
         Err(CrlbAbsent::TooLarge)

@@ -44,6 +44,9 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+// Negated float comparisons are deliberate: they reject NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use serde::{Deserialize, Serialize};
 
 use crate::estimate::{orient, side_holds};
@@ -103,8 +106,8 @@ pub struct GlobalStats {
     pub initial_cost: f64,
     /// … and after (never more than before).
     pub final_cost: f64,
-    /// Entries of the Cholesky factor (its fill).
-    pub factor_len: usize,
+    /// Entries of the upper triangle of the normal matrix.
+    pub matrix_len: usize,
     /// Placed nodes that are not rigidly determined by the test of
     /// [`crate::solve::rigidity`]: they kept their certified placement.
     pub not_rigid: Vec<NodeId>,
@@ -205,7 +208,7 @@ pub fn solve_global(
     let Ok(pattern) = SpdPattern::new(2 * m, &entries) else {
         return (est, stats);
     };
-    stats.factor_len = pattern.factor_len();
+    stats.matrix_len = pattern.len();
     let mut f = cost(&z);
     stats.initial_cost = f;
     stats.final_cost = f;

@@ -64,7 +64,6 @@ pub struct SpdPattern {
     row_idx: Vec<usize>,
     /// Position in the permuted values of each input entry.
     slot: Vec<usize>,
-    symbolic: simplicial::SymbolicSimplicialCholesky<usize>,
     /// faer's supernodal analysis of the same (permuted) pattern, for
     /// [`SpdPattern::solve`]: much faster on large factors than the
     /// simplicial one, which is kept for the selected inverse.
@@ -137,21 +136,6 @@ impl SpdPattern {
                 col_ptr[b] + row_idx[col_ptr[b]..col_ptr[b + 1]].partition_point(|&x| x < a)
             })
             .collect();
-        let symbolic = {
-            let sym = SymbolicSparseColMatRef::new_checked(n, n, &col_ptr, None, &row_idx);
-            let mut mem = MemBuffer::try_new(StackReq::any_of(&[
-                simplicial::prefactorize_symbolic_cholesky_scratch::<usize>(n, nnz),
-                simplicial::factorize_simplicial_symbolic_cholesky_scratch::<usize>(n),
-            ]))
-            .map_err(faer_err)?;
-            let stack = MemStack::new(&mut mem);
-            let mut etree = vec![0isize; n];
-            let mut counts = vec![0usize; n];
-            let tree =
-                simplicial::prefactorize_symbolic_cholesky(&mut etree, &mut counts, sym, stack);
-            simplicial::factorize_simplicial_symbolic_cholesky(sym, tree, &counts, stack)
-                .map_err(faer_err)?
-        };
         let supernodal = faer::sparse::linalg::solvers::SymbolicLlt::try_new(
             SymbolicSparseColMatRef::new_checked(n, n, &col_ptr, None, &row_idx),
             faer::Side::Upper,
@@ -164,7 +148,6 @@ impl SpdPattern {
             col_ptr,
             row_idx,
             slot,
-            symbolic,
             supernodal,
         })
     }
@@ -207,9 +190,33 @@ impl SpdPattern {
         Ok(())
     }
 
-    /// Entries of the factor L (its fill), a measure of the cost.
-    pub fn factor_len(&self) -> usize {
-        self.symbolic.len_val()
+    /// Entries of the upper triangle of the (permuted) matrix.
+    pub fn len(&self) -> usize {
+        self.row_idx.len()
+    }
+
+    /// True for a 0 × 0 matrix.
+    pub fn is_empty(&self) -> bool {
+        self.n == 0
+    }
+
+    /// The simplicial analysis, made only when [`SpdPattern::factor`] needs
+    /// it (its row indices would double the memory of a solve-only use).
+    fn simplicial(&self) -> Result<simplicial::SymbolicSimplicialCholesky<usize>, SparseError> {
+        let n = self.n;
+        let nnz = self.row_idx.len();
+        let sym = SymbolicSparseColMatRef::new_checked(n, n, &self.col_ptr, None, &self.row_idx);
+        let mut mem = MemBuffer::try_new(StackReq::any_of(&[
+            simplicial::prefactorize_symbolic_cholesky_scratch::<usize>(n, nnz),
+            simplicial::factorize_simplicial_symbolic_cholesky_scratch::<usize>(n),
+        ]))
+        .map_err(faer_err)?;
+        let stack = MemStack::new(&mut mem);
+        let mut etree = vec![0isize; n];
+        let mut counts = vec![0usize; n];
+        let tree = simplicial::prefactorize_symbolic_cholesky(&mut etree, &mut counts, sym, stack);
+        simplicial::factorize_simplicial_symbolic_cholesky(sym, tree, &counts, stack)
+            .map_err(faer_err)
     }
 
     /// Factors the matrix with `values[k]` at the `k`-th entry given to
@@ -228,6 +235,7 @@ impl SpdPattern {
             return Err(SparseError::NonFinite);
         }
         let n = self.n;
+        let symbolic = self.simplicial()?;
         let mut a = vec![0.0; self.row_idx.len()];
         for (&s, &v) in self.slot.iter().zip(values) {
             a[s] += v;
@@ -235,7 +243,7 @@ impl SpdPattern {
         let diag: Vec<f64> = (0..n).map(|j| a[self.col_ptr[j + 1] - 1]).collect();
         let sym = SymbolicSparseColMatRef::new_checked(n, n, &self.col_ptr, None, &self.row_idx);
         let mat = SparseColMatRef::new(sym, &a);
-        let mut lv = vec![0.0; self.symbolic.len_val()];
+        let mut lv = vec![0.0; symbolic.len_val()];
         let mut mem = MemBuffer::try_new(simplicial::factorize_simplicial_numeric_llt_scratch::<
             usize,
             f64,
@@ -245,7 +253,7 @@ impl SpdPattern {
             &mut lv,
             mat,
             LltRegularization::default(),
-            &self.symbolic,
+            &symbolic,
             MemStack::new(&mut mem),
         )
         .map_err(|e| match e {
@@ -254,7 +262,7 @@ impl SpdPattern {
             }
         })?;
         // Sort each column (diagonal first) for the solves and lookups.
-        let (lcp, lri) = (self.symbolic.col_ptr(), self.symbolic.row_idx());
+        let (lcp, lri) = (symbolic.col_ptr(), symbolic.row_idx());
         let mut row_idx = Vec::with_capacity(lri.len());
         let mut vals = Vec::with_capacity(lri.len());
         let mut col: Vec<(usize, f64)> = Vec::new();
