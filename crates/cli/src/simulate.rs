@@ -1,5 +1,5 @@
 //! `afala simulate`: one random network of the paper's §V, localized by one
-//! method, written as JSON (DESIGN.md §6) and optionally drawn like the
+//! method, written as JSON (docs/design.md §6) and optionally drawn like the
 //! paper's Fig. 4.
 //!
 //! ```text
@@ -55,9 +55,9 @@ pub struct Args {
     pub dmax: f64,
     /// Initial triangle rule.
     #[arg(long, value_enum, default_value = "special")]
-    pub triangle: TriangleArg,
+    pub triangle: TriangleChoice,
     /// Localization method.
-    #[arg(long, default_value = "afala", value_parser = parse_method)]
+    #[arg(long, value_enum, default_value = "afala")]
     pub method: MethodKind,
     /// Seed of the scenario, the errors and the triangle choice.
     #[arg(long, default_value_t = 0)]
@@ -81,36 +81,8 @@ pub struct Args {
     pub crlb_max_nodes: usize,
 }
 
-/// `--triangle` values.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum TriangleArg {
-    /// Acute, every edge longer than 4/5 of the range.
-    Special,
-    /// Any mutually connected triple, drawn with the seed.
-    Random,
-}
-
-impl TriangleArg {
-    fn choice(self) -> TriangleChoice {
-        match self {
-            TriangleArg::Special => TriangleChoice::Special,
-            TriangleArg::Random => TriangleChoice::Random,
-        }
-    }
-    fn name(self) -> &'static str {
-        match self {
-            TriangleArg::Special => "special",
-            TriangleArg::Random => "random",
-        }
-    }
-}
-
 fn fmt4(v: Option<f64>) -> String {
     v.map_or("n/a".to_string(), |e| format!("{e:.4}"))
-}
-
-fn parse_method(s: &str) -> Result<MethodKind, String> {
-    s.parse()
 }
 
 #[derive(Serialize)]
@@ -178,7 +150,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
     inst.crlb_max_nodes = args.crlb_max_nodes;
     let start = Instant::now();
     let run = inst
-        .run(args.method, args.triangle.choice(), args.seed)
+        .run(args.method, args.triangle, args.seed)
         .map_err(|e| e.to_string())?;
     let elapsed = std::time::Duration::from_secs_f64(run.seconds);
     let metrics_time = start.elapsed().saturating_sub(elapsed);
@@ -192,7 +164,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
             epsilon: config.e_max(),
             dmax: args.dmax,
             eps: config.eps(),
-            triangle: args.triangle.name(),
+            triangle: args.triangle.as_str(),
             method: args.method.name(),
             refine: args.refine.name(),
             seed: args.seed,
@@ -277,7 +249,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         args.radius,
         args.delta,
         config.eps(),
-        args.triangle.name(),
+        args.triangle.as_str(),
         run.outcome.initial,
         args.seed,
         m.localized,

@@ -25,8 +25,9 @@
 
 use rayon::prelude::*;
 
-use crate::methods::{InitialTriangle, Method, MethodError, Outcome};
+use crate::methods::Method;
 use crate::network::Network;
+use crate::{InitialTriangle, MethodError, Outcome};
 
 /// Localizes every `(network, initial triangle)` job with `method`, in
 /// parallel on rayon's global pool; one result per job, in order.

@@ -8,10 +8,11 @@
 //! guarantees is the *side*: the estimate of `i` lies strictly on the side of
 //! line ô–p̂ that the verdict names relative to q̂, at least
 //! [`side_margin`] away from the line, so the estimated orientation product
-//! of DESIGN.md §1 equals the certified true one.
+//! of docs/design.md §1 equals the certified true one.
 //!
 //! ```
-//! use afala_core::estimate::{local_coordinates, place, orient};
+//! use afala_core::estimate::{local_coordinates, place};
+//! use afala_core::point::orient;
 //! // o = (0,0), p = (10,0); i at distance 5√2 from both: (5, ±5).
 //! let (x, y) = local_coordinates(10.0, 50f64.sqrt(), 50f64.sqrt());
 //! assert!((x - 5.0).abs() < 1e-12 && (y - 5.0).abs() < 1e-9);
@@ -28,23 +29,37 @@
 use nalgebra::{Matrix2, Vector2};
 
 use crate::Verdict;
-use crate::methods::Point;
+use crate::point::{Point, orient};
 use crate::provenance::Provenance;
-
-/// Twice the signed area of triangle (a, b, c): positive when c is to the
-/// left of the directed line a → b.
-pub fn orient(a: Point, b: Point, c: Point) -> f64 {
-    (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
-}
 
 /// Local coordinates of `i` from d̂_op, d̂_oi, d̂_pi in the frame o = origin,
 /// p on +x: `x = (d̂_oi² − d̂_pi² + d̂_op²) / (2 d̂_op)` and
 /// `y = √max(0, d̂_oi² − x²) ≥ 0` (the side is chosen by the caller).
 /// Requires `op > 0`.
 pub fn local_coordinates(op: f64, oi: f64, pi: f64) -> (f64, f64) {
-    let x = (oi * oi - pi * pi + op * op) / (2.0 * op);
-    let y = (oi * oi - x * x).max(0.0).sqrt();
-    (x, y)
+    let (x, y2) = apex(op, oi, pi);
+    (x, y2.max(0.0).sqrt())
+}
+
+/// The upper intersection of the circles |z| = `a` and |z − (op, 0)| = `b`
+/// (the nominal point of bilateration), or `None` when they do not meet.
+///
+/// ```
+/// use afala_core::estimate::circle_intersection;
+/// assert_eq!(circle_intersection(5.0, 3.0, 4.0), Some((1.8, 2.4)));
+/// assert_eq!(circle_intersection(10.0, 3.0, 4.0), None); // too far apart
+/// ```
+pub fn circle_intersection(op: f64, a: f64, b: f64) -> Option<(f64, f64)> {
+    let (x, y2) = apex(op, a, b);
+    (y2 >= 0.0).then(|| (x, y2.sqrt()))
+}
+
+/// The apex of the triangle with base `op` on the x-axis and sides `a` (from
+/// o) and `b` (from p): its x and y². The one home of the bilateration
+/// formula.
+fn apex(op: f64, a: f64, b: f64) -> (f64, f64) {
+    let x = (a * a - b * b + op * op) / (2.0 * op);
+    (x, a * a - x * x)
 }
 
 /// The least distance from line ô–p̂ at which a placed estimate is kept,
@@ -113,11 +128,20 @@ pub fn place(o: Point, p: Point, side: f64, x: f64, y: f64) -> Point {
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn side_holds(est: &[Option<Point>], j: usize, prov: Option<&Provenance>) -> bool {
+    side_holds_by(|v| est.get(v).copied().flatten(), j, prov)
+}
+
+/// [`side_holds`] with the estimates given by a lookup `get(v)` (the
+/// localizer keeps them in its own node table).
+pub fn side_holds_by(
+    get: impl Fn(usize) -> Option<Point>,
+    j: usize,
+    prov: Option<&Provenance>,
+) -> bool {
     let Some(prov) = prov else {
         return true;
     };
     let [o, p, q] = prov.reference;
-    let get = |v: usize| est.get(v).copied().flatten();
     let (Some(oh), Some(ph), Some(qh), Some(zj)) = (get(o), get(p), get(q), get(j)) else {
         return false;
     };
@@ -231,10 +255,7 @@ pub fn refine(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn dist(a: Point, b: Point) -> f64 {
-        (a[0] - b[0]).hypot(a[1] - b[1])
-    }
+    use crate::point::dist;
 
     #[test]
     fn tangent_circles_still_land_off_the_line() {

@@ -3,10 +3,11 @@
 //! keeps every certified side (so no flips with errors within ±ε), never
 //! returns NaN or infinity, and places the same nodes as the local modes.
 
-use afala_core::estimate::{orient, side_holds};
+use afala_core::estimate::side_holds;
 use afala_core::localizer::{Localization, Localizer, LocalizerOptions, Refinement};
 use afala_core::methods::{InitialTriangle, Point, TriangleChoice};
 use afala_core::network::{Edge, Network};
+use afala_core::point::orient;
 use afala_core::solve::global::{GlobalOptions, solve_global};
 use proptest::prelude::*;
 use rand::{RngExt, SeedableRng};

@@ -1,6 +1,6 @@
 //! Random scenarios: `n` nodes uniform in a `side × side` square, with a
 //! common communication range or per-node ranges; nodes i, j are linked iff
-//! their true distance is at most min(r_i, r_j) (DESIGN.md §2).
+//! their true distance is at most min(r_i, r_j) (docs/design.md §2).
 
 use rand::{Rng, RngExt};
 use serde::{Deserialize, Serialize};
@@ -218,10 +218,8 @@ impl Scenario {
     }
 }
 
-/// Euclidean distance.
-pub fn dist(a: Point, b: Point) -> f64 {
-    (a[0] - b[0]).hypot(a[1] - b[1])
-}
+/// Euclidean distance (its home is `afala_core::point`).
+pub use afala_core::point::dist;
 
 #[cfg(test)]
 mod tests {

@@ -3,7 +3,7 @@
 //! Nodes are placed in a square whose side gives the requested mean degree;
 //! optional layouts put some nodes (nearly) on the line through two others
 //! and some at (or a hair inside/outside) the edge of another node's range.
-//! Links follow the model of DESIGN.md §2 exactly: i, j are neighbours iff
+//! Links follow the model of docs/design.md §2 exactly: i, j are neighbours iff
 //! `d_ij ≤ min(r_i, r_j)` for the (f64) true distance d_ij. Every measured
 //! distance is `|d + e|` with `|e| ≤ ε`, drawn by an [`ErrorModel`]; pinned
 //! errors are exactly ±ε. With motion the network is told
@@ -11,6 +11,7 @@
 
 use afala_core::methods::Point;
 use afala_core::network::{Edge, ErrorBound, Network, NetworkError};
+use afala_core::point::dist;
 use rand::{Rng, RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -74,10 +75,6 @@ pub struct TrueNetwork {
     pub max_error: f64,
 }
 
-fn dist(a: Point, b: Point) -> f64 {
-    (a[0] - b[0]).hypot(a[1] - b[1])
-}
-
 fn normal(rng: &mut impl Rng) -> f64 {
     let u1: f64 = rng.random_range(f64::MIN_POSITIVE..1.0);
     let u2: f64 = rng.random_range(0.0..1.0);
@@ -100,6 +97,40 @@ impl NetParams {
                 }
             }
             _ => ErrorBound::Eps { eps: self.eps },
+        }
+    }
+
+    /// `nodes` uniform in a `side` × `side` square with one range `radius`
+    /// and no special layouts (the paper's setting).
+    ///
+    /// ```
+    /// use afala_verify::netgen::{ErrorModel, NetParams};
+    /// let p = NetParams::in_square(100, 100.0, 30.0, 0.2, ErrorModel::Uniform, 1);
+    /// assert!((p.side() - 100.0).abs() < 1e-9);
+    /// let net = p.generate()?;
+    /// assert_eq!(net.positions.len(), 100);
+    /// assert!(net.max_error <= 0.2);
+    /// # Ok::<(), afala_core::network::NetworkError>(())
+    /// ```
+    pub fn in_square(
+        nodes: usize,
+        side: f64,
+        radius: f64,
+        eps: f64,
+        errors: ErrorModel,
+        seed: u64,
+    ) -> Self {
+        let n = nodes.max(2) as f64;
+        Self {
+            nodes,
+            radius,
+            per_node_ranges: false,
+            degree: n * std::f64::consts::PI * (radius / side).powi(2),
+            eps,
+            errors,
+            collinear: 0,
+            edge_of_range: 0,
+            seed,
         }
     }
 

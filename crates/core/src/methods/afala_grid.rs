@@ -1,6 +1,6 @@
 //! `afala-grid`: the paper's AFALA loop (Algorithm 1) deciding with the
 //! sampled [`Grid`] criterion, reproduced on purpose as the baseline
-//! (DESIGN.md §1, "What the paper does differently"). **Not flip-free**:
+//! (docs/design.md §1, "What the paper does differently"). **Not flip-free**:
 //! use [`Afala`](crate::methods::afala) for that.
 //!
 //! # The loop
@@ -51,6 +51,7 @@ use std::collections::HashMap;
 use crate::criterion::{Criterion, Grid};
 use crate::methods::{InitialTriangle, Method, MethodError, Outcome, Point};
 use crate::network::{Network, NodeId};
+use crate::point::dist;
 use crate::triangle::{choose_triangle, frame};
 use crate::{LocalConfig, ThirdConstraint, Verdict};
 
@@ -230,14 +231,10 @@ fn place(o: Point, p: Point, q: Point, cfg: &LocalConfig, verdict: Verdict) -> O
         Verdict::Opposite => -side_q.signum(),
         Verdict::Ambiguous | Verdict::Inconsistent => return None,
     };
-    let x = (cfg.oi * cfg.oi - cfg.pi * cfg.pi + cfg.op * cfg.op) / (2.0 * cfg.op);
-    let y = sign * (cfg.oi * cfg.oi - x * x).max(0.0).sqrt();
+    let (x, y) = crate::estimate::local_coordinates(cfg.op, cfg.oi, cfg.pi);
+    let y = sign * y;
     let out = [o[0] + x * u[0] + y * v[0], o[1] + x * u[1] + y * v[1]];
     (out[0].is_finite() && out[1].is_finite()).then_some(out)
-}
-
-fn dist(a: Point, b: Point) -> f64 {
-    (a[0] - b[0]).hypot(a[1] - b[1])
 }
 
 /// The distance table the paper's code works on: measured distances, with

@@ -18,6 +18,7 @@
 use crate::methods::tla::{bilaterate, initial_frame, trilaterate_to_fixed_point};
 use crate::methods::{InitialTriangle, Method, MethodError, Outcome, Point};
 use crate::network::{Network, NodeId};
+use crate::point::dist;
 
 /// Shadow-edge localization (Oliva et al. 2015) with common range `r`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -128,26 +129,12 @@ impl Sela {
     }
 }
 
-fn dist(a: Point, b: Point) -> f64 {
-    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::network::Edge;
 
     fn net(points: &[Point], r: f64) -> Network {
-        let mut edges = Vec::new();
-        for a in 0..points.len() {
-            for b in a + 1..points.len() {
-                let d = dist(points[a], points[b]);
-                if d <= r {
-                    edges.push(Edge { a, b, distance: d });
-                }
-            }
-        }
-        Network::new(points.len(), 0.0, &edges).unwrap()
+        Network::from_positions(points, r, 0.0).unwrap()
     }
 
     #[test]

@@ -8,7 +8,7 @@
 //! anchors are nearly collinear can be placed on the mirror side: that is the
 //! behaviour the paper compares against. TLA makes no side decision, so its
 //! `references` record the anchors the position came from, at the time it was
-//! computed ([`anchor_reference`]): a flip is then i landing on the wrong
+//! computed (`anchor_reference`): a flip is then i landing on the wrong
 //! side of the best-conditioned anchor pair.
 //!
 //! This module also holds the small pieces of plane geometry shared by the
@@ -290,8 +290,7 @@ pub(crate) fn bilaterate(o: Point, p: Point, d_o: f64, d_p: f64) -> Option<(Poin
         return None;
     }
     let (ux, uy) = (ux / base, uy / base);
-    let x = (d_o * d_o - d_p * d_p + base * base) / (2.0 * base);
-    let y = (d_o * d_o - x * x).max(0.0).sqrt();
+    let (x, y) = crate::estimate::local_coordinates(base, d_o, d_p);
     let left = [o[0] + x * ux - y * uy, o[1] + x * uy + y * ux];
     let right = [o[0] + x * ux + y * uy, o[1] + x * uy - y * ux];
     Some((left, right))
@@ -300,21 +299,9 @@ pub(crate) fn bilaterate(o: Point, p: Point, d_o: f64, d_p: f64) -> Option<(Poin
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::network::Edge;
 
     fn full(points: &[Point], r: f64) -> Network {
-        let mut edges = Vec::new();
-        for a in 0..points.len() {
-            for b in a + 1..points.len() {
-                let d = ((points[a][0] - points[b][0]).powi(2)
-                    + (points[a][1] - points[b][1]).powi(2))
-                .sqrt();
-                if d <= r {
-                    edges.push(Edge { a, b, distance: d });
-                }
-            }
-        }
-        Network::new(points.len(), 0.0, &edges).unwrap()
+        Network::from_positions(points, r, 0.0).unwrap()
     }
 
     #[test]

@@ -49,9 +49,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::estimate::{orient, side_holds};
+use crate::estimate::side_holds;
 use crate::methods::Point;
 use crate::network::{Network, NodeId};
+use crate::point::orient;
 use crate::provenance::Provenance;
 use crate::solve::rigidity::rigid_closure;
 use crate::solve::sparse::SpdPattern;

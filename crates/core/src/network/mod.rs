@@ -1,0 +1,433 @@
+//! [`Network`]: nodes, measured distances on edges, and the error bound ε.
+
+mod error;
+mod spec;
+#[cfg(test)]
+mod tests;
+
+pub use error::NetworkError;
+pub use spec::{Edge, ErrorBound, NetworkSpec, NodeId};
+
+use crate::point::{Point, dist};
+
+/// A validated network of nodes and measured distances.
+///
+/// Adjacency is stored in compressed rows (one flat array, one offset per
+/// node), each row sorted by neighbour id, so lookups are binary searches,
+/// iteration order is deterministic and memory is two words per node plus
+/// two entries per edge.
+///
+/// ```
+/// use afala_core::network::{Edge, Network};
+/// let net = Network::new(3, 0.1, &[
+///     Edge { a: 0, b: 1, distance: 10.0 },
+///     Edge { a: 1, b: 2, distance: 10.0 },
+///     Edge { a: 0, b: 2, distance: 10.0 },
+/// ])?;
+/// assert_eq!(net.distance(0, 2), Some(10.0));
+/// assert_eq!(net.degree(1), 2);
+/// # Ok::<(), afala_core::network::NetworkError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Network {
+    eps: f64,
+    bound: ErrorBound,
+    /// `offsets[v]..offsets[v + 1]` is the row of node `v` in `flat`.
+    offsets: Vec<usize>,
+    flat: Vec<(NodeId, f64)>,
+    /// Known communication ranges, one per node.
+    ranges: Option<Vec<f64>>,
+}
+
+impl Network {
+    /// The largest number of nodes accepted (2²⁴), so that a hostile node
+    /// count cannot make the constructor allocate without bound.
+    pub const MAX_NODES: usize = 1 << 24;
+
+    /// Builds a network with error bound `eps`.
+    ///
+    /// An exact duplicate of an edge (same pair, same distance, either
+    /// orientation) is accepted once; a duplicate with another distance is an
+    /// error.
+    ///
+    /// # Errors
+    /// [`NetworkError`] naming the first offending item: the bound, then the
+    /// node count, then per edge in input order unknown ids, self edges and
+    /// bad distances, then the first repeated edge whose distance conflicts
+    /// with an earlier one.
+    pub fn new(nodes: usize, eps: f64, edges: &[Edge]) -> Result<Self, NetworkError> {
+        Self::with_bound(nodes, ErrorBound::Eps { eps }, edges)
+    }
+
+    /// The network of a known layout: exact distances between every pair
+    /// within `range`, told the bound `eps`. For examples, tests and quick
+    /// trials; measured data goes through [`Network::new`].
+    ///
+    /// ```
+    /// use afala_core::network::Network;
+    /// let net = Network::from_positions(&[[0.0, 0.0], [3.0, 4.0], [30.0, 0.0]], 10.0, 0.1)?;
+    /// assert_eq!(net.distance(0, 1), Some(5.0));
+    /// assert_eq!(net.distance(0, 2), None); // out of range
+    /// # Ok::<(), afala_core::network::NetworkError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// See [`Network::new`] (a NaN position gives a bad distance).
+    pub fn from_positions(points: &[Point], range: f64, eps: f64) -> Result<Self, NetworkError> {
+        let mut edges = Vec::new();
+        for a in 0..points.len() {
+            for b in a + 1..points.len() {
+                let d = dist(points[a], points[b]);
+                // A NaN distance is kept, to be rejected by name.
+                if d <= range || d.is_nan() {
+                    edges.push(Edge { a, b, distance: d });
+                }
+            }
+        }
+        Self::new(points.len(), eps, &edges)
+    }
+
+    /// Builds a network with an [`ErrorBound`] (ε directly or e_max + d_max).
+    ///
+    /// ```
+    /// use afala_core::network::{Edge, ErrorBound, Network};
+    /// let bound = ErrorBound::Motion { e_max: 0.2, d_max: 0.5 };
+    /// let net = Network::with_bound(2, bound, &[Edge { a: 0, b: 1, distance: 7.0 }])?;
+    /// assert!((net.eps() - 0.7).abs() < 1e-12);
+    /// # Ok::<(), afala_core::network::NetworkError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// See [`Network::new`].
+    pub fn with_bound(
+        nodes: usize,
+        bound: ErrorBound,
+        edges: &[Edge],
+    ) -> Result<Self, NetworkError> {
+        let parts: &[(&'static str, f64)] = match bound {
+            ErrorBound::Eps { eps } => &[("eps", eps)],
+            ErrorBound::Motion { e_max, d_max } => &[("e_max", e_max), ("d_max", d_max)],
+        };
+        for &(name, value) in parts {
+            if !value.is_finite() || value < 0.0 {
+                return Err(NetworkError::BadBound { name, value });
+            }
+        }
+        let eps = bound.eps();
+        if !eps.is_finite() {
+            // e_max + d_max can overflow to infinity.
+            return Err(NetworkError::BadBound {
+                name: "eps",
+                value: eps,
+            });
+        }
+        if nodes == 0 {
+            return Err(NetworkError::Empty);
+        }
+        if nodes > Self::MAX_NODES {
+            return Err(NetworkError::TooManyNodes {
+                nodes,
+                max: Self::MAX_NODES,
+            });
+        }
+        let mut degree = vec![0usize; nodes + 1];
+        for (index, e) in edges.iter().enumerate() {
+            let (a, b) = (e.a, e.b);
+            for id in [a, b] {
+                if id >= nodes {
+                    return Err(NetworkError::UnknownNode {
+                        index,
+                        a,
+                        b,
+                        unknown: id,
+                        nodes,
+                    });
+                }
+            }
+            if a == b {
+                return Err(NetworkError::SelfEdge { index, node: a });
+            }
+            if !e.distance.is_finite() || e.distance < 0.0 {
+                return Err(NetworkError::BadDistance {
+                    index,
+                    a,
+                    b,
+                    distance: e.distance,
+                });
+            }
+            degree[a] += 1;
+            degree[b] += 1;
+        }
+        // Fill rows with (neighbour, distance, input index), both directions.
+        let mut offsets = Vec::with_capacity(nodes + 1);
+        let mut acc = 0usize;
+        for d in &degree[..nodes] {
+            offsets.push(acc);
+            acc += d;
+        }
+        offsets.push(acc);
+        let mut cursor = offsets.clone();
+        let mut rows: Vec<(NodeId, f64, usize)> = vec![(0, 0.0, 0); acc];
+        for (index, e) in edges.iter().enumerate() {
+            rows[cursor[e.a]] = (e.b, e.distance, index);
+            cursor[e.a] += 1;
+            rows[cursor[e.b]] = (e.a, e.distance, index);
+            cursor[e.b] += 1;
+        }
+        // Sort each row by (neighbour, input index); repeats become adjacent
+        // and the first occurrence comes first.
+        let mut conflict: Option<NetworkError> = None;
+        let mut flat: Vec<(NodeId, f64)> = Vec::with_capacity(acc);
+        let mut new_offsets = Vec::with_capacity(nodes + 1);
+        for v in 0..nodes {
+            new_offsets.push(flat.len());
+            let row = &mut rows[offsets[v]..offsets[v + 1]];
+            row.sort_unstable_by_key(|&(n, _, index)| (n, index));
+            let mut k = 0;
+            while k < row.len() {
+                let (n, first_distance, first) = row[k];
+                flat.push((n, first_distance));
+                let mut m = k + 1;
+                while m < row.len() && row[m].0 == n {
+                    let (_, distance, index) = row[m];
+                    // Same bits or both zero: an exact duplicate (distances
+                    // are finite, so `!=` is a faithful comparison).
+                    if distance != first_distance {
+                        let better = match &conflict {
+                            Some(NetworkError::ConflictingEdge { index: old, .. }) => index < *old,
+                            _ => true,
+                        };
+                        if better {
+                            let e = edges[index];
+                            conflict = Some(NetworkError::ConflictingEdge {
+                                index,
+                                first,
+                                a: e.a,
+                                b: e.b,
+                                distance,
+                                previous: first_distance,
+                            });
+                        }
+                    }
+                    m += 1;
+                }
+                k = m;
+            }
+        }
+        new_offsets.push(flat.len());
+        if let Some(err) = conflict {
+            return Err(err);
+        }
+        flat.shrink_to_fit();
+        Ok(Self {
+            eps,
+            bound,
+            offsets: new_offsets,
+            flat,
+            ranges: None,
+        })
+    }
+
+    /// The same network with known communication ranges, one per node
+    /// (neighbours iff d ≤ min(r_i, r_j)). Theorem 1 then bounds the
+    /// distance of two non-neighbours by min(r_q, r_i), which is at least
+    /// the bi-boundary estimate.
+    ///
+    /// ```
+    /// use afala_core::network::{Edge, Network, NetworkError};
+    /// let net = Network::new(3, 0.1, &[Edge { a: 0, b: 1, distance: 6.0 }])?;
+    /// let net = net.with_ranges(vec![10.0, 7.0, 9.0])?;
+    /// assert_eq!(net.range(1), Some(7.0));
+    /// // A 6.0 link cannot exist if node 1 only reaches 5.
+    /// let short = Network::new(3, 0.1, &[Edge { a: 0, b: 1, distance: 6.0 }])?;
+    /// assert!(matches!(short.with_ranges(vec![10.0, 5.0, 9.0]), Err(NetworkError::EdgeBeyondRange { .. })));
+    /// # Ok::<(), NetworkError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`NetworkError::RangeCount`], [`NetworkError::BadRange`] (not a
+    /// positive finite number), or [`NetworkError::EdgeBeyondRange`] (an
+    /// edge with d̂ − ε > min(r_a, r_b)), naming the first offender.
+    pub fn with_ranges(mut self, ranges: Vec<f64>) -> Result<Self, NetworkError> {
+        if ranges.len() != self.len() {
+            return Err(NetworkError::RangeCount {
+                given: ranges.len(),
+                nodes: self.len(),
+            });
+        }
+        for (node, &value) in ranges.iter().enumerate() {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(NetworkError::BadRange { node, value });
+            }
+        }
+        for e in self.edges() {
+            let range = ranges[e.a].min(ranges[e.b]);
+            if e.distance - self.eps > range {
+                return Err(NetworkError::EdgeBeyondRange {
+                    a: e.a,
+                    b: e.b,
+                    distance: e.distance,
+                    range,
+                    eps: self.eps,
+                });
+            }
+        }
+        self.ranges = Some(ranges);
+        Ok(self)
+    }
+
+    /// The communication range of `node`, when the network knows it.
+    pub fn range(&self, node: NodeId) -> Option<f64> {
+        self.ranges.as_ref()?.get(node).copied()
+    }
+
+    /// Builds from the serialized form.
+    ///
+    /// # Errors
+    /// See [`Network::new`].
+    pub fn from_spec(spec: &NetworkSpec) -> Result<Self, NetworkError> {
+        let net = Self::with_bound(spec.nodes, spec.bound, &spec.edges)?;
+        match &spec.ranges {
+            Some(r) => net.with_ranges(r.clone()),
+            None => Ok(net),
+        }
+    }
+
+    /// The serialized form (edges with a < b, sorted).
+    pub fn to_spec(&self) -> NetworkSpec {
+        NetworkSpec {
+            nodes: self.len(),
+            bound: self.bound,
+            edges: self.edges().collect(),
+            ranges: self.ranges.clone(),
+        }
+    }
+
+    /// Number of nodes.
+    pub fn len(&self) -> usize {
+        self.offsets.len() - 1
+    }
+
+    /// Always false: a network has at least one node.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Number of distinct edges.
+    pub fn edge_count(&self) -> usize {
+        self.flat.len() / 2
+    }
+
+    /// The error bound ε.
+    pub fn eps(&self) -> f64 {
+        self.eps
+    }
+
+    /// The error bound as given.
+    pub fn bound(&self) -> ErrorBound {
+        self.bound
+    }
+
+    /// Neighbours of `node` with measured distances, sorted by id.
+    ///
+    /// # Panics
+    /// If `node >= self.len()`.
+    pub fn neighbors(&self, node: NodeId) -> &[(NodeId, f64)] {
+        &self.flat[self.offsets[node]..self.offsets[node + 1]]
+    }
+
+    /// Common neighbours q of `a` and `b` with d̂_aq and d̂_bq, by id.
+    ///
+    /// ```
+    /// use afala_core::network::{Edge, Network};
+    /// let e = |a, b, distance| Edge { a, b, distance };
+    /// let net = Network::new(4, 0.1, &[e(0, 1, 5.0), e(0, 2, 3.0), e(1, 2, 4.0), e(1, 3, 2.0)])?;
+    /// assert_eq!(net.common_neighbors(0, 1).collect::<Vec<_>>(), vec![(2, 3.0, 4.0)]);
+    /// # Ok::<(), afala_core::network::NetworkError>(())
+    /// ```
+    ///
+    /// # Panics
+    /// If `a` or `b` is `>= self.len()`.
+    pub fn common_neighbors(
+        &self,
+        a: NodeId,
+        b: NodeId,
+    ) -> impl Iterator<Item = (NodeId, f64, f64)> + '_ {
+        common(self.neighbors(a), self.neighbors(b))
+    }
+
+    /// Neighbours of `node`, or `None` when the id is out of range.
+    pub fn try_neighbors(&self, node: NodeId) -> Option<&[(NodeId, f64)]> {
+        (node < self.len()).then(|| self.neighbors(node))
+    }
+
+    /// Number of neighbours of `node` (0 for an id out of range).
+    pub fn degree(&self, node: NodeId) -> usize {
+        self.try_neighbors(node).map_or(0, <[_]>::len)
+    }
+
+    /// The largest measured distance of `node` to a neighbour: max D¹ of the
+    /// bi-boundary model (`None` for an isolated node or an id out of range).
+    pub fn max_neighbor_distance(&self, node: NodeId) -> Option<f64> {
+        self.try_neighbors(node)?
+            .iter()
+            .map(|&(_, d)| d)
+            .fold(None, |m, d| Some(m.map_or(d, |m: f64| m.max(d))))
+    }
+
+    /// The largest measured distance in the network (`None` without edges).
+    pub fn max_distance(&self) -> Option<f64> {
+        self.flat
+            .iter()
+            .map(|&(_, d)| d)
+            .fold(None, |m, d| Some(m.map_or(d, |m: f64| m.max(d))))
+    }
+
+    /// Measured distance between `a` and `b`, `None` when they are not
+    /// neighbours (or an id is out of range).
+    pub fn distance(&self, a: NodeId, b: NodeId) -> Option<f64> {
+        let list = self.try_neighbors(a)?;
+        list.binary_search_by_key(&b, |&(n, _)| n)
+            .ok()
+            .map(|k| list[k].1)
+    }
+
+    /// True when `a` and `b` are neighbours.
+    pub fn adjacent(&self, a: NodeId, b: NodeId) -> bool {
+        self.distance(a, b).is_some()
+    }
+
+    /// All edges once, with `a < b`, in order.
+    pub fn edges(&self) -> impl Iterator<Item = Edge> + '_ {
+        (0..self.len()).flat_map(move |a| {
+            self.neighbors(a)
+                .iter()
+                .filter(move |&&(b, _)| a < b)
+                .map(move |&(b, distance)| Edge { a, b, distance })
+        })
+    }
+}
+
+/// The ids present in both sorted neighbour lists, with both distances:
+/// a linear merge.
+pub(crate) fn common<'a>(
+    x: &'a [(NodeId, f64)],
+    y: &'a [(NodeId, f64)],
+) -> impl Iterator<Item = (NodeId, f64, f64)> + 'a {
+    let (mut i, mut j) = (0, 0);
+    std::iter::from_fn(move || {
+        while i < x.len() && j < y.len() {
+            let ((a, da), (b, db)) = (x[i], y[j]);
+            if a < b {
+                i += 1;
+            } else if b < a {
+                j += 1;
+            } else {
+                i += 1;
+                j += 1;
+                return Some((a, da, db));
+            }
+        }
+        None
+    })
+}
