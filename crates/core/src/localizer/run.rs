@@ -6,7 +6,7 @@ use std::collections::BinaryHeap;
 use super::screen::{Base, Candidate, Screen, insert_top, norm, screen};
 use super::{Localization, LocalizeStats, Localizer, NodeStatus, Refinement, UnlocalizedReason};
 use crate::bi_boundary::range_lower;
-use crate::criterion::{Criterion, RegionCache};
+use crate::criterion::{CheckCache, Criterion};
 use crate::estimate::{local_coordinates, place, refine};
 use crate::network::{Network, NodeId};
 use crate::point::{Point, orient};
@@ -44,7 +44,7 @@ impl NodeState {
 /// A decided reference, ready to be accepted.
 type Found = (Candidate, LocalConfig, Decision, Point);
 
-pub(super) struct Run<'a, C> {
+pub(super) struct Run<'a, C: Criterion> {
     pub loc: &'a Localizer<C>,
     pub net: &'a Network,
     /// max D¹ per node (D_qi needs nothing else of the bi-boundary model).
@@ -68,7 +68,7 @@ pub(super) struct Run<'a, C> {
     stamp: u64,
     /// R_q of recent references (many nodes are checked against the same
     /// one in quick succession).
-    cache: RegionCache,
+    cache: C::Cache,
     /// Placed nodes, and the count at which the next incremental global
     /// re-solve runs ([`Refinement::Global`]).
     placed: usize,
@@ -101,7 +101,7 @@ impl<'a, C: Criterion> Run<'a, C> {
             mark: vec![0; n],
             mark_d: vec![0.0; n],
             stamp: 0,
-            cache: RegionCache::default(),
+            cache: C::Cache::default(),
             placed: 3,
             next_resolve: 8,
         };

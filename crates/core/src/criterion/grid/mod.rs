@@ -92,14 +92,20 @@
 //!
 //! The reported `same`/`opposite` bounds are the least and greatest sampled
 //! pair distances (`None` when either region has no samples).
-
-use std::f64::consts::TAU;
-use std::sync::LazyLock;
+//!
+//! Files: this one decides; `polygon.rs` holds the circle polygons and
+//! annuli, `intervals.rs` the column cross-sections, `sample.rs` the
+//! columns and their samples.
 
 use afala_geom::DistanceBounds;
 
 use super::Criterion;
 use crate::{ConfigError, Decision, LocalConfig, ThirdConstraint, Verdict};
+use sample::sample_regions;
+
+mod intervals;
+mod polygon;
+mod sample;
 
 /// Angular step of the circle polygons, in radians.
 pub const CIRCLE_STEP: f64 = 0.01;
@@ -110,26 +116,8 @@ pub const CIRCLE_VERTICES: usize = 629;
 /// Most columns evaluated for one region before the step is coarsened.
 pub const MAX_COLUMNS: usize = 4096;
 
-/// Index of the leftmost vertex (t = 3.14): the upper chain runs over
-/// vertices 0..=LEFT, the lower chain over LEFT..=CIRCLE_VERTICES (the last
-/// one being vertex 0 again).
-const LEFT: usize = 314;
-
 /// Widening of the interval I at ε = 0, relative to the configuration scale.
 const EXACT_TOLERANCE: f64 = 1e-9;
-
-/// (cos t_k, sin t_k) for k = 0..=CIRCLE_VERTICES (the last entry closes the
-/// polygon at vertex 0).
-static UNIT: LazyLock<Vec<(f64, f64)>> = LazyLock::new(|| {
-    let mut v: Vec<(f64, f64)> = (0..CIRCLE_VERTICES)
-        .map(|k| {
-            let t = k as f64 * CIRCLE_STEP;
-            (t.cos(), t.sin())
-        })
-        .collect();
-    v.push(v[0]);
-    v
-});
 
 /// The paper's sampled test (see the module documentation for exactly what
 /// is sampled). Its bounds and verdicts are **not certified**.
@@ -158,6 +146,10 @@ impl Grid {
 }
 
 impl Criterion for Grid {
+    /// The samples depend on every distance of the configuration, so there
+    /// is nothing to reuse between checks.
+    type Cache = ();
+
     fn name(&self) -> &'static str {
         "grid"
     }
@@ -257,311 +249,6 @@ fn pair_stats(a: &[[f64; 2]], b: &[[f64; 2]], interval: Option<(f64, f64)>) -> O
     })
 }
 
-/// Samples of R_q, R_i^same, R_i^opp.
-fn sample_regions(cfg: &LocalConfig) -> [Vec<[f64; 2]>; 3] {
-    if cfg.eps == 0.0 {
-        return exact_points(cfg);
-    }
-    let step = cfg.eps / 3.0;
-    let sm = cfg.op - cfg.eps;
-    let sp = cfg.op + cfg.eps;
-    let mut q = Vec::new();
-    let mut unused = Vec::new();
-    sample_pair(cfg.eps, step, cfg.oq, cfg.pq, sm, sp, &mut q, &mut unused);
-    let mut same = Vec::new();
-    let mut opp = Vec::new();
-    sample_pair(cfg.eps, step, cfg.oi, cfg.pi, sm, sp, &mut same, &mut opp);
-    [q, same, opp]
-}
-
-/// ε = 0: the exact intersection points of the circles |z| = `a` and
-/// |z − (op, 0)| = `b`, split by H / H'.
-fn exact_points(cfg: &LocalConfig) -> [Vec<[f64; 2]>; 3] {
-    let point = |a: f64, b: f64| crate::estimate::circle_intersection(cfg.op, a, b);
-    let q = match point(cfg.oq, cfg.pq) {
-        Some((x, y)) if y > 0.0 => vec![[x, y]],
-        _ => Vec::new(),
-    };
-    let (same, opp) = match point(cfg.oi, cfg.pi) {
-        Some((x, y)) if y > 0.0 => (vec![[x, y]], vec![[x, -y]]),
-        Some((x, y)) => (Vec::new(), vec![[x, -y]]),
-        None => (Vec::new(), Vec::new()),
-    };
-    [q, same, opp]
-}
-
-/// A circle polygon of radius `r` centred at (`c`, 0).
-#[derive(Debug, Clone, Copy)]
-struct CirclePoly {
-    c: f64,
-    r: f64,
-}
-
-impl CirclePoly {
-    fn vertex(&self, k: usize) -> (f64, f64) {
-        let (cos, sin) = UNIT[k];
-        (self.c + self.r * cos, self.r * sin)
-    }
-
-    /// The polygon's y-extent on the vertical line at `x`, if it meets it.
-    fn extent(&self, x: f64) -> Option<(f64, f64)> {
-        if self.r <= 0.0 {
-            return (x == self.c).then_some((0.0, 0.0));
-        }
-        let xmin = self.vertex(LEFT).0;
-        let xmax = self.vertex(0).0;
-        if !(xmin <= x && x <= xmax) {
-            return None;
-        }
-        let theta = ((x - self.c) / self.r).clamp(-1.0, 1.0).acos();
-        // Upper chain: vertices 0..=LEFT, x decreasing; find the edge
-        // (k, k + 1) with x_k >= x >= x_{k+1}.
-        let mut k = ((theta / CIRCLE_STEP) as usize).min(LEFT - 1);
-        while k > 0 && self.vertex(k).0 < x {
-            k -= 1;
-        }
-        while k + 1 < LEFT && self.vertex(k + 1).0 > x {
-            k += 1;
-        }
-        let hi = interpolate(self.vertex(k), self.vertex(k + 1), x);
-        // Lower chain: vertices LEFT..=CIRCLE_VERTICES, x increasing; find
-        // the edge (j, j + 1) with x_j <= x <= x_{j+1}.
-        let mut j = (((TAU - theta) / CIRCLE_STEP) as usize).clamp(LEFT, CIRCLE_VERTICES - 1);
-        while j > LEFT && self.vertex(j).0 > x {
-            j -= 1;
-        }
-        while j + 1 < CIRCLE_VERTICES && self.vertex(j + 1).0 < x {
-            j += 1;
-        }
-        let lo = interpolate(self.vertex(j), self.vertex(j + 1), x);
-        Some((lo.min(hi), lo.max(hi)))
-    }
-}
-
-/// y on the segment a–b at abscissa `x` (clamped to the segment).
-fn interpolate(a: (f64, f64), b: (f64, f64), x: f64) -> f64 {
-    let dx = b.0 - a.0;
-    if dx == 0.0 {
-        return 0.5 * (a.1 + b.1);
-    }
-    let t = ((x - a.0) / dx).clamp(0.0, 1.0);
-    a.1 + t * (b.1 - a.1)
-}
-
-/// A sorted set of disjoint closed intervals (at most [`Intervals::CAP`]).
-#[derive(Debug, Clone, Copy)]
-struct Intervals {
-    n: usize,
-    v: [(f64, f64); Intervals::CAP],
-}
-
-impl Intervals {
-    const CAP: usize = 8;
-
-    fn new() -> Self {
-        Self {
-            n: 0,
-            v: [(0.0, 0.0); Self::CAP],
-        }
-    }
-
-    fn as_slice(&self) -> &[(f64, f64)] {
-        &self.v[..self.n]
-    }
-
-    /// Appends an interval that lies after every stored one (coalescing a
-    /// touching or overlapping one).
-    fn push(&mut self, lo: f64, hi: f64) {
-        if lo > hi {
-            return;
-        }
-        if self.n > 0 && lo <= self.v[self.n - 1].1 {
-            let last = &mut self.v[self.n - 1];
-            last.1 = last.1.max(hi);
-            return;
-        }
-        if self.n < Self::CAP {
-            self.v[self.n] = (lo, hi);
-            self.n += 1;
-        }
-    }
-
-    fn union(&self, other: &Self) -> Self {
-        let mut all: [(f64, f64); 2 * Self::CAP] = [(0.0, 0.0); 2 * Self::CAP];
-        let m = self.n + other.n;
-        all[..self.n].copy_from_slice(self.as_slice());
-        all[self.n..m].copy_from_slice(other.as_slice());
-        all[..m].sort_by(|a, b| a.0.total_cmp(&b.0));
-        let mut out = Self::new();
-        for &(lo, hi) in &all[..m] {
-            out.push(lo, hi);
-        }
-        out
-    }
-
-    fn intersect(&self, other: &Self) -> Self {
-        let mut out = Self::new();
-        let (a, b) = (self.as_slice(), other.as_slice());
-        let (mut i, mut j) = (0, 0);
-        while i < a.len() && j < b.len() {
-            let lo = a[i].0.max(b[j].0);
-            let hi = a[i].1.min(b[j].1);
-            if lo <= hi {
-                out.push(lo, hi);
-            }
-            if a[i].1 < b[j].1 {
-                i += 1;
-            } else {
-                j += 1;
-            }
-        }
-        out
-    }
-}
-
-/// The polygonal annulus of eq. (8): outer polygon minus the open inner one.
-#[derive(Debug, Clone, Copy)]
-struct Annulus {
-    outer: CirclePoly,
-    inner: Option<CirclePoly>,
-}
-
-impl Annulus {
-    fn new(c: f64, d: f64, eps: f64) -> Self {
-        let r_in = (d - eps).max(0.0);
-        Self {
-            outer: CirclePoly { c, r: d + eps },
-            inner: (r_in > 0.0).then_some(CirclePoly { c, r: r_in }),
-        }
-    }
-
-    fn column(&self, x: f64) -> Intervals {
-        let mut out = Intervals::new();
-        let Some((olo, ohi)) = self.outer.extent(x) else {
-            return out;
-        };
-        match self.inner.and_then(|p| p.extent(x)) {
-            None => out.push(olo, ohi),
-            Some((ilo, ihi)) => {
-                out.push(olo, ohi.min(ilo));
-                out.push(olo.max(ihi), ohi);
-            }
-        }
-        out
-    }
-}
-
-/// Samples the regions r_o ∩ (A(s⁻, b) ∪ A(s⁺, b)) with r_o = A(0, a), the
-/// part in H into `upper` and the part in H' into `lower`.
-#[allow(clippy::too_many_arguments)]
-fn sample_pair(
-    eps: f64,
-    step: f64,
-    a: f64,
-    b: f64,
-    sm: f64,
-    sp: f64,
-    upper: &mut Vec<[f64; 2]>,
-    lower: &mut Vec<[f64; 2]>,
-) {
-    let ro = Annulus::new(0.0, a, eps);
-    let rm = Annulus::new(sm, b, eps);
-    let rp = Annulus::new(sp, b, eps);
-    // Where the polygonal region can be: points of the polygonal annuli have
-    // |z − c| in [r_in·cos(0.005), r_out] (an inscribed polygon contains the
-    // disk of radius r·cos(half its widest angular gap)), so on each crossing
-    // x = (|z|² − |z − s|² + s²)/(2s) lies in the range below.
-    let shrink = (0.5 * CIRCLE_STEP).cos();
-    let (a_in, a_out) = ((a - eps).max(0.0) * shrink, a + eps);
-    let (b_in, b_out) = ((b - eps).max(0.0) * shrink, b + eps);
-    let margin = 1e-9 * (a_out + b_out + sp);
-    let ranges: Vec<(f64, f64)> = [sm, sp]
-        .iter()
-        .map(|&s| {
-            let lo = ((a_in * a_in - b_out * b_out + s * s) / (2.0 * s))
-                .max(-a_out)
-                .max(s - b_out)
-                - margin;
-            let hi = ((a_out * a_out - b_in * b_in + s * s) / (2.0 * s))
-                .min(a_out)
-                .min(s + b_out)
-                + margin;
-            (lo, hi)
-        })
-        .filter(|&(lo, hi)| lo <= hi)
-        .collect();
-    let Some(hull_lo) = ranges.iter().map(|r| r.0).reduce(f64::min) else {
-        return;
-    };
-    let hull_hi = ranges.iter().map(|r| r.1).fold(hull_lo, f64::max);
-    // Coarsen to an integer multiple of ε/3 (still anchored at o) when the
-    // range needs more than MAX_COLUMNS columns, or when column indices
-    // would exceed 2^50 (ε below f64 resolution at this x).
-    let need = ((hull_hi - hull_lo) / MAX_COLUMNS as f64)
-        .max(hull_lo.abs().max(hull_hi.abs()) * 2f64.powi(-50));
-    let step = if need > step {
-        step * (need / step).ceil()
-    } else {
-        step
-    };
-    let mut columns: Vec<(i64, i64)> = ranges
-        .iter()
-        .map(|&(lo, hi)| {
-            (
-                (lo / step).ceil() as i64 - 1,
-                (hi / step).floor() as i64 + 1,
-            )
-        })
-        .collect();
-    columns.sort_unstable();
-    let mut merged: Vec<(i64, i64)> = Vec::with_capacity(2);
-    for (lo, hi) in columns {
-        match merged.last_mut() {
-            Some(last) if lo <= last.1.saturating_add(1) => last.1 = last.1.max(hi),
-            _ => merged.push((lo, hi)),
-        }
-    }
-    for (lo, hi) in merged {
-        for k in lo..=hi {
-            sample_column(&ro, &rm, &rp, k as f64 * step, upper, lower);
-        }
-    }
-}
-
-/// The samples of column `x`: end points of the cross-section of
-/// r_o ∩ (r⁻ ∪ r⁺), split by H / H'.
-fn sample_column(
-    ro: &Annulus,
-    rm: &Annulus,
-    rp: &Annulus,
-    x: f64,
-    upper: &mut Vec<[f64; 2]>,
-    lower: &mut Vec<[f64; 2]>,
-) {
-    let cross = ro.column(x);
-    if cross.n == 0 {
-        return;
-    }
-    let region = cross.intersect(&rm.column(x).union(&rp.column(x)));
-    for &(ylo, yhi) in region.as_slice() {
-        // H = {y > 0}: the part of [ylo, yhi] above the axis.
-        if yhi > 0.0 {
-            push_samples(upper, x, ylo.max(0.0), yhi);
-        }
-        // H' = {y <= 0}.
-        if ylo <= 0.0 {
-            push_samples(lower, x, ylo, yhi.min(0.0));
-        }
-    }
-}
-
-fn push_samples(out: &mut Vec<[f64; 2]>, x: f64, lo: f64, hi: f64) {
-    out.push([x, lo]);
-    if hi > lo {
-        out.push([x, hi]);
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -578,29 +265,6 @@ mod tests {
         14.142_135_623_730_951,
         14.142_135_623_730_951,
     ];
-
-    #[test]
-    fn leftmost_vertex_is_314() {
-        let p = CirclePoly { c: 0.0, r: 1.0 };
-        let min = (0..CIRCLE_VERTICES).min_by(|&a, &b| p.vertex(a).0.total_cmp(&p.vertex(b).0));
-        assert_eq!(min, Some(LEFT));
-        assert_eq!(UNIT.len(), CIRCLE_VERTICES + 1);
-    }
-
-    #[test]
-    fn polygon_extent_matches_circle() {
-        let p = CirclePoly { c: 3.0, r: 10.0 };
-        for k in -99..=99 {
-            let x = 3.0 + k as f64 * 0.1;
-            let (lo, hi) = p.extent(x).unwrap();
-            let exact = (100.0 - (x - 3.0).powi(2)).sqrt();
-            // Inscribed polygon: within the sagitta of the exact circle.
-            assert!(hi <= exact + 1e-12 && hi >= exact - 10.0 * (1.0 - (0.005f64).cos()) * 10.0);
-            assert!(lo >= -exact - 1e-12 && lo <= -exact + 0.01);
-        }
-        assert!(p.extent(13.0001).is_none());
-        assert!(p.extent(-7.0001).is_none());
-    }
 
     #[test]
     fn opposite_when_qi_long() {
@@ -701,38 +365,6 @@ mod tests {
         for z in q.iter().chain(&same) {
             let k = z[0] / (0.2 / 3.0);
             assert!((k - k.round()).abs() < 1e-6);
-        }
-    }
-
-    /// The column range skips only empty columns: scanning every column of
-    /// the ring around o gives the same samples.
-    #[test]
-    fn column_range_loses_no_sample() {
-        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
-        for case in 0..300 {
-            let eps = [0.02, 0.2, 1.0][case % 3];
-            let op = 3.0 + 40.0 * next();
-            let (a, b) = (1.0 + 45.0 * next(), 1.0 + 45.0 * next());
-            let (sm, sp) = (op - eps, op + eps);
-            let step = eps / 3.0;
-            let (mut up, mut low) = (Vec::new(), Vec::new());
-            sample_pair(eps, step, a, b, sm, sp, &mut up, &mut low);
-            let ro = Annulus::new(0.0, a, eps);
-            let rm = Annulus::new(sm, b, eps);
-            let rp = Annulus::new(sp, b, eps);
-            let (mut up2, mut low2) = (Vec::new(), Vec::new());
-            let kmax = ((a + eps) / step).ceil() as i64 + 2;
-            for k in -kmax..=kmax {
-                sample_column(&ro, &rm, &rp, k as f64 * step, &mut up2, &mut low2);
-            }
-            assert_eq!(up, up2, "case {case}: a {a} b {b} op {op} eps {eps}");
-            assert_eq!(low, low2, "case {case}");
         }
     }
 
