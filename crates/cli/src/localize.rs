@@ -19,6 +19,8 @@ use afala_core::methods::{InitialTriangle, TriangleChoice};
 use afala_core::network::{Network, NetworkSpec};
 use afala_core::report::{LocalizeReport, ReportSettings, TriangleRule};
 
+use crate::refine::RefineArg;
+
 /// Arguments of `afala localize`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -47,9 +49,24 @@ pub struct Args {
     /// Seed for the triangle choice.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// Skip the least-squares refinement (and polishing) of estimates.
+    /// Estimation after the certified decisions: `global` (joint
+    /// side-keeping least squares, the default), `local` (per-node
+    /// refinement and polishing only) or `none` (bilateration only).
+    #[arg(long, value_enum, default_value = "global")]
+    pub refine: RefineArg,
+    /// Same as `--refine none` (kept for old scripts).
     #[arg(long)]
     pub no_refine: bool,
+}
+
+impl Args {
+    fn refinement(&self) -> RefineArg {
+        if self.no_refine {
+            RefineArg::None
+        } else {
+            self.refine
+        }
+    }
 }
 
 /// Runs `afala localize`.
@@ -77,7 +94,8 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         },
     };
     let options = LocalizerOptions {
-        refine: !args.no_refine,
+        refine: args.refinement() != RefineArg::None,
+        refinement: args.refinement().mode(),
         ..LocalizerOptions::default()
     };
     let result = Localizer::new(options)
@@ -91,7 +109,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         },
         range: args.range,
         seed: args.seed,
-        refine: !args.no_refine,
+        refine: args.refinement().mode(),
     };
     let out = LocalizeReport::new(&settings, &net, &result);
     if result.stats.inconsistent > 0 {

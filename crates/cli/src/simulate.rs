@@ -7,8 +7,12 @@
 //! ```
 //! JSON: `{"params":{…},"nodes":[{"id":0,"truth":[x,y],"estimate":[x,y]|null,
 //! "reference":[o,p,q]|null},…],"metrics":{"localized":k,"fraction":f,
-//! "mean_error":e|null,"flips":k,"gross":k}}`, estimates in the truth frame
-//! (rigid motion, reflection allowed, fitted on the initial triangle).
+//! "mean_error":e|null,"flips":k,"gross":k,"rms_fit":e|null,"mean_fit":e|null,
+//! "max_fit":e,"gross_fit":k,"rigid":k,"crlb":b|null,"crlb_absent":why|null,
+//! "rms_over_crlb":x|null}}`, estimates in the truth frame (rigid motion,
+//! reflection allowed, fitted on the initial triangle, as the paper's mean
+//! error); the `*_fit` metrics refit all localized nodes and compare with
+//! the Cramér–Rao bound (`afala_sim::accuracy`).
 //! `reference` is `null` for the initial triangle, unlocalized nodes and
 //! nodes a method placed without a side decision.
 
@@ -23,6 +27,8 @@ use afala_sim::metrics::flipped_nodes;
 use afala_sim::plot::{NetworkPicture, network_figure};
 use afala_sim::scenario::DEFAULT_SIDE;
 use afala_sim::simulate::SimulateParams;
+
+use crate::refine::RefineArg;
 
 /// Arguments of `afala simulate`.
 #[derive(Debug, clap::Args)]
@@ -63,6 +69,13 @@ pub struct Args {
     /// Draw the network (true vs estimated positions) as .svg or .png.
     #[arg(long, value_name = "PATH.svg|PATH.png")]
     pub plot: Option<PathBuf>,
+    /// `afala`'s estimation after the certified decisions.
+    #[arg(long, value_enum, default_value = "global")]
+    pub refine: RefineArg,
+    /// Compute the Cramér–Rao bound only up to this many rigid nodes (it
+    /// costs far more than the localization at large n).
+    #[arg(long, value_name = "N", default_value_t = afala_sim::instance::DEFAULT_CRLB_MAX_NODES)]
+    pub crlb_max_nodes: usize,
 }
 
 /// Runs `afala simulate`.
@@ -77,6 +90,8 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         method: args.method,
         seed: args.seed,
         side: args.side,
+        refine: args.refine.mode(),
+        crlb_max_nodes: args.crlb_max_nodes,
     };
     let sim = params.run().map_err(|e| e.to_string())?;
     let json = serde_json::to_string(&sim.report()).map_err(|e| e.to_string())?;

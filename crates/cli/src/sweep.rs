@@ -22,6 +22,8 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use afala_sim::methods::MethodKind;
 use afala_sim::sweep::{self, Figure, Partial, Row, Shard, SweepSpec};
 
+use crate::refine::RefineArg;
+
 /// Arguments of `afala sweep`.
 #[derive(Debug, clap::Args)]
 #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
@@ -57,6 +59,9 @@ pub struct Args {
     /// of the CSV and charts; combine all N with `afala sweep merge`.
     #[arg(long, value_name = "K/N", value_parser = parse_shard)]
     pub shard: Option<Shard>,
+    /// `afala`'s estimation after the certified decisions.
+    #[arg(long, value_enum, default_value = "global")]
+    pub refine: RefineArg,
 }
 
 /// Subcommands of `afala sweep`.
@@ -111,7 +116,8 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
     }
     let number = args.figure.ok_or("--figure is required")?;
     let figure = Figure::from_number(number).ok_or("--figure must be 5, 6, 7 or 8")?;
-    let spec = SweepSpec::paper(figure);
+    let mut spec = SweepSpec::paper(figure);
+    spec.refinement = args.refine.mode();
     let methods = if args.methods.is_empty() {
         MethodKind::ALL.to_vec()
     } else {

@@ -23,13 +23,21 @@ fn tmp(name: &str) -> PathBuf {
     d
 }
 
-/// The CSV with its last column (`method_seconds`, wall time: different on
-/// every run, sharded or not) cut off.
+/// The CSV without its `method_seconds` column (wall time: different on
+/// every run, sharded or not).
 fn untimed_csv(path: &Path) -> String {
     let text = std::fs::read_to_string(path).unwrap();
-    assert!(text.lines().next().unwrap().ends_with(",method_seconds"));
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    let timing = header
+        .iter()
+        .position(|h| *h == "method_seconds")
+        .expect("a method_seconds column");
     text.lines()
-        .map(|l| &l[..l.rfind(',').unwrap()])
+        .map(|l| {
+            let mut cells: Vec<&str> = l.split(',').collect();
+            cells.remove(timing);
+            cells.join(",")
+        })
         .collect::<Vec<_>>()
         .join("\n")
 }

@@ -20,6 +20,7 @@ pub mod bi_boundary;
 pub mod check;
 mod config;
 pub mod criterion;
+pub mod crlb;
 mod error;
 pub mod estimate;
 pub mod localizer;
@@ -30,6 +31,7 @@ pub mod point;
 pub mod provenance;
 pub mod report;
 pub mod rigid;
+pub mod solve;
 pub mod triangle;
 mod verdict;
 

@@ -3,7 +3,7 @@
 //! shape for both.
 //!
 //! ```text
-//! {"params":{"input":…,"nodes":n,"edges":m,"eps":ε,"triangle":…,"range":r|null,"seed":s,"refine":true,"initial":[o,p,q]},
+//! {"params":{"input":…,"nodes":n,"edges":m,"eps":ε,"triangle":…,"range":r|null,"seed":s,"refine":"global|local|none","initial":[o,p,q]},
 //!  "nodes":[{"id":0,"estimate":[x,y]|null,"reference":[o,p,q]|null,"initial":bool,
 //!            "provenance":{…,"config":{afala check input},"step":k}|null,
 //!            "unlocalized_reason":"…"|null}],
@@ -15,7 +15,7 @@
 //! re-checked independently.
 //!
 //! ```
-//! use afala_core::localizer::{Localizer, LocalizerOptions};
+//! use afala_core::localizer::{Localizer, LocalizerOptions, Refinement};
 //! use afala_core::methods::InitialTriangle;
 //! use afala_core::network::{Edge, Network};
 //! use afala_core::report::{LocalizeReport, ReportSettings, TriangleRule};
@@ -28,7 +28,7 @@
 //! let result = Localizer::new(LocalizerOptions::default())
 //!     .localize(&net, InitialTriangle::Given([0, 1, 2]))?;
 //! let settings = ReportSettings { input: "square".into(), triangle: TriangleRule::Given,
-//!                                 range: None, seed: 0, refine: true };
+//!                                 range: None, seed: 0, refine: Refinement::Global };
 //! let json = serde_json::to_string(&LocalizeReport::new(&settings, &net, &result))?;
 //! assert!(json.starts_with(r#"{"params":{"input":"square","nodes":4,"edges":6,"#));
 //! # Ok::<(), Box<dyn std::error::Error>>(())
@@ -36,7 +36,7 @@
 
 use serde::Serialize;
 
-use crate::localizer::{Localization, LocalizeStats, NodeStatus, UnlocalizedReason};
+use crate::localizer::{Localization, LocalizeStats, NodeStatus, Refinement, UnlocalizedReason};
 use crate::network::{Network, NodeId};
 use crate::provenance::Provenance;
 use crate::{Point, TriangleChoice};
@@ -74,8 +74,8 @@ pub struct ReportSettings {
     pub range: Option<f64>,
     /// The seed of the triangle choice.
     pub seed: u64,
-    /// Whether the estimates were refined.
-    pub refine: bool,
+    /// The estimation after the decisions.
+    pub refine: Refinement,
 }
 
 /// One node of the report.
@@ -112,8 +112,8 @@ pub struct ParamsReport {
     pub range: Option<f64>,
     /// The seed.
     pub seed: u64,
-    /// Whether estimates were refined.
-    pub refine: bool,
+    /// The estimation after the decisions (`"global"`, `"local"`, `"none"`).
+    pub refine: Refinement,
     /// The initial triangle used.
     pub initial: [NodeId; 3],
 }

@@ -7,7 +7,7 @@ use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyString};
 
-use afala_core::localizer::{Localizer, LocalizerOptions, NodeStatus};
+use afala_core::localizer::{Localizer, LocalizerOptions, NodeStatus, Refinement};
 use afala_core::methods::{InitialTriangle, TriangleChoice};
 use afala_core::network::{Edge, ErrorBound, Network, NetworkSpec};
 use afala_core::report::{LocalizeReport, ReportSettings, TriangleRule};
@@ -138,21 +138,22 @@ fn initial_triangle(
     Ok((InitialTriangle::Given([o, p, q]), TriangleRule::Given))
 }
 
-/// The refine argument: True/"local" (least-squares refinement and
-/// polishing, the library's default), False/"none"; "global" is issue 10.
-fn refine_mode(refine: &Bound<'_, PyAny>) -> PyResult<bool> {
+/// The refine argument, as the CLI's `--refine`: "global" (the default, also
+/// True), "local", or "none" (also False).
+fn refine_mode(refine: &Bound<'_, PyAny>) -> PyResult<Refinement> {
     if let Ok(b) = refine.cast::<PyBool>() {
-        return Ok(b.is_true());
+        return Ok(if b.is_true() {
+            Refinement::Global
+        } else {
+            Refinement::None
+        });
     }
     match refine.extract::<String>().ok().as_deref() {
-        Some("local") => Ok(true),
-        Some("none") => Ok(false),
-        Some("global") => Err(not_yet(
-            "refine=\"global\" (a global side-keeping solve)",
-            "issue 10",
-        )),
+        Some("global") => Ok(Refinement::Global),
+        Some("local") => Ok(Refinement::Local),
+        Some("none") => Ok(Refinement::None),
         _ => Err(value_error(format!(
-            "refine {}: expected True, False, \"local\" or \"none\"",
+            "refine {}: expected \"global\", \"local\", \"none\", True or False",
             refine.repr()?
         ))),
     }
@@ -167,7 +168,8 @@ fn refine_mode(refine: &Bound<'_, PyAny>) -> PyResult<bool> {
 ///
 /// `triangle` is "special" (acute, edges > 4/5 of `range`, by default the
 /// largest distance), "random" (drawn with `seed`) or (o, p, q).
-/// `refine`: True or "local" (default), False or "none".
+/// `refine`: "global" (default; also True), "local" or "none" (also False),
+/// as the CLI's `--refine`.
 ///
 /// `ranges`: the communication range of each node, when known (n values;
 /// neighbours iff d ≤ min(r_i, r_j), and Theorem 1 then uses min(r_q, r_i)),
@@ -242,7 +244,7 @@ pub fn localize(
     };
     let refine = match refine {
         Some(r) => refine_mode(r)?,
-        None => true,
+        None => Refinement::default(),
     };
     let (initial, rule) = match triangle {
         Some(t) => initial_triangle(t, seed, range)?,
@@ -263,7 +265,8 @@ pub fn localize(
         refine,
     };
     let options = LocalizerOptions {
-        refine,
+        refine: refine != Refinement::None,
+        refinement: refine,
         ..LocalizerOptions::default()
     };
     let report = py.detach(|| {

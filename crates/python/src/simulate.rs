@@ -156,6 +156,7 @@ pub fn simulate(
         method,
         seed,
         side,
+        ..SimulateParams::new(nodes, radius, delta)
     };
     let sim = py.detach(|| params.run()).map_err(value_error)?;
     let net = &sim.instance.network;

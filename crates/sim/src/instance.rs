@@ -16,12 +16,20 @@ use afala_core::methods::{InitialTriangle, Method, Outcome, Point, TriangleChoic
 use afala_core::network::{Edge, ErrorBound, Network};
 
 use crate::SimError;
+use afala_core::crlb::ErrorVariance;
+use afala_core::localizer::Refinement;
+
+use crate::accuracy::accuracy;
 use crate::align::RigidMotion;
 use crate::measurement::MeasurementModel;
 use crate::methods::MethodKind;
 use crate::metrics::{Metrics, evaluate};
 use crate::motion::MotionModel;
 use crate::scenario::{DEFAULT_SIDE, Ranges, Scenario};
+
+/// Above this many rigid nodes the bound is skipped (reported as
+/// `too_large`) unless the caller raises [`Instance::crlb_max_nodes`].
+pub const DEFAULT_CRLB_MAX_NODES: usize = 3000;
 
 /// Parameters of an instance.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -81,6 +89,13 @@ pub struct Instance {
     pub scenario: Scenario,
     /// The measured network the methods see.
     pub network: Network,
+    /// The Cramér–Rao bound is computed up to this many rigid nodes
+    /// (default [`DEFAULT_CRLB_MAX_NODES`]; its cost, the selected inverse
+    /// of a simplicial Cholesky factor, grows much faster than the
+    /// localization's: 6 min at 10,000 nodes of the scaling bench).
+    pub crlb_max_nodes: usize,
+    /// `afala`'s estimation after the decisions (default: global).
+    pub refinement: Refinement,
 }
 
 /// One method run on one instance.
@@ -96,6 +111,8 @@ pub struct Run {
     pub motion: RigidMotion,
     /// The metrics.
     pub metrics: Metrics,
+    /// Wall time of the method alone (seconds), without the metrics.
+    pub seconds: f64,
 }
 
 fn stream(seed: u64, s: u64) -> ChaCha8Rng {
@@ -141,7 +158,17 @@ impl Instance {
             seed,
             scenario,
             network,
+            crlb_max_nodes: DEFAULT_CRLB_MAX_NODES,
+            refinement: Refinement::default(),
         })
+    }
+
+    /// σ² of one measured distance under this instance's error model: the
+    /// clipped Gaussian's variance plus d_max²/3 for the motion
+    /// ([`afala_core::crlb::ErrorVariance`]).
+    pub fn variance(&self) -> f64 {
+        ErrorVariance::new(self.config.delta, self.config.e_max(), self.config.d_max)
+            .map_or(0.0, |v| v.total())
     }
 
     /// The initial-triangle rule for this instance.
@@ -164,7 +191,7 @@ impl Instance {
         choice: TriangleChoice,
         triangle_seed: u64,
     ) -> Result<Run, SimError> {
-        let method = kind.build(self.config.radius());
+        let method = kind.build_with(self.config.radius(), self.refinement);
         self.run_method(method.as_ref(), self.initial(choice, triangle_seed))
     }
 
@@ -177,7 +204,9 @@ impl Instance {
         method: &dyn Method,
         initial: InitialTriangle,
     ) -> Result<Run, SimError> {
+        let start = std::time::Instant::now();
         let outcome = method.localize(&self.network, initial)?;
+        let seconds = start.elapsed().as_secs_f64();
         let truth = &self.scenario.positions;
         let from: Vec<Point> = outcome
             .initial
@@ -195,12 +224,20 @@ impl Instance {
             .iter()
             .map(|e| e.map(|p| motion.apply(p)))
             .collect();
-        let metrics = evaluate(
+        let mut metrics = evaluate(
             truth,
             &self.network,
             &outcome,
             &aligned,
             self.config.radius() / 2.0,
+        );
+        metrics.accuracy = accuracy(
+            truth,
+            &self.network,
+            &outcome,
+            self.variance(),
+            self.config.radius() / 2.0,
+            self.crlb_max_nodes,
         );
         Ok(Run {
             method: method.name(),
@@ -208,6 +245,7 @@ impl Instance {
             aligned,
             motion,
             metrics,
+            seconds,
         })
     }
 }

@@ -25,6 +25,7 @@
 #![warn(missing_docs)]
 #![forbid(unsafe_code)]
 
+pub mod accuracy;
 pub mod align;
 pub mod flip;
 pub mod instance;

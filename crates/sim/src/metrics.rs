@@ -35,6 +35,7 @@ use afala_core::network::{Network, NodeId};
 
 use afala_core::point::{dist, orient};
 
+use crate::accuracy::Accuracy;
 use crate::flip::orient_sign;
 
 /// The metrics of one run.
@@ -58,6 +59,10 @@ pub struct Metrics {
     pub gross: usize,
     /// Largest error (0 when none).
     pub max_error: f64,
+    /// Error after the rigid fit of all localized nodes, against the
+    /// Cramér–Rao bound ([`crate::accuracy`]).
+    #[serde(default)]
+    pub accuracy: Accuracy,
 }
 
 /// True when i's side of line o–p relative to q differs between truth and
@@ -184,6 +189,7 @@ pub fn evaluate(
         flips,
         gross,
         max_error,
+        accuracy: Accuracy::default(),
     }
 }
 

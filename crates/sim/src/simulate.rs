@@ -19,10 +19,12 @@ use std::time::{Duration, Instant};
 
 use serde::{Deserialize, Serialize};
 
+use afala_core::localizer::Refinement;
 use afala_core::methods::{Point, TriangleChoice};
 use afala_core::network::NodeId;
 
 use crate::SimError;
+use crate::accuracy::CrlbAbsent;
 use crate::instance::{Instance, InstanceConfig, Run};
 use crate::methods::MethodKind;
 use crate::scenario::{DEFAULT_SIDE, Ranges};
@@ -48,6 +50,10 @@ pub struct SimulateParams {
     pub seed: u64,
     /// Side of the square.
     pub side: f64,
+    /// `afala`'s estimation after the certified decisions.
+    pub refine: Refinement,
+    /// Largest rigid subgraph whose Cramér–Rao bound is computed.
+    pub crlb_max_nodes: usize,
 }
 
 impl SimulateParams {
@@ -65,6 +71,8 @@ impl SimulateParams {
             method: MethodKind::Afala,
             seed: 0,
             side: DEFAULT_SIDE,
+            refine: Refinement::default(),
+            crlb_max_nodes: crate::instance::DEFAULT_CRLB_MAX_NODES,
         }
     }
 
@@ -86,12 +94,17 @@ impl SimulateParams {
     /// [`SimError::BadParameter`] naming a parameter out of range, or
     /// [`SimError::Method`] when the method cannot start.
     pub fn run(&self) -> Result<Simulation, SimError> {
-        let instance = Instance::generate(&self.config(), self.seed)?;
+        let mut instance = Instance::generate(&self.config(), self.seed)?;
+        instance.refinement = self.refine;
+        instance.crlb_max_nodes = self.crlb_max_nodes;
         let start = Instant::now();
         let run = instance.run(self.method, self.triangle, self.seed)?;
+        let total = start.elapsed();
+        let elapsed = Duration::from_secs_f64(run.seconds);
         Ok(Simulation {
             params: self.clone(),
-            elapsed: start.elapsed(),
+            metrics_time: total.saturating_sub(elapsed),
+            elapsed,
             instance,
             run,
         })
@@ -109,6 +122,8 @@ pub struct Simulation {
     pub run: Run,
     /// Wall time of the method.
     pub elapsed: Duration,
+    /// Wall time of the metrics (the Cramér–Rao bound dominates).
+    pub metrics_time: Duration,
 }
 
 /// `params` of the simulate report.
@@ -130,6 +145,8 @@ pub struct SimParamsReport {
     pub triangle: TriangleChoice,
     /// Method name.
     pub method: &'static str,
+    /// `afala`'s estimation after the decisions.
+    pub refine: Refinement,
     /// Seed.
     pub seed: u64,
     /// Side.
@@ -166,6 +183,22 @@ pub struct SimMetricsReport {
     pub flips: usize,
     /// Gross errors (> r/2).
     pub gross: usize,
+    /// RMS error after the rigid fit of all localized nodes.
+    pub rms_fit: Option<f64>,
+    /// Mean error after that fit.
+    pub mean_fit: Option<f64>,
+    /// Largest error after that fit.
+    pub max_fit: f64,
+    /// Nodes more than r/2 off after that fit.
+    pub gross_fit: usize,
+    /// Nodes in the rigid subgraph the bound is computed on.
+    pub rigid: usize,
+    /// The Cramér–Rao bound on the RMS error (`null` with a reason).
+    pub crlb: Option<f64>,
+    /// Why the bound is absent.
+    pub crlb_absent: Option<CrlbAbsent>,
+    /// RMS error after the fit over the bound.
+    pub rms_over_crlb: Option<f64>,
 }
 
 /// The JSON report of `afala simulate`.
@@ -195,6 +228,7 @@ impl Simulation {
                 eps: config.eps(),
                 triangle: p.triangle,
                 method: p.method.name(),
+                refine: p.refine,
                 seed: p.seed,
                 side: p.side,
                 initial: self.run.outcome.initial,
@@ -214,6 +248,14 @@ impl Simulation {
                 mean_error: m.mean_error,
                 flips: m.flips,
                 gross: m.gross,
+                rms_fit: m.accuracy.rms_fit,
+                mean_fit: m.accuracy.mean_fit,
+                max_fit: m.accuracy.max_fit,
+                gross_fit: m.accuracy.gross_fit,
+                rigid: m.accuracy.rigid,
+                crlb: m.accuracy.crlb,
+                crlb_absent: m.accuracy.crlb_absent,
+                rms_over_crlb: m.accuracy.ratio,
             },
         }
     }
@@ -243,7 +285,7 @@ impl Simulation {
     pub fn summary(&self) -> String {
         let (p, m) = (&self.params, &self.run.metrics);
         format!(
-            "{} on n={} r={} δ={} ε={} ({} triangle {:?}, seed {}): localized {}/{} ({:.1}%), mean error {}, flips {}, gross {}, {:.1} ms",
+            "{} on n={} r={} δ={} ε={} ({} triangle {:?}, seed {}): localized {}/{} ({:.1}%), mean error {}, flips {}, gross {}; after rigid fit: RMS {}, gross {}, CRLB {}, RMS/CRLB {}; {:.1} ms (metrics {:.1} ms)",
             p.method,
             p.nodes,
             p.radius,
@@ -259,7 +301,19 @@ impl Simulation {
                 .map_or("n/a".to_string(), |e| format!("{e:.4}")),
             m.flips,
             m.gross,
-            self.elapsed.as_secs_f64() * 1e3
+            fmt4(m.accuracy.rms_fit),
+            m.accuracy.gross_fit,
+            m.accuracy.crlb.map_or_else(
+                || format!("n/a ({:?})", m.accuracy.crlb_absent),
+                |b| format!("{b:.4}")
+            ),
+            fmt4(m.accuracy.ratio),
+            self.elapsed.as_secs_f64() * 1e3,
+            self.metrics_time.as_secs_f64() * 1e3
         )
     }
+}
+
+fn fmt4(v: Option<f64>) -> String {
+    v.map_or("n/a".to_string(), |e| format!("{e:.4}"))
 }

@@ -99,6 +99,9 @@ pub struct Localization {
     pub status: Vec<NodeStatus>,
     /// Counters.
     pub stats: LocalizeStats,
+    /// What the global solve did (`None` when it did not run).
+    #[serde(default)]
+    pub global: Option<crate::solve::global::GlobalStats>,
 }
 
 impl Localization {

@@ -104,7 +104,7 @@ mod run;
 pub mod screen;
 
 pub use localization::{Localization, LocalizeStats, NodeStatus, NodeView, UnlocalizedReason};
-pub use options::LocalizerOptions;
+pub use options::{LocalizerOptions, Refinement};
 
 use crate::criterion::{Criterion, Exact};
 use crate::network::Network;
@@ -182,6 +182,21 @@ impl<C: Criterion> Localizer<C> {
         let mut run = Run::new(self, net, tri, placed);
         run.run();
         run.polish();
-        Ok(run.finish())
+        let mut out = run.finish();
+        if self.options.refinement == Refinement::Global {
+            let provenance: Vec<_> = (0..out.status.len())
+                .map(|i| out.provenance(i).copied())
+                .collect();
+            let (est, stats) = crate::solve::global::solve_global(
+                net,
+                &out.estimates,
+                &provenance,
+                out.initial,
+                &self.options.global,
+            );
+            out.estimates = est;
+            out.global = Some(stats);
+        }
+        Ok(out)
     }
 }

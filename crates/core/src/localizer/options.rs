@@ -2,6 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::solve::global::GlobalOptions;
+
 /// Tuning of the [`Localizer`](super::Localizer). The defaults are what the benchmarks and the
 /// flip tests run with.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -57,6 +59,29 @@ pub struct LocalizerOptions {
     /// node *and* of every node whose reference contains it. Initial nodes
     /// stay fixed (they define the frame).
     pub polish_passes: usize,
+    /// What estimation runs after the certified decisions
+    /// ([`Refinement`]; default [`Refinement::Global`]).
+    pub refinement: Refinement,
+    /// Tuning of the global solve ([`crate::solve::global`]).
+    pub global: GlobalOptions,
+}
+
+/// Estimation after the certified decisions. None of them reads back into
+/// a decision; all keep every certified side.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Refinement {
+    /// Bilateration only (`refine` and `polish_passes` are ignored).
+    None,
+    /// Per-node refinement when placed and polishing at the end, as set by
+    /// [`LocalizerOptions::refine`] and [`LocalizerOptions::polish_passes`].
+    Local,
+    /// `Local`, then the joint side-keeping least-squares solve of all
+    /// rigidly determined nodes ([`crate::solve::global`]), also run
+    /// incrementally while the first nodes are placed: positions near the
+    /// Cramér–Rao bound (docs/accuracy.md).
+    #[default]
+    Global,
 }
 
 impl Default for LocalizerOptions {
@@ -69,6 +94,8 @@ impl Default for LocalizerOptions {
             max_sweeps: 3,
             early_score: 3.0,
             polish_passes: 2,
+            refinement: Refinement::Global,
+            global: GlobalOptions::default(),
         }
     }
 }

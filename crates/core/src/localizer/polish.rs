@@ -1,11 +1,10 @@
 //! The polish pass: side-preserving re-refinement of every placed node once
 //! localization has ended.
 
+use super::Refinement;
 use super::run::Run;
-use super::screen::norm;
-use crate::Verdict;
 use crate::criterion::Criterion;
-use crate::estimate::{refine, side_margin};
+use crate::estimate::refine;
 use crate::network::NodeId;
 use crate::point::{Point, orient};
 
@@ -14,7 +13,7 @@ impl<C: Criterion> Run<'_, C> {
     /// [`LocalizerOptions::polish_passes`]).
     pub fn polish(&mut self) {
         let opts = self.loc.options;
-        if opts.polish_passes == 0 || !opts.refine {
+        if opts.polish_passes == 0 || !opts.refine || opts.refinement == Refinement::None {
             return;
         }
         let n = self.net.len();
@@ -76,28 +75,7 @@ impl<C: Criterion> Run<'_, C> {
     /// side (docs/design.md §1: the orientation product equals the verdict's),
     /// with both points clearly off line ô–p̂.
     fn side_holds(&self, j: NodeId) -> bool {
-        let Some(prov) = &self.provenance[j] else {
-            return true;
-        };
-        let [o, p, q] = prov.reference;
-        let (Some(oh), Some(ph), Some(qh), Some(zj)) =
-            (self.est(o), self.est(p), self.est(q), self.est(j))
-        else {
-            return false;
-        };
-        let len = norm(ph[0] - oh[0], ph[1] - oh[1]);
-        if !(len > 0.0) {
-            return false;
-        }
-        let (sq, sj) = (orient(oh, ph, qh) / len, orient(oh, ph, zj) / len);
-        let scale = len + norm(qh[0] - oh[0], qh[1] - oh[1]) + norm(zj[0] - oh[0], zj[1] - oh[1]);
-        let margin = side_margin(scale);
-        let want = if prov.verdict == Verdict::Same {
-            1.0
-        } else {
-            -1.0
-        };
-        sq.abs() >= margin && sj.abs() >= margin && sq.signum() * sj.signum() == want
+        crate::estimate::side_holds_by(|v| self.est(v), j, self.provenance[j].as_ref())
     }
 
     /// Moves the estimate of placed node `i` to `z` (its step is kept).

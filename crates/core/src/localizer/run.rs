@@ -4,13 +4,14 @@ use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
 use super::screen::{Base, Candidate, Screen, insert_top, norm, screen};
-use super::{Localization, LocalizeStats, Localizer, NodeStatus, UnlocalizedReason};
+use super::{Localization, LocalizeStats, Localizer, NodeStatus, Refinement, UnlocalizedReason};
 use crate::bi_boundary::range_lower;
 use crate::criterion::{CheckCache, Criterion};
 use crate::estimate::{local_coordinates, place, refine};
 use crate::network::{Network, NodeId};
 use crate::point::{Point, orient};
 use crate::provenance::{Provenance, Theorem};
+use crate::solve::global::solve_global;
 use crate::{Decision, LocalConfig, ThirdConstraint, Verdict};
 
 /// What the run knows of one node.
@@ -68,6 +69,10 @@ pub(super) struct Run<'a, C: Criterion> {
     /// R_q of recent references (many nodes are checked against the same
     /// one in quick succession).
     cache: C::Cache,
+    /// Placed nodes, and the count at which the next incremental global
+    /// re-solve runs ([`Refinement::Global`]).
+    placed: usize,
+    next_resolve: usize,
 }
 
 impl<'a, C: Criterion> Run<'a, C> {
@@ -97,6 +102,8 @@ impl<'a, C: Criterion> Run<'a, C> {
             mark_d: vec![0.0; n],
             stamp: 0,
             cache: C::Cache::default(),
+            placed: 3,
+            next_resolve: 8,
         };
         for (&v, &z) in tri.iter().zip(placed.iter()) {
             run.nodes[v].placed = Some((z, 1));
@@ -359,7 +366,7 @@ impl<'a, C: Criterion> Run<'a, C> {
         if !(z[0].is_finite() && z[1].is_finite()) {
             return None;
         }
-        if self.loc.options.refine {
+        if self.loc.options.refine && self.loc.options.refinement != Refinement::None {
             let mut anchors = std::mem::take(&mut self.anchors);
             self.anchors_of(i, &mut anchors);
             let refined = refine(
@@ -391,6 +398,35 @@ impl<'a, C: Criterion> Run<'a, C> {
             step: self.clock,
         });
         self.announce(i);
+        self.placed += 1;
+        let opts = &self.loc.options;
+        if opts.refinement == Refinement::Global
+            && self.placed >= self.next_resolve
+            && self.placed <= opts.global.resolve_max_nodes
+        {
+            self.resolve();
+        }
+    }
+
+    /// Incremental re-solve: the global side-keeping solve of everything
+    /// placed so far, on a geometric schedule (every time the placed set
+    /// has grown by [`GlobalOptions::resolve_growth`]), so that an
+    /// ill-conditioned early placement is corrected by the redundancy of
+    /// its later neighbours before the nodes placed from it turn it into a
+    /// folded region (docs/accuracy.md). Moves keep every certified side.
+    ///
+    /// [`GlobalOptions::resolve_growth`]: crate::solve::global::GlobalOptions::resolve_growth
+    fn resolve(&mut self) {
+        let opts = self.loc.options.global;
+        let est: Vec<Option<Point>> = self.nodes.iter().map(NodeState::estimate).collect();
+        let (est, _) = solve_global(self.net, &est, &self.provenance, self.tri, &opts);
+        for (node, z) in self.nodes.iter_mut().zip(est) {
+            if let (Some((_, step)), Some(z)) = (node.placed, z) {
+                node.placed = Some((z, step));
+            }
+        }
+        let grown = (self.placed as f64 * opts.resolve_growth.max(1.0)).ceil() as usize;
+        self.next_resolve = grown.max(self.placed + 1);
     }
 
     pub fn finish(self) -> Localization {
@@ -419,6 +455,7 @@ impl<'a, C: Criterion> Run<'a, C> {
                 reused_regions,
                 ..self.stats
             },
+            global: None,
         }
     }
 }

@@ -23,15 +23,19 @@ pub enum Quantity {
     Flips,
     /// Gross errors per instance.
     Gross,
+    /// RMS error after the rigid fit over the Cramér–Rao bound (median
+    /// over instances).
+    RmsOverCrlb,
 }
 
 impl Quantity {
     /// All charted quantities.
-    pub const ALL: [Quantity; 4] = [
+    pub const ALL: [Quantity; 5] = [
         Quantity::Fraction,
         Quantity::MeanError,
         Quantity::Flips,
         Quantity::Gross,
+        Quantity::RmsOverCrlb,
     ];
 
     fn file(self) -> &'static str {
@@ -40,6 +44,7 @@ impl Quantity {
             Quantity::MeanError => "mean_error",
             Quantity::Flips => "flips",
             Quantity::Gross => "gross",
+            Quantity::RmsOverCrlb => "rms_over_crlb",
         }
     }
 
@@ -49,6 +54,7 @@ impl Quantity {
             Quantity::MeanError => "mean estimation error (units, log scale)",
             Quantity::Flips => "flipped nodes per instance",
             Quantity::Gross => "gross errors (> r/2) per instance",
+            Quantity::RmsOverCrlb => "RMS error after rigid fit / CRLB (median)",
         }
     }
 
@@ -58,6 +64,7 @@ impl Quantity {
             Quantity::MeanError => r.mean_error.unwrap_or(f64::NAN),
             Quantity::Flips => r.flips_per_instance,
             Quantity::Gross => r.gross as f64 / r.instances.max(1) as f64,
+            Quantity::RmsOverCrlb => r.ratio_median.unwrap_or(f64::NAN),
         }
     }
 }

@@ -64,6 +64,25 @@ pub struct Row {
     /// Wall time spent in the method, summed over instances (seconds; with
     /// more threads than free cores this includes time descheduled).
     pub method_seconds: f64,
+    /// RMS error after the rigid fit of all localized nodes, pooled over
+    /// instances ([`crate::accuracy`]).
+    pub rms_fit: Option<f64>,
+    /// The Cramér–Rao bound on that RMS, pooled the same way over the
+    /// instances that have one.
+    pub crlb: Option<f64>,
+    /// Median over instances of RMS / CRLB (instances with a ratio).
+    pub ratio_median: Option<f64>,
+    /// Largest RMS / CRLB of an instance.
+    pub ratio_worst: Option<f64>,
+    /// Instances with a ratio.
+    pub ratio_instances: usize,
+    /// Nodes with error above r/2 after the rigid fit, total.
+    pub gross_fit: usize,
+}
+
+/// An optional number with six decimals, empty when absent.
+fn opt6(v: Option<f64>) -> String {
+    v.map(|e| format!("{e:.6}")).unwrap_or_default()
 }
 
 /// One CSV column: its header name and how a row's cell is written.
@@ -79,7 +98,7 @@ pub struct Column {
 /// for fractions and errors, four for per-instance rates and seconds) so
 /// that the file is stable text; `mean_error` and `worst_seed` are empty
 /// when there is nothing to report.
-pub const COLUMNS: [Column; 22] = [
+pub const COLUMNS: [Column; 28] = [
     Column {
         name: "figure",
         cell: |r| r.figure.to_string(),
@@ -169,6 +188,30 @@ pub const COLUMNS: [Column; 22] = [
         name: "method_seconds",
         cell: |r| format!("{:.4}", r.method_seconds),
     },
+    Column {
+        name: "rms_fit",
+        cell: |r| opt6(r.rms_fit),
+    },
+    Column {
+        name: "crlb",
+        cell: |r| opt6(r.crlb),
+    },
+    Column {
+        name: "ratio_median",
+        cell: |r| opt6(r.ratio_median),
+    },
+    Column {
+        name: "ratio_worst",
+        cell: |r| opt6(r.ratio_worst),
+    },
+    Column {
+        name: "ratio_instances",
+        cell: |r| r.ratio_instances.to_string(),
+    },
+    Column {
+        name: "gross_fit",
+        cell: |r| r.gross_fit.to_string(),
+    },
 ];
 
 /// The CSV header line written by [`write_csv`] (without newline).
@@ -176,7 +219,7 @@ pub const COLUMNS: [Column; 22] = [
 /// ```
 /// use afala_sim::sweep::csv_header;
 /// assert!(csv_header().starts_with("figure,panel,point,x,"));
-/// assert!(csv_header().ends_with(",worst_seed,method_seconds"));
+/// assert!(csv_header().ends_with(",method_seconds,rms_fit,crlb,ratio_median,ratio_worst,ratio_instances,gross_fit"));
 /// ```
 pub fn csv_header() -> String {
     COLUMNS.map(|c| c.name).join(",")
@@ -243,6 +286,12 @@ mod tests {
             max_error: 1.5,
             worst_seed: Some(42),
             method_seconds: 0.123456,
+            rms_fit: Some(0.5),
+            crlb: None,
+            ratio_median: None,
+            ratio_worst: None,
+            ratio_instances: 0,
+            gross_fit: 1,
         }
     }
 
@@ -252,7 +301,7 @@ mod tests {
         assert_eq!(line.split(',').count(), csv_header().split(',').count());
         assert_eq!(
             line,
-            "6,r=20,3,0.5,100,20,0.5,0.5,0,special,tla,10,1,0.250000,,3,0.3000,2,40,1.500000,42,0.1235"
+            "6,r=20,3,0.5,100,20,0.5,0.5,0,special,tla,10,1,0.250000,,3,0.3000,2,40,1.500000,42,0.1235,0.500000,,,,0,1"
         );
     }
 

@@ -7,8 +7,6 @@
 //! of a single run because they are computed by the same fold over the same
 //! per-instance values in the same order.
 
-use std::time::Instant;
-
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -59,15 +57,20 @@ pub fn run_task(
     let (p, k) = (task / instances, task % instances);
     let point = &spec.points[p];
     let seed = instance_seed(base_seed, point.index as u64, k as u64);
-    let inst = Instance::generate(&point.config, seed)?;
+    let mut inst = Instance::generate(&point.config, seed)?;
+    inst.refinement = spec.refinement;
     Ok(combos(spec, methods)
         .iter()
         .map(|&(t, m)| {
-            let start = Instant::now();
-            let metrics = inst.run(m, t, seed).ok().map(|r| r.metrics);
+            // The method's own time, without the metrics (the Cramér–Rao
+            // bound is not part of the method).
+            let (metrics, seconds) = match inst.run(m, t, seed) {
+                Ok(r) => (Some(r.metrics), r.seconds),
+                Err(_) => (None, 0.0),
+            };
             Cell {
                 metrics,
-                seconds: start.elapsed().as_secs_f64(),
+                seconds,
                 seed,
             }
         })
@@ -165,10 +168,66 @@ pub fn aggregate(
                     .max_by(|a, b| a.0.total_cmp(&b.0))
                     .map(|(_, s)| s),
                 method_seconds: cells.iter().map(|c| c.seconds).sum(),
+                ..pooled_accuracy(&ok)
             });
         }
     }
     rows
+}
+
+/// The accuracy columns of a row (the other fields are placeholders that
+/// the caller overwrites).
+fn pooled_accuracy(ok: &[&Metrics]) -> Row {
+    let acc: Vec<_> = ok.iter().map(|m| m.accuracy).collect();
+    let fitted: usize = acc.iter().map(|a| a.fitted).sum();
+    let sq: f64 = acc.iter().map(|a| a.sq_sum).sum();
+    let (mut bound_sq, mut bound_n) = (0.0, 0usize);
+    for a in &acc {
+        if let Some(b) = a.crlb {
+            bound_sq += b * b * a.rigid as f64;
+            bound_n += a.rigid;
+        }
+    }
+    let mut ratios: Vec<f64> = acc.iter().filter_map(|a| a.ratio).collect();
+    ratios.sort_by(f64::total_cmp);
+    let median = (!ratios.is_empty()).then(|| {
+        let k = ratios.len();
+        if k % 2 == 1 {
+            ratios[k / 2]
+        } else {
+            0.5 * (ratios[k / 2 - 1] + ratios[k / 2])
+        }
+    });
+    Row {
+        figure: 0,
+        panel: String::new(),
+        point: 0,
+        x: 0.0,
+        nodes: 0,
+        radius: 0.0,
+        delta: 0.0,
+        epsilon: 0.0,
+        d_max: 0.0,
+        triangle: TriangleChoice::Special,
+        method: MethodKind::Afala,
+        instances: 0,
+        failed: 0,
+        fraction: 0.0,
+        mean_error: None,
+        flips: 0,
+        flips_per_instance: 0.0,
+        gross: 0,
+        evaluated: 0,
+        max_error: 0.0,
+        worst_seed: None,
+        method_seconds: 0.0,
+        rms_fit: (fitted > 0).then(|| (sq / fitted as f64).sqrt()),
+        crlb: (bound_n > 0).then(|| (bound_sq / bound_n as f64).sqrt()),
+        ratio_median: median,
+        ratio_worst: ratios.last().copied(),
+        ratio_instances: ratios.len(),
+        gross_fit: acc.iter().map(|a| a.gross_fit).sum(),
+    }
 }
 
 /// Runs `spec` for `methods` with `instances` per point. `progress` is called

@@ -3,6 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use afala_core::localizer::Refinement;
 use afala_core::methods::TriangleChoice;
 
 use crate::instance::InstanceConfig;
@@ -80,6 +81,8 @@ pub struct SweepSpec {
     pub points: Vec<SweepPoint>,
     /// Triangle rules run on every instance.
     pub triangles: Vec<TriangleChoice>,
+    /// `afala`'s estimation after the decisions.
+    pub refinement: Refinement,
 }
 
 impl SweepSpec {
@@ -116,6 +119,7 @@ impl SweepSpec {
                     x_label: "measurement error δ (units)".into(),
                     points,
                     triangles: vec![TriangleChoice::Random, TriangleChoice::Special],
+                    refinement: Refinement::default(),
                 }
             }
             Figure::Fig6 => {
@@ -132,6 +136,7 @@ impl SweepSpec {
                     x_label: "measurement error δ (units)".into(),
                     points,
                     triangles: special,
+                    refinement: Refinement::default(),
                 }
             }
             Figure::Fig7 => {
@@ -146,6 +151,7 @@ impl SweepSpec {
                     x_label: "number of nodes n (in 100 × 100 units²)".into(),
                     points,
                     triangles: special,
+                    refinement: Refinement::default(),
                 }
             }
             Figure::Fig8 => {
@@ -162,6 +168,7 @@ impl SweepSpec {
                     x_label: "maximum motion d_max (units per time unit)".into(),
                     points,
                     triangles: special,
+                    refinement: Refinement::default(),
                 }
             }
         }
