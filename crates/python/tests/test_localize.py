@@ -26,6 +26,8 @@ OPTIONS = [
     ({"triangle": "random", "seed": 4}, ["--triangle", "random", "--seed", "4"]),
     ({"refine": False}, ["--no-refine"]),
     ({"refine": "none", "range": 28.0}, ["--no-refine", "--range", "28"]),
+    ({"refine": "local"}, ["--refine", "local"]),
+    ({"refine": "global", "seed": 2}, ["--refine", "global", "--seed", "2"]),
 ]
 
 
@@ -133,7 +135,6 @@ def test_bad_options_raise():
     "kwargs,needle",
     [
         ({"bounds": np.zeros((3, 2))}, "bounds"),
-        ({"refine": "global"}, "global"),
     ],
 )
 def test_options_the_library_lacks_raise_not_implemented(kwargs, needle):

@@ -59,8 +59,9 @@ def localize(
     """Localize a measured network (edges m × 2 ids, distances m floats).
 
     ``ranges``: per-node communication ranges (n values), when known.
-    ``bounds`` and ``refine="global"`` raise NotImplementedError until the
-    library supports them.
+    ``refine``: "global" (default; True), "local" or "none" (False), as the
+    CLI's ``--refine``. ``bounds`` raises NotImplementedError until the
+    library supports per-edge intervals.
     """
 
 def check(
