@@ -47,13 +47,9 @@ fn sample(
         if rho <= 0.0 {
             continue;
         }
-        let f = (rho * rho + x * x - t * t) / (2.0 * rho * x);
-        if !(-1.0..=1.0).contains(&f) {
-            continue;
+        if let Some(z) = afala_geom::apex(rho, x, t, lower) {
+            out.push(z);
         }
-        let th = f.acos();
-        let y = rho * th.sin();
-        out.push([rho * th.cos(), if lower { -y } else { y }]);
     }
     out
 }

@@ -48,6 +48,7 @@ mod window;
 pub use band::Band;
 pub use bounds::DistanceBounds;
 pub use error::{GeomError, MAX_VALUE};
+pub use planar::apex;
 pub use region::{Construction, Region};
 pub use ring::Ring;
 pub use side::Side;

@@ -40,6 +40,33 @@ pub(crate) fn disjoint(a: Aabb, b: Aabb) -> bool {
     a.1[0] < b.0[0] || a.0[0] > b.1[0] || a.1[1] < b.0[1] || a.0[1] > b.1[1]
 }
 
+/// The point at distance `rho` from the origin and `t` from `(x, 0)` in the
+/// closed upper half-plane (`lower`: its mirror image), or `None` when no
+/// such point exists or `rho` or `x` is 0. The samplers of the exact
+/// regions (tests, the tightness example, the verification crate) place
+/// their points with it.
+///
+/// ```
+/// use afala_geom::apex;
+/// let z = apex(5.0, 5.0, 6.0, false).unwrap();
+/// assert!((z[0].hypot(z[1]) - 5.0).abs() < 1e-12);
+/// assert!(((z[0] - 5.0).hypot(z[1]) - 6.0).abs() < 1e-12);
+/// assert!(z[1] > 0.0);
+/// assert_eq!(apex(1.0, 10.0, 1.0, false), None); // too far apart
+/// ```
+pub fn apex(rho: f64, x: f64, t: f64, lower: bool) -> Option<[f64; 2]> {
+    if rho == 0.0 || x == 0.0 {
+        return None;
+    }
+    let f = (rho * rho + x * x - t * t) / (2.0 * rho * x);
+    if !(-1.0..=1.0).contains(&f) {
+        return None;
+    }
+    let th = f.acos();
+    let y = rho * th.sin();
+    Some([rho * th.cos(), if lower { -y } else { y }])
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

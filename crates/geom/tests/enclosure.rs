@@ -37,19 +37,9 @@ impl Exact {
             let rho = pick(rng, self.ring.band().inner(), self.ring.band().outer());
             let x = pick(rng, self.swept.from(), self.swept.to());
             let t = pick(rng, self.swept.band().inner(), self.swept.band().outer());
-            if rho == 0.0 {
+            let Some(z) = afala_geom::apex(rho, x, t, self.side != Side::Upper) else {
                 continue;
-            }
-            let f = (rho * rho + x * x - t * t) / (2.0 * rho * x);
-            if !(-1.0..=1.0).contains(&f) {
-                continue;
-            }
-            let th = f.acos();
-            let y = rho * th.sin();
-            let z = [
-                rho * th.cos(),
-                if self.side == Side::Upper { y } else { -y },
-            ];
+            };
             // Rounding can put a sampled extreme a hair outside; keep only
             // points the exact predicates accept.
             if self.contains(z) {
