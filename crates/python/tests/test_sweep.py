@@ -12,15 +12,26 @@ import afala
 
 EXAMPLE = pathlib.Path(__file__).resolve().parents[1] / "examples" / "dask_sweep.py"
 ARGS = {"instances": 2, "seed": 5, "methods": ["afala", "tla"]}
-CHARTS = ["fig7_fraction.svg", "fig7_mean_error.svg", "fig7_flips.svg", "fig7_gross.svg"]
+CHARTS = [
+    "fig7_fraction.svg",
+    "fig7_mean_error.svg",
+    "fig7_flips.svg",
+    "fig7_gross.svg",
+    "fig7_rms_over_crlb.svg",
+]
 
 
 def untimed(csv: pathlib.Path) -> list[str]:
-    """The CSV without its last column, method_seconds (wall time, different
-    on every run, sharded or not)."""
+    """The CSV without its method_seconds column (wall time, different on
+    every run, sharded or not)."""
     lines = csv.read_text().splitlines()
-    assert lines[0].endswith(",method_seconds")
-    return [line.rsplit(",", 1)[0] for line in lines]
+    timing = lines[0].split(",").index("method_seconds")
+    out = []
+    for line in lines:
+        cells = line.split(",")
+        del cells[timing]
+        out.append(",".join(cells))
+    return out
 
 
 @pytest.fixture(scope="module")
