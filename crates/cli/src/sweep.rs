@@ -144,15 +144,9 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
             .map(|p| Outcome::Partial(Box::new(p))),
         None => sweep::run(&spec, &methods, args.instances, args.seed, &tick).map(Outcome::Rows),
     };
-    let outcome = match args.threads {
-        Some(t) => rayon::ThreadPoolBuilder::new()
-            .num_threads(t)
-            .build()
-            .map_err(|e| e.to_string())?
-            .install(go),
-        None => go(),
-    }
-    .map_err(|e| e.to_string())?;
+    let outcome = sweep::on_threads(args.threads, go)
+        .and_then(|r| r)
+        .map_err(|e| e.to_string())?;
     bar.finish_and_clear();
     let wall = start.elapsed().as_secs_f64();
     let threads = args.threads.unwrap_or_else(rayon::current_num_threads);

@@ -54,15 +54,9 @@ pub fn sweep_shard(
     py.detach(|| {
         std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
         let go = || sweep::run_shard(&spec, &methods, instances, seed, shard, &|| {});
-        let part = match threads {
-            Some(t) => rayon::ThreadPoolBuilder::new()
-                .num_threads(t)
-                .build()
-                .map_err(|e| e.to_string())?
-                .install(go),
-            None => go(),
-        }
-        .map_err(|e| e.to_string())?;
+        let part = sweep::on_threads(threads, go)
+            .and_then(|r| r)
+            .map_err(|e| e.to_string())?;
         let path = out.join(part.file_name());
         part.write(&path).map_err(|e| e.to_string())?;
         Ok::<_, String>(path.display().to_string())

@@ -35,7 +35,7 @@ pub mod spec;
 #[cfg(feature = "plot")]
 pub use chart::{Quantity, plot};
 pub use row::{COLUMNS, Column, Row, csv_header, csv_text, write_csv};
-pub use run::{Cell, aggregate, combos, run, run_task, run_tasks};
+pub use run::{Cell, aggregate, combos, on_threads, run, run_task, run_tasks};
 pub use shard::{Merged, PARTIAL_FORMAT, Partial, Shard, ShardError, TaskCells, merge, run_shard};
 pub use spec::{DELTAS, Figure, SweepPoint, SweepSpec};
 

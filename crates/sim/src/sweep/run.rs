@@ -247,6 +247,32 @@ pub fn run(
     Ok(aggregate(spec, methods, instances, &per_task))
 }
 
+/// Runs `f` on a rayon pool of `threads` workers (`None`: the global pool,
+/// one per core). Results do not depend on the count: instances have their
+/// own seeds.
+///
+/// ```
+/// let sum = afala_sim::sweep::on_threads(Some(2), || 1 + 1)?;
+/// assert_eq!(sum, 2);
+/// # Ok::<(), afala_sim::SimError>(())
+/// ```
+///
+/// # Errors
+/// [`SimError::BadParameter`] when rayon cannot build the pool.
+pub fn on_threads<T: Send>(
+    threads: Option<usize>,
+    f: impl FnOnce() -> T + Send,
+) -> Result<T, SimError> {
+    match threads {
+        Some(t) => rayon::ThreadPoolBuilder::new()
+            .num_threads(t)
+            .build()
+            .map_err(|_| crate::bad("threads", t, "must be a positive count"))
+            .map(|pool| pool.install(f)),
+        None => Ok(f()),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
