@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, ExitStatus};
 
 mod common;
-use common::{afala, tmp};
+use common::{afala, tmp, without_timing};
 
 /// Runs `cmd` and returns its standard output and status.
 fn run_ok(cmd: &mut Command, stdin: Option<&[u8]>) -> (Vec<u8>, ExitStatus) {
@@ -179,23 +179,4 @@ fn sweep_csv() {
     let csv = std::fs::read_to_string(dir.join("fig7.csv")).unwrap();
     assert_golden("sweep_fig7.csv", without_timing(&csv).as_bytes());
     let _ = std::fs::remove_dir_all(&dir);
-}
-
-/// The CSV without its `method_seconds` column (wall time, not a result).
-fn without_timing(csv: &str) -> String {
-    let mut lines = csv.lines();
-    let header: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
-    let keep: Vec<bool> = header.iter().map(|h| *h != "method_seconds").collect();
-    let mut out = String::new();
-    for line in std::iter::once(header.join(",")).chain(lines.map(str::to_owned)) {
-        let cells: Vec<&str> = line.split(',').collect();
-        let kept: Vec<&str> = cells
-            .iter()
-            .zip(keep.iter().chain(std::iter::repeat(&true)))
-            .filter_map(|(c, k)| k.then_some(*c))
-            .collect();
-        out.push_str(&kept.join(","));
-        out.push('\n');
-    }
-    out
 }

@@ -1,14 +1,14 @@
 //! End-to-end test of `afala sweep --shard K/N` and `afala sweep merge`:
 //! the merged CSV and charts are those of an unsharded run.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::path::Path;
 
+mod common;
+use common::{tmp, without_timing};
+
+/// Runs the binary, which must succeed.
 fn afala(args: &[&str]) {
-    let out = Command::new(env!("CARGO_BIN_EXE_afala"))
-        .args(args)
-        .output()
-        .unwrap();
+    let out = common::afala().args(args).output().unwrap();
     assert!(
         out.status.success(),
         "afala {args:?}: {}",
@@ -16,30 +16,8 @@ fn afala(args: &[&str]) {
     );
 }
 
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("afala-shard-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-/// The CSV without its `method_seconds` column (wall time: different on
-/// every run, sharded or not).
 fn untimed_csv(path: &Path) -> String {
-    let text = std::fs::read_to_string(path).unwrap();
-    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
-    let timing = header
-        .iter()
-        .position(|h| *h == "method_seconds")
-        .expect("a method_seconds column");
-    text.lines()
-        .map(|l| {
-            let mut cells: Vec<&str> = l.split(',').collect();
-            cells.remove(timing);
-            cells.join(",")
-        })
-        .collect::<Vec<_>>()
-        .join("\n")
+    without_timing(&std::fs::read_to_string(path).unwrap())
 }
 
 #[test]
@@ -113,7 +91,7 @@ fn merge_refuses_an_incomplete_set() {
         "--out",
         p,
     ]);
-    let out = Command::new(env!("CARGO_BIN_EXE_afala"))
+    let out = common::afala()
         .args(["sweep", "merge", "--out", p])
         .arg(parts.join("fig7.shard-0-of-2.json"))
         .output()

@@ -96,7 +96,7 @@ pub fn place(o: Point, p: Point, side: f64, x: f64, y: f64) -> Point {
 }
 
 /// True when the estimates of `j` and of its reference show the certified
-/// side (DESIGN.md §1: the orientation product equals the verdict's), with
+/// side (docs/design.md §1: the orientation product equals the verdict's), with
 /// both ĵ and q̂ at least [`side_margin`] off line ô–p̂. True for a node
 /// without provenance (nothing certified); false when a point involved is
 /// missing or the base is degenerate.

@@ -37,3 +37,22 @@ pub fn tmp(name: &str) -> PathBuf {
     std::fs::create_dir_all(&d).expect("temp dir is writable");
     d
 }
+
+/// The CSV without its `method_seconds` column (wall time, not a result).
+pub fn without_timing(csv: &str) -> String {
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
+    let keep: Vec<bool> = header.iter().map(|h| *h != "method_seconds").collect();
+    let mut out = String::new();
+    for line in std::iter::once(header.join(",")).chain(lines.map(str::to_owned)) {
+        let cells: Vec<&str> = line.split(',').collect();
+        let kept: Vec<&str> = cells
+            .iter()
+            .zip(keep.iter().chain(std::iter::repeat(&true)))
+            .filter_map(|(c, k)| k.then_some(*c))
+            .collect();
+        out.push_str(&kept.join(","));
+        out.push('\n');
+    }
+    out
+}
