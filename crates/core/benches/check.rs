@@ -1,5 +1,7 @@
 //! One full side check (three regions, two bound pairs, verdict) at the
-//! paper's scales, exact against the grid port on the same inputs.
+//! paper's scales, exact against the grid port on the same inputs; `exact`
+//! is the default (coarse tolerance first), `exact-fine` the fine
+//! tolerance alone.
 //!
 //! `cargo bench -p afala-core --bench check`
 
@@ -16,12 +18,23 @@ fn bench(c: &mut Bench) {
     for eps in [0.02, 0.2, 1.0, 3.0] {
         let inputs = configs(eps, 64, 42);
         let exact = Exact::default();
+        let fine = Exact {
+            coarse: None,
+            ..exact
+        };
         let grid = Grid;
         group.bench_with_input(BenchmarkId::new("exact", eps), &inputs, |b, inputs| {
             let mut k = 0;
             b.iter(|| {
                 k = (k + 1) % inputs.len();
                 black_box(exact.decide(black_box(&inputs[k])).ok())
+            })
+        });
+        group.bench_with_input(BenchmarkId::new("exact-fine", eps), &inputs, |b, inputs| {
+            let mut k = 0;
+            b.iter(|| {
+                k = (k + 1) % inputs.len();
+                black_box(fine.decide(black_box(&inputs[k])).ok())
             })
         });
         group.bench_with_input(BenchmarkId::new("grid", eps), &inputs, |b, inputs| {

@@ -3,9 +3,14 @@
 //! in `benches/check.rs`, in a loop, for use under
 //! `valgrind --tool=callgrind` or `perf`.
 //!
-//! `cargo run --release -p afala-core --example profile_check -- EPS [ROUNDS] [exact|grid]`
+//! `cargo run --release -p afala-core --example profile_check -- EPS [ROUNDS] [exact|fine|coarse=F|grid]`
+//!
+//! `exact` is `Exact::default()`; `fine` the same without the coarse first
+//! pass ([`Exact::coarse`] = `None`); `coarse=F` with the coarse tolerance
+//! F·ε.
 
 use afala_core::criterion::{Criterion, Exact, Grid};
+use afala_geom::Tolerance;
 
 #[path = "../benches/support/configs.rs"]
 mod support;
@@ -17,6 +22,17 @@ fn main() {
     let rounds: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(20);
     let criterion: Box<dyn Criterion> = match args.next().as_deref() {
         Some("grid") => Box::new(Grid),
+        Some("fine") => Box::new(Exact {
+            coarse: None,
+            ..Exact::default()
+        }),
+        Some(c) if c.starts_with("coarse=") => {
+            let f: f64 = c["coarse=".len()..].parse().expect("coarse=F");
+            Box::new(Exact {
+                coarse: Some(Tolerance::RelativeToEps(f)),
+                ..Exact::default()
+            })
+        }
         _ => Box::new(Exact::default()),
     };
     let inputs = configs(eps, 64, 42);

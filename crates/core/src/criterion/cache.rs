@@ -10,8 +10,10 @@
 use afala_geom::{Region, Tolerance};
 
 /// Everything R_q depends on, as bits (so equal keys mean equal inputs,
-/// and a cached region is exactly the one that would be rebuilt).
-type Key = [u64; 6];
+/// and a cached region is exactly the one that would be rebuilt): ε,
+/// d̂_op, d̂_oq, d̂_pq, the segment of p (the whole S or a slice of it) and
+/// the tolerance.
+type Key = [u64; 8];
 
 /// A small least-recently-used store of R_q regions.
 ///
@@ -74,8 +76,15 @@ impl RegionCache {
         self.misses
     }
 
-    /// The key of R_q for these inputs.
-    pub(crate) fn key(eps: f64, op: f64, oq: f64, pq: f64, tolerance: Tolerance) -> Key {
+    /// The key of R_q for these inputs, with p on the segment `s`.
+    pub(crate) fn key(
+        eps: f64,
+        op: f64,
+        oq: f64,
+        pq: f64,
+        s: [f64; 2],
+        tolerance: Tolerance,
+    ) -> Key {
         let (tag, value) = match tolerance {
             Tolerance::RelativeToEps(f) => (0, f),
             Tolerance::Absolute(t) => (1, t),
@@ -85,6 +94,8 @@ impl RegionCache {
             op.to_bits(),
             oq.to_bits(),
             pq.to_bits(),
+            s[0].to_bits(),
+            s[1].to_bits(),
             tag,
             value.to_bits(),
         ]
@@ -145,7 +156,7 @@ mod tests {
     use super::*;
 
     fn key(k: u64) -> Key {
-        [k; 6]
+        [k; 8]
     }
 
     #[test]
@@ -182,8 +193,19 @@ mod tests {
 
     #[test]
     fn keys_tell_tolerances_apart() {
-        let a = RegionCache::key(0.2, 20.0, 18.0, 15.0, Tolerance::RelativeToEps(0.01));
-        let b = RegionCache::key(0.2, 20.0, 18.0, 15.0, Tolerance::Absolute(0.01));
+        let s = [19.8, 20.2];
+        let a = RegionCache::key(0.2, 20.0, 18.0, 15.0, s, Tolerance::RelativeToEps(0.01));
+        let b = RegionCache::key(0.2, 20.0, 18.0, 15.0, s, Tolerance::Absolute(0.01));
         assert_ne!(a, b);
+        // A slice of S is another region.
+        let c = RegionCache::key(
+            0.2,
+            20.0,
+            18.0,
+            15.0,
+            [19.8, 20.0],
+            Tolerance::Absolute(0.01),
+        );
+        assert_ne!(b, c);
     }
 }

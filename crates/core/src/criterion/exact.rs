@@ -32,16 +32,64 @@ use crate::{ConfigError, Decision, LocalConfig, ThirdConstraint, Verdict};
 /// assert!(d.same.unwrap().max < 23.4 - 0.2);
 /// # Ok::<(), afala_core::ConfigError>(())
 /// ```
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy)]
 pub struct Exact {
     /// Polygonization tolerance.
     pub tolerance: Tolerance,
+    /// Bisections of S tried when a check is ambiguous (0: none): p is
+    /// restricted to each piece in R_q and R_i alike, and a side is
+    /// excluded when every piece excludes it (module `slicing`,
+    /// docs/geometry.md "Slicing S"). The reported bounds stay those of
+    /// the whole S.
+    pub slice_depth: u32,
+    /// A coarser tolerance tried first ([`Exact::coarse_first`]), or `None`.
+    /// Sound at any tolerance (every one gives an outer approximation);
+    /// the fine one runs only when the coarse check is ambiguous and a
+    /// side is within reach of exclusion. Decisions then report the bounds
+    /// of the tolerance that decided.
+    pub coarse: Option<Tolerance>,
+}
+
+impl Default for Exact {
+    /// τ = ε/400 ([`Tolerance::default`]), a coarse first pass at τ = ε/25
+    /// and S bisected up to twice when ambiguous: measured in
+    /// docs/performance.md (the coarse pass) and docs/coverage.md (slicing).
+    fn default() -> Self {
+        Self {
+            tolerance: Tolerance::default(),
+            slice_depth: 2,
+            coarse: Some(Tolerance::RelativeToEps(1.0 / 25.0)),
+        }
+    }
 }
 
 impl Exact {
     /// The criterion with a given polygonization tolerance.
     pub fn with_tolerance(tolerance: Tolerance) -> Self {
-        Self { tolerance }
+        Self {
+            tolerance,
+            ..Self::default()
+        }
+    }
+
+    /// The criterion with S bisected up to `depth` times when a check is
+    /// ambiguous ([`Exact::slice_depth`]).
+    ///
+    /// ```
+    /// use afala_core::{criterion::{Criterion, Exact}, LocalConfig, ThirdConstraint, Verdict};
+    /// let cfg = LocalConfig::new(2.0, 20.1, 18.0, 15.2, 17.3, 12.0, ThirdConstraint::Measured(3.0))?;
+    /// let whole = Exact::default().sliced(0).decide(&cfg)?;
+    /// let sliced = Exact::default().sliced(4).decide(&cfg)?;
+    /// // Slicing decides whenever the whole S does, and never the other way.
+    /// assert!(!whole.verdict.is_decided() || sliced.verdict == whole.verdict);
+    /// assert_eq!(sliced.same, whole.same);
+    /// # Ok::<(), afala_core::ConfigError>(())
+    /// ```
+    pub fn sliced(self, depth: u32) -> Self {
+        Self {
+            slice_depth: depth,
+            ..self
+        }
     }
 
     /// R_q and R_i (upper side) for a validated configuration.
@@ -58,13 +106,88 @@ impl Exact {
 
     /// `Ring(o, d_o) ∩ SR(S, d_p) ∩ H⁺` for the configuration's base and ε.
     fn region(&self, cfg: &LocalConfig, d_o: f64, d_p: f64) -> Result<Region, ConfigError> {
+        self.region_on(cfg, d_o, d_p, cfg.op - cfg.eps, cfg.op + cfg.eps)
+    }
+
+    /// The check on the whole S at tolerance `tolerance`, R_q through
+    /// `cache` when there is one.
+    fn decide_at(
+        &self,
+        cfg: &LocalConfig,
+        tolerance: Tolerance,
+        cache: Option<&mut RegionCache>,
+    ) -> Result<Decision, ConfigError> {
+        let at = Self { tolerance, ..*self };
+        let ri = at.region(cfg, cfg.oi, cfg.pi)?;
+        Ok(match cache {
+            Some(cache) => {
+                let s = [cfg.op - cfg.eps, cfg.op + cfg.eps];
+                let key = RegionCache::key(cfg.eps, cfg.op, cfg.oq, cfg.pq, s, tolerance);
+                let rq = cache.get_or_build(key, || at.region(cfg, cfg.oq, cfg.pq))?;
+                Self::decide_regions(cfg, rq, &ri)
+            }
+            None => Self::decide_regions(cfg, &at.region(cfg, cfg.oq, cfg.pq)?, &ri),
+        })
+    }
+
+    /// The whole check: coarse first when [`Exact::coarse`] is set (then
+    /// fine only if the coarse one is ambiguous with a side near
+    /// exclusion), then slicing if still ambiguous.
+    fn decide_with(
+        &self,
+        cfg: &LocalConfig,
+        mut cache: Option<&mut RegionCache>,
+    ) -> Result<Decision, ConfigError> {
+        cfg.validate()?;
+        let decision = match self.coarse {
+            Some(coarse) => {
+                let first = self.decide_at(cfg, coarse, cache.as_deref_mut())?;
+                if first.verdict == Verdict::Ambiguous && near_exclusion(cfg, &first, coarse) {
+                    self.decide_at(cfg, self.tolerance, cache.as_deref_mut())?
+                } else {
+                    first
+                }
+            }
+            None => self.decide_at(cfg, self.tolerance, cache.as_deref_mut())?,
+        };
+        self.with_slicing(cfg, decision, cache)
+    }
+
+    /// `Ring(o, d_o) ∩ SR([lo, hi], d_p) ∩ H⁺`: the region with p
+    /// restricted to the piece [lo, hi] of S.
+    pub(super) fn region_on(
+        &self,
+        cfg: &LocalConfig,
+        d_o: f64,
+        d_p: f64,
+        lo: f64,
+        hi: f64,
+    ) -> Result<Region, ConfigError> {
         let eps = cfg.eps;
         Ok(Region::new(
             &Ring::new([0.0, 0.0], d_o, eps)?,
-            &SweptRing::new(cfg.op - eps, cfg.op + eps, d_p, eps)?,
+            &SweptRing::new(lo, hi, d_p, eps)?,
             Side::Upper,
             self.tolerance,
         )?)
+    }
+
+    /// An ambiguous `decision` re-decided with S sliced
+    /// ([`Exact::slice_depth`]); others unchanged.
+    fn with_slicing(
+        &self,
+        cfg: &LocalConfig,
+        decision: Decision,
+        cache: Option<&mut RegionCache>,
+    ) -> Result<Decision, ConfigError> {
+        if decision.verdict != Verdict::Ambiguous || self.slice_depth == 0 {
+            return Ok(decision);
+        }
+        let [same, opposite] = self.excluded_sliced(cfg, cache)?;
+        Ok(Decision {
+            verdict: Verdict::from_exclusions(same, opposite),
+            ..decision
+        })
     }
 
     /// Theorems 1 and 2 on built regions.
@@ -90,8 +213,37 @@ impl Exact {
     }
 }
 
+/// Whether a side of an ambiguous coarse decision could be excluded at a
+/// finer tolerance. A finer region still contains the exact one, so its
+/// bounds tighten the coarse ones by at most the coarse looseness: about
+/// 2τ + margins (docs/geometry.md §6 measures it below 2 % of ε at
+/// τ = ε/400). A side farther than `4τ + 0.05 ε` from exclusion is left
+/// ambiguous; missing one only costs a decision, never soundness.
+fn near_exclusion(cfg: &LocalConfig, decision: &Decision, coarse: Tolerance) -> bool {
+    near_side(cfg, decision.same, coarse) || near_side(cfg, decision.opposite, coarse)
+}
+
+/// [`near_exclusion`] for one side's coarse bounds.
+pub(super) fn near_side(
+    cfg: &LocalConfig,
+    bounds: Option<DistanceBounds>,
+    coarse: Tolerance,
+) -> bool {
+    let scale = cfg.op.max(cfg.oq).max(cfg.pq).max(cfg.oi).max(cfg.pi);
+    let slack = 4.0 * coarse.sagitta(cfg.eps, scale) + 0.05 * cfg.eps;
+    match bounds {
+        None => true,
+        Some(b) => match cfg.third {
+            ThirdConstraint::Measured(d) => {
+                b.min + slack > d + cfg.eps || b.max - slack < d - cfg.eps
+            }
+            ThirdConstraint::RangeLower(limit) => b.max - slack < limit,
+        },
+    }
+}
+
 /// Whether a side with these bounds is excluded by the q–i constraint.
-fn excluded(bounds: Option<DistanceBounds>, third: ThirdConstraint, eps: f64) -> bool {
+pub(super) fn excluded(bounds: Option<DistanceBounds>, third: ThirdConstraint, eps: f64) -> bool {
     match bounds {
         None => true,
         Some(b) => match third {
@@ -109,8 +261,7 @@ impl Criterion for Exact {
     }
 
     fn decide(&self, cfg: &LocalConfig) -> Result<Decision, ConfigError> {
-        let (rq, ri) = self.regions(cfg)?;
-        Ok(Self::decide_regions(cfg, &rq, &ri))
+        self.decide_with(cfg, None)
     }
 
     /// R_q comes from (and goes to) `cache`; R_i is always built.
@@ -119,11 +270,7 @@ impl Criterion for Exact {
         cfg: &LocalConfig,
         cache: &mut RegionCache,
     ) -> Result<Decision, ConfigError> {
-        cfg.validate()?;
-        let key = RegionCache::key(cfg.eps, cfg.op, cfg.oq, cfg.pq, self.tolerance);
-        let rq = cache.get_or_build(key, || self.region(cfg, cfg.oq, cfg.pq))?;
-        let ri = self.region(cfg, cfg.oi, cfg.pi)?;
-        Ok(Self::decide_regions(cfg, rq, &ri))
+        self.decide_with(cfg, Some(cache))
     }
 }
 

@@ -4,6 +4,7 @@
 mod cache;
 mod exact;
 mod grid;
+mod slicing;
 
 pub use cache::{CheckCache, RegionCache};
 pub use exact::Exact;

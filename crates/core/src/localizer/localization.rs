@@ -67,12 +67,21 @@ pub struct LocalizeStats {
     /// References dropped for an invalid configuration or a non-finite
     /// estimate (only with absurdly large inputs).
     pub errors: u64,
-    /// Sweeps run after the worklist ran dry.
-    pub sweeps: u64,
+    /// References a node did not try because its budget of criterion calls
+    /// ([`LocalizerOptions::max_checks_per_node`](super::LocalizerOptions::max_checks_per_node))
+    /// was spent.
+    #[serde(default)]
+    pub over_budget: u64,
     /// Criterion calls that reused R_q of a recent call with the same
     /// reference instead of rebuilding it ([`RegionCache`](crate::criterion::RegionCache)).
     #[serde(default)]
     pub reused_regions: u64,
+    /// With [`LocalizerOptions::audit`](super::LocalizerOptions::audit):
+    /// references of nodes left unlocalized, all of whose members are
+    /// localized, that the criterion decides. The search never tried them
+    /// (any one would have placed the node); 0 means it missed nothing.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub skipped_decidable: Option<u64>,
 }
 
 /// One node of a [`Localization`] ([`Localization::nodes`]).

@@ -26,13 +26,13 @@
 //!
 //! # Work per node (design for large networks)
 //!
-//! * **Worklist.** A node is (re-)visited only when one of its neighbours
-//!   gets localized; nodes with more localized neighbours go first (a
-//!   max-heap on that count, FIFO among equals), because they have the most
-//!   decisive references. When the worklist runs dry, up to
-//!   [`LocalizerOptions::max_sweeps`] sweeps revisit the waiting nodes once
-//!   each, to pick up Theorem 1 references whose `q` (a non-neighbour of
-//!   `i`) was localized after `i`'s last visit.
+//! * **Worklist.** A node is (re-)visited whenever a reference of it
+//!   appears: when a neighbour gets localized (a new o, p or q) and when a
+//!   neighbour of one of its localized neighbours does (a new q of a base
+//!   it has). Nodes with more localized neighbours go first (a max-heap on
+//!   that count, FIFO among equals), because they have the most decisive
+//!   references. The run ends when no node is queued, so no waiting node
+//!   has a reference it has not tried.
 //! * **Only new references.** A visit tries only references with at least
 //!   one node localized since the node's previous visit; the others were
 //!   decided before, and a decision is a deterministic function of measured
@@ -48,21 +48,27 @@
 //!   [`LocalizerOptions::early_score`] is checked at once, without waiting
 //!   for the ranking: in dense networks the first such reference decides
 //!   and the visit ends.
+//!   The others are tried best score first (ties in enumeration order),
+//!   until one decides (docs/coverage.md measures the
+//!   order).
 //! * **Region cache.** R_q depends only on the reference (o, p, q) and ε,
 //!   and nodes checked against the same reference tend to come in quick
 //!   succession: the last 16 R_q are kept ([`RegionCache`](crate::criterion::RegionCache)) and reused,
 //!   bit-identically (on a 2,000-node network, 602 of 2,013 checks reuse
 //!   one; `LocalizeStats::reused_regions` counts them).
-//! * **Caps** (documented losses, both tunable): at most
-//!   [`LocalizerOptions::max_checks_per_visit`] criterion calls per visit, on
-//!   the best-ranked new references; references beyond the cap are not tried
-//!   later. Bases are formed from the first
+//! * **Budget and bases** (the only limits, both tunable): at most
+//!   [`LocalizerOptions::max_checks_per_node`] criterion calls per node over
+//!   the run (references left untried are counted in
+//!   [`LocalizeStats::over_budget`]); bases are formed from the first
 //!   [`LocalizerOptions::max_base_neighbors`] localized neighbours in
 //!   localization order (a set that only grows, so "new" stays exact); `q`
 //!   ranges over all localized common neighbours of the base.
+//!   [`LocalizerOptions::audit`] counts, after the run, the decidable
+//!   references the search skipped ([`LocalizeStats::skipped_decidable`]).
 //!
 //! A visit costs `O(m² · deg)` cheap steps for `m ≤ max_base_neighbors`
-//! plus at most `max_checks_per_visit` criterion calls; scratch buffers are
+//! plus a criterion call per new reference that survives the screen, at
+//! most `max_checks_per_node` per node in all; scratch buffers are
 //! reused across visits, so the whole run allocates `O(n + edges)`.
 //!
 //! Measured costs and scaling: docs/performance.md.
@@ -97,6 +103,7 @@
 // Negated float comparisons are deliberate: they reject NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+mod audit;
 mod localization;
 mod options;
 mod polish;
@@ -181,8 +188,10 @@ impl<C: Criterion> Localizer<C> {
         let placed = frame(net, tri).ok_or(MethodError::DegenerateTriangle(tri))?;
         let mut run = Run::new(self, net, tri, placed);
         run.run();
+        let skipped = self.options.audit.then(|| run.skipped_decidable());
         run.polish();
         let mut out = run.finish();
+        out.stats.skipped_decidable = skipped;
         if self.options.refinement == Refinement::Global {
             let provenance: Vec<_> = (0..out.status.len())
                 .map(|i| out.provenance(i).copied())

@@ -38,16 +38,17 @@ pub struct LocalizerOptions {
     pub refine: bool,
     /// Gauss–Newton iterations of the refinement.
     pub refine_iterations: usize,
-    /// Criterion calls per visit, at most (≥ 1). Measured (`caps_effect`
-    /// example, 20 networks each, errors N(0, ε²) clipped): with 6 calls
-    /// n = 100, r = 20, ε = 2 localizes 0.647 of the nodes, with 12 (the
-    /// default) 0.673, the same as uncapped; dense networks need ~1 call
-    /// per node whatever the cap.
-    pub max_checks_per_visit: usize,
+    /// Criterion calls per node over the whole run, at most: the search's
+    /// budget. Within it a node tries every reference it has, best-ranked
+    /// first, and is retried whenever a new reference of it appears; the
+    /// budget only bounds the work on nodes that stay ambiguous. References
+    /// it leaves untried are counted in
+    /// [`LocalizeStats::over_budget`](super::LocalizeStats::over_budget);
+    /// measured in docs/coverage.md (on the Fig. 6 networks the default
+    /// never binds).
+    pub max_checks_per_node: usize,
     /// Localized neighbours (earliest localized first) that form bases.
     pub max_base_neighbors: usize,
-    /// Sweeps over the waiting nodes when the worklist runs dry.
-    pub max_sweeps: usize,
     /// A reference scoring at least this is checked as soon as it is found,
     /// instead of after ranking all of the visit's references (it almost
     /// always decides; ranking everything costs more than the check).
@@ -59,6 +60,13 @@ pub struct LocalizerOptions {
     /// node *and* of every node whose reference contains it. Initial nodes
     /// stay fixed (they define the frame).
     pub polish_passes: usize,
+    /// After the run, count the references of unlocalized nodes that the
+    /// criterion decides (all of them, bases beyond
+    /// [`LocalizerOptions::max_base_neighbors`] included):
+    /// [`LocalizeStats::skipped_decidable`](super::LocalizeStats::skipped_decidable).
+    /// A diagnostic of the search (0 means it missed nothing); it runs the
+    /// criterion on every such reference, so it is off by default.
+    pub audit: bool,
     /// What estimation runs after the certified decisions
     /// ([`Refinement`]; default [`Refinement::Global`]).
     pub refinement: Refinement,
@@ -89,11 +97,11 @@ impl Default for LocalizerOptions {
         Self {
             refine: true,
             refine_iterations: 10,
-            max_checks_per_visit: 12,
+            max_checks_per_node: 1024,
             max_base_neighbors: 16,
-            max_sweeps: 3,
             early_score: 3.0,
             polish_passes: 2,
+            audit: false,
             refinement: Refinement::Global,
             global: GlobalOptions::default(),
         }

@@ -3,7 +3,7 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
-use super::screen::{Base, Candidate, Screen, insert_top, norm, screen};
+use super::screen::{Base, Candidate, Screen, norm, screen};
 use super::{Localization, LocalizeStats, Localizer, NodeStatus, Refinement, UnlocalizedReason};
 use crate::bi_boundary::range_lower;
 use crate::criterion::{CheckCache, Criterion};
@@ -28,6 +28,9 @@ pub(super) struct NodeState {
     pub seen: bool,
     /// Some reference came out inconsistent.
     pub inconsistent: bool,
+    /// Criterion calls spent on it so far (against
+    /// [`LocalizerOptions::max_checks_per_node`](super::LocalizerOptions::max_checks_per_node)).
+    pub checks: u32,
 }
 
 impl NodeState {
@@ -54,7 +57,10 @@ pub(super) struct Run<'a, C: Criterion> {
     pub nodes: Vec<NodeState>,
     pub provenance: Vec<Option<Provenance>>,
     clock: u32,
-    heap: BinaryHeap<(u32, Reverse<u64>, NodeId)>,
+    /// Nodes to visit: (localized neighbours, FIFO order, clock of the
+    /// change that queued it, node). An entry is stale once the node was
+    /// visited at or after that clock.
+    heap: BinaryHeap<(u32, Reverse<u64>, u32, NodeId)>,
     seq: u64,
     stats: LocalizeStats,
     // Scratch, reused across visits.
@@ -96,7 +102,7 @@ impl<'a, C: Criterion> Run<'a, C> {
             seq: 0,
             stats: LocalizeStats::default(),
             base: Vec::new(),
-            cands: Vec::with_capacity(loc.options.max_checks_per_visit.max(1)),
+            cands: Vec::new(),
             anchors: Vec::new(),
             mark: vec![0; n],
             mark_d: vec![0.0; n],
@@ -119,73 +125,79 @@ impl<'a, C: Criterion> Run<'a, C> {
         self.nodes[j].estimate()
     }
 
-    /// Tells the neighbours of the newly localized `v`.
+    /// Tells the nodes whose references the newly localized `v` can be part
+    /// of: its neighbours (v as o, p or q) and the neighbours of its
+    /// localized neighbours (v as q of a base (o, p) of theirs). Each is
+    /// queued for a visit, which tries exactly the references that are new.
     fn announce(&mut self, v: NodeId) {
         for &(j, _) in self.net.neighbors(v) {
             let node = &mut self.nodes[j];
             if node.placed.is_none() {
                 node.localized_neighbors += 1;
-                if node.localized_neighbors >= 2 {
-                    self.seq += 1;
-                    self.heap
-                        .push((node.localized_neighbors, Reverse(self.seq), j));
+                self.queue(j);
+            }
+        }
+        for &(o, _) in self.net.neighbors(v) {
+            if self.nodes[o].placed.is_some() {
+                for &(j, _) in self.net.neighbors(o) {
+                    self.queue(j);
                 }
             }
         }
     }
 
+    /// Queues `j` for a visit if it is waiting and has a base.
+    fn queue(&mut self, j: NodeId) {
+        let node = &self.nodes[j];
+        if node.placed.is_none() && node.localized_neighbors >= 2 && node.last_visit < self.clock {
+            self.seq += 1;
+            self.heap
+                .push((node.localized_neighbors, Reverse(self.seq), self.clock, j));
+        }
+    }
+
+    /// Visits queued nodes until none is left: every node is retried
+    /// whenever a reference of it appears, so when this returns no waiting
+    /// node has an untried reference (within its budget and the bases of
+    /// [`LocalizerOptions::max_base_neighbors`](super::LocalizerOptions::max_base_neighbors)).
     pub fn run(&mut self) {
-        let mut sweeps = 0;
-        loop {
-            while let Some((c, _, i)) = self.heap.pop() {
-                let node = &self.nodes[i];
-                if node.placed.is_some()
-                    || c != node.localized_neighbors
-                    || node.last_visit == self.clock
-                {
-                    continue;
-                }
-                self.visit(i);
+        while let Some((_, _, queued, i)) = self.heap.pop() {
+            let node = &self.nodes[i];
+            if node.placed.is_some() || node.last_visit >= queued {
+                continue;
             }
-            if sweeps >= self.loc.options.max_sweeps {
-                break;
-            }
-            sweeps += 1;
-            self.stats.sweeps += 1;
-            let before = self.clock;
-            for i in 0..self.net.len() {
-                let node = &self.nodes[i];
-                if node.placed.is_none()
-                    && node.localized_neighbors >= 2
-                    && node.last_visit < self.clock
-                {
-                    self.visit(i);
-                }
-            }
-            if self.clock == before {
-                break;
-            }
+            self.visit(i);
         }
     }
 
-    /// Tries the new references of `i`: clearly decisive ones at once, the
-    /// rest after ranking, at most `max_checks_per_visit` criterion calls.
+    /// Tries the new references of `i`, clearly decisive ones at once, the
+    /// rest best-ranked first, and places `i` on the first decided one.
     fn visit(&mut self, i: NodeId) {
         self.stats.visits += 1;
         let t = self.nodes[i].last_visit;
         self.nodes[i].last_visit = self.clock;
+        let mut cands = std::mem::take(&mut self.cands);
+        cands.clear();
+        let found = match self.new_references(i, t, &mut cands) {
+            Some(found) => Some(found),
+            None => self.decide_ranked(i, &mut cands),
+        };
+        self.cands = cands;
+        if let Some(found) = found {
+            self.accept(i, found);
+        }
+    }
+
+    /// Enumerates the references of `i` with at least one member localized
+    /// after clock `t` into `cands`, screened and scored. A reference scoring
+    /// at least [`LocalizerOptions::early_score`](super::LocalizerOptions::early_score)
+    /// is checked at once (in dense networks it almost always decides, and
+    /// ranking everything would cost more than the check); the first one
+    /// that decides ends the enumeration and is returned.
+    fn new_references(&mut self, i: NodeId, t: u32, cands: &mut Vec<Candidate>) -> Option<Found> {
         let net = self.net;
         let opts = self.loc.options;
-        let mut checks_left = opts.max_checks_per_visit.max(1);
-
-        // Mark i's neighbours for O(1) lookup of d̂_qi.
-        self.stamp += 1;
-        let stamp = self.stamp;
-        for &(j, d) in net.neighbors(i) {
-            self.mark[j] = stamp;
-            self.mark_d[j] = d;
-        }
-
+        let stamp = self.mark_neighbors(i);
         let mut base = std::mem::take(&mut self.base);
         base.clear();
         base.extend(net.neighbors(i).iter().filter_map(|&(j, d)| {
@@ -194,94 +206,113 @@ impl<'a, C: Criterion> Run<'a, C> {
         }));
         base.sort_unstable_by_key(|&(j, _, step)| (step, j));
         base.truncate(opts.max_base_neighbors.max(2));
-        let mut cands = std::mem::take(&mut self.cands);
-        cands.clear();
-        let mut accepted = None;
-
-        'pairs: for a in 0..base.len() {
-            for b in a + 1..base.len() {
-                let (o, oi, step_o) = base[a];
-                let (p, pi, step_p) = base[b];
-                let Some((op, oh, ph)) = self.usable_base(o, p) else {
+        let mut found = None;
+        // Every pair of localized neighbours, in both orders: the regions
+        // of (o, p) and (p, o) are different outer approximations of the
+        // same set (p's uncertainty is swept, o's is not), and either may
+        // decide. The earlier-localized end as o is tried first.
+        let pairs = (0..base.len())
+            .flat_map(|a| (a + 1..base.len()).map(move |b| (a, b)))
+            .flat_map(|(a, b)| [(a, b, false), (b, a, true)]);
+        'pairs: for (a, b, swapped) in pairs {
+            let (o, oi, step_o) = base[a];
+            let (p, pi, step_p) = base[b];
+            let Some((op, oh, ph)) = self.usable_base(o, p) else {
+                continue;
+            };
+            let base_len = norm(ph[0] - oh[0], ph[1] - oh[1]);
+            let base_new = step_o.max(step_p) > t;
+            let geometry = Base::new(op, oi, pi);
+            for (q, oq, pq) in net.common_neighbors(o, p) {
+                let step_q = self.nodes[q].step();
+                if step_q == 0 || q == i || !(base_new || step_q > t) {
+                    continue;
+                }
+                self.nodes[i].seen = true;
+                self.stats.candidates += 1;
+                let Some(qh) = self.est(q) else { continue };
+                // q̂ must be clearly off line ô–p̂ to define a side.
+                let oq_len = norm(qh[0] - oh[0], qh[1] - oh[1]);
+                if !(orient(oh, ph, qh).abs() > 1e-9 * base_len * oq_len) {
+                    continue;
+                }
+                let Some(third) = self.third_constraint(q, i, stamp) else {
+                    // D_qi ≤ 0 excludes nothing.
+                    self.stats.screened += 1;
                     continue;
                 };
-                let base_len = norm(ph[0] - oh[0], ph[1] - oh[1]);
-                let base_new = step_o.max(step_p) > t;
-                let geometry = Base::new(op, oi, pi);
-                for (q, oq, pq) in net.common_neighbors(o, p) {
-                    let step_q = self.nodes[q].step();
-                    if step_q == 0 || q == i || !(base_new || step_q > t) {
-                        continue;
-                    }
-                    self.nodes[i].seen = true;
-                    self.stats.candidates += 1;
-                    let Some(qh) = self.est(q) else { continue };
-                    // q̂ must be clearly off line ô–p̂ to define a side.
-                    let oq_len = norm(qh[0] - oh[0], qh[1] - oh[1]);
-                    if !(orient(oh, ph, qh).abs() > 1e-9 * base_len * oq_len) {
-                        continue;
-                    }
-                    let Some(third) = self.third_constraint(q, i, stamp) else {
-                        // D_qi ≤ 0 excludes nothing.
+                let score = match screen(&geometry, oq, pq, third, self.eps) {
+                    Screen::SurelyAmbiguous => {
                         self.stats.screened += 1;
                         continue;
-                    };
-                    let score = match screen(&geometry, oq, pq, third, self.eps) {
-                        Screen::SurelyAmbiguous => {
-                            self.stats.screened += 1;
-                            continue;
-                        }
-                        Screen::Score(s) => s,
-                    };
-                    let cand = Candidate {
-                        score,
-                        o,
-                        p,
-                        q,
-                        op,
-                        oq,
-                        pq,
-                        oi,
-                        pi,
-                        third,
-                    };
-                    if score >= opts.early_score {
-                        // Clearly decisive: check now instead of ranking.
-                        checks_left -= 1;
-                        if let Some(found) = self.check(i, &cand) {
-                            accepted = Some(found);
-                            break 'pairs;
-                        }
-                        if checks_left == 0 {
-                            break 'pairs;
-                        }
-                    } else if cands.len() < checks_left
-                        || cands.last().is_some_and(|c| c.score < score)
-                    {
-                        insert_top(&mut cands, cand, checks_left);
                     }
-                }
-            }
-        }
-        if accepted.is_none() {
-            cands.truncate(checks_left);
-            for cand in &cands {
-                if let Some(found) = self.check(i, cand) {
-                    accepted = Some(found);
-                    break;
+                    Screen::Score(s) => s,
+                };
+                let cand = Candidate {
+                    score,
+                    swapped,
+                    o,
+                    p,
+                    q,
+                    op,
+                    oq,
+                    pq,
+                    oi,
+                    pi,
+                    third,
+                };
+                if !swapped && score >= opts.early_score && self.within_budget(i) {
+                    if let Some(f) = self.check(i, &cand) {
+                        found = Some(f);
+                        break 'pairs;
+                    }
+                } else {
+                    cands.push(cand);
                 }
             }
         }
         self.base = base;
-        self.cands = cands;
-        if let Some(found) = accepted {
-            self.accept(i, found);
+        found
+    }
+
+    /// Decides `i` from its candidate references, best score first (ties in
+    /// enumeration order), those with the base in localization order before
+    /// the swapped ones, within the node's budget of criterion calls;
+    /// references the budget leaves untried are counted
+    /// ([`LocalizeStats::over_budget`](super::LocalizeStats::over_budget)).
+    fn decide_ranked(&mut self, i: NodeId, cands: &mut [Candidate]) -> Option<Found> {
+        cands.sort_by(|a, b| a.swapped.cmp(&b.swapped).then(b.score.total_cmp(&a.score)));
+        for (k, cand) in cands.iter().enumerate() {
+            if !self.within_budget(i) {
+                self.stats.over_budget += (cands.len() - k) as u64;
+                return None;
+            }
+            if let Some(found) = self.check(i, cand) {
+                return Some(found);
+            }
         }
+        None
+    }
+
+    /// Whether `i` may still be checked.
+    fn within_budget(&self, i: NodeId) -> bool {
+        (self.nodes[i].checks as usize) < self.loc.options.max_checks_per_node
+    }
+
+    /// Marks i's neighbours for O(1) lookup of d̂_qi; returns the stamp
+    /// that [`Run::third_constraint`] takes.
+    pub(super) fn mark_neighbors(&mut self, i: NodeId) -> u64 {
+        self.stamp += 1;
+        for &(j, d) in self.net.neighbors(i) {
+            self.mark[j] = self.stamp;
+            self.mark_d[j] = d;
+        }
+        self.stamp
     }
 
     /// d̂_op and the estimates ô, p̂ when (o, p) can be a base: measured,
     /// d̂_op > ε, both placed and apart.
-    fn usable_base(&self, o: NodeId, p: NodeId) -> Option<(f64, Point, Point)> {
+    pub(super) fn usable_base(&self, o: NodeId, p: NodeId) -> Option<(f64, Point, Point)> {
         let op = self.net.distance(o, p)?;
         if !(op > self.eps) {
             return None;
@@ -292,7 +323,12 @@ impl<'a, C: Criterion> Run<'a, C> {
 
     /// Theorem 2's d̂_qi when i–q was measured (i's neighbours are marked
     /// with `stamp`), else Theorem 1's bound; `None` when it is ≤ 0.
-    fn third_constraint(&self, q: NodeId, i: NodeId, stamp: u64) -> Option<ThirdConstraint> {
+    pub(super) fn third_constraint(
+        &self,
+        q: NodeId,
+        i: NodeId,
+        stamp: u64,
+    ) -> Option<ThirdConstraint> {
         if self.mark[q] == stamp {
             return Some(ThirdConstraint::Measured(self.mark_d[q]));
         }
@@ -312,6 +348,7 @@ impl<'a, C: Criterion> Run<'a, C> {
             return None;
         };
         self.stats.checks += 1;
+        self.nodes[i].checks += 1;
         match self.loc.criterion.decide_cached(&cfg, &mut self.cache) {
             Ok(decision) => match decision.verdict {
                 Verdict::Same | Verdict::Opposite => match self.estimate(i, cand, decision.verdict)

@@ -115,6 +115,8 @@ pub fn screen(base: &Base, oq: f64, pq: f64, third: ThirdConstraint, eps: f64) -
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Candidate {
     pub score: f64,
+    /// The base taken from its later-localized end (o localized after p).
+    pub swapped: bool,
     pub o: NodeId,
     pub p: NodeId,
     pub q: NodeId,
@@ -137,19 +139,6 @@ fn sine(op: f64, y: f64, d_o: f64, d_p: f64) -> f64 {
     }
 }
 
-/// Keeps `cands` sorted by descending score, at most `k` long; among equal
-/// scores the earlier stays first (deterministic). Scores are never NaN.
-pub(crate) fn insert_top(cands: &mut Vec<Candidate>, cand: Candidate, k: usize) {
-    let pos = cands.partition_point(|c| c.score >= cand.score);
-    if pos >= k {
-        return;
-    }
-    if cands.len() >= k {
-        cands.truncate(k - 1);
-    }
-    cands.insert(pos, cand);
-}
-
 /// Euclidean norm without `hypot`'s overflow guard (several times faster;
 /// the inputs are measured distances and estimates, far from overflow, and
 /// the result only ranks references).
@@ -162,21 +151,6 @@ pub(crate) fn norm(dx: f64, dy: f64) -> f64 {
 mod tests {
     use super::*;
 
-    fn cand(score: f64, q: NodeId) -> Candidate {
-        Candidate {
-            score,
-            o: 0,
-            p: 1,
-            q,
-            op: 1.0,
-            oq: 1.0,
-            pq: 1.0,
-            oi: 1.0,
-            pi: 1.0,
-            third: ThirdConstraint::Measured(1.0),
-        }
-    }
-
     #[test]
     fn sine_of_right_and_degenerate_apex() {
         // 3-4-5 triangle: the right angle is at the apex.
@@ -185,16 +159,6 @@ mod tests {
         assert!((base.sin_i - 1.0).abs() < 1e-12);
         assert_eq!(sine(5.0, 0.0, 2.0, 3.0), 0.0);
         assert_eq!(sine(5.0, 1.0, 0.0, 3.0), 0.0);
-    }
-
-    #[test]
-    fn insert_top_keeps_the_best_k_in_order_stably() {
-        let mut v = Vec::new();
-        for (s, q) in [(1.0, 2), (3.0, 3), (2.0, 4), (3.0, 5), (0.5, 6)] {
-            insert_top(&mut v, cand(s, q), 3);
-        }
-        let got: Vec<(f64, NodeId)> = v.iter().map(|c| (c.score, c.q)).collect();
-        assert_eq!(got, vec![(3.0, 3), (3.0, 5), (2.0, 4)]);
     }
 
     #[test]

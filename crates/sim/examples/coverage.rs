@@ -1,0 +1,158 @@
+//! Coverage of the `afala` search on the paper's Fig. 6 networks (n = 100,
+//! r = 20, 30, 40, every δ, the sweep's instances and seeds): localized
+//! fraction, flips, criterion calls, the search audit and the time per
+//! network, for several variants of the localizer side by side (each
+//! instance runs every variant in turn, so load affects all alike).
+//!
+//! ```text
+//! cargo run --release -p afala-sim --example coverage -- INSTANCES THREADS VARIANT...
+//! ```
+//!
+//! A variant is the default changed by `+`-separated parts: `default`
+//! (nothing); `bases-N` (bases from N localized neighbours); `budget-N`
+//! (N criterion calls per node); `ranked` (every reference ranked before
+//! any check, `early_score = ∞`); `unranked` (references checked in
+//! enumeration order, `early_score = −∞`); `slice-N` (S bisected up to N
+//! times, [`Exact::sliced`]); `noaudit` (without the audit, for timing;
+//! every other variant runs it, [`LocalizerOptions::audit`]). For example
+//! `default slice-3+budget-1024`. Results: docs/coverage.md.
+
+use std::time::Instant;
+
+use afala_core::criterion::Exact;
+use afala_core::localizer::{Localizer, LocalizerOptions};
+use afala_core::methods::TriangleChoice;
+use afala_sim::flip::flips;
+use afala_sim::instance::Instance;
+use afala_sim::seed::instance_seed;
+use afala_sim::sweep::{Figure, SweepSpec, on_threads};
+use rayon::prelude::*;
+
+/// One variant: its name's `+`-separated parts applied to the default
+/// (with the audit).
+fn variant(name: &str) -> (Exact, LocalizerOptions) {
+    let mut e = Exact::default();
+    let mut o = LocalizerOptions {
+        audit: true,
+        ..LocalizerOptions::default()
+    };
+    for part in name.split('+') {
+        let (key, value) = part.split_once('-').unwrap_or((part, ""));
+        let count = || value.parse::<usize>().expect("a count after '-'");
+        match key {
+            "default" => {}
+            "noaudit" => o.audit = false,
+            "bases" => o.max_base_neighbors = count(),
+            "budget" => o.max_checks_per_node = count(),
+            "ranked" => o.early_score = f64::INFINITY,
+            "unranked" => o.early_score = f64::NEG_INFINITY,
+            "slice" => e = e.sliced(count() as u32),
+            _ => panic!("unknown variant part {part}"),
+        }
+    }
+    (e, o)
+}
+
+/// Sums over the instances of one point, per variant.
+#[derive(Debug, Clone, Copy, Default)]
+struct Sums {
+    localized: usize,
+    nodes: usize,
+    flips: usize,
+    checks: u64,
+    skipped: u64,
+    over_budget: u64,
+    seconds: f64,
+    runs: usize,
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let instances: usize = args.first().map_or(100, |a| a.parse().expect("INSTANCES"));
+    let threads: usize = args.get(1).map_or(2, |a| a.parse().expect("THREADS"));
+    let names: Vec<&str> = if args.len() > 2 {
+        args[2..].iter().map(String::as_str).collect()
+    } else {
+        vec!["default"]
+    };
+    let variants: Vec<_> = names.iter().map(|n| variant(n)).collect();
+    let spec = SweepSpec::paper(Figure::Fig6);
+    let start = Instant::now();
+    let rows: Vec<Vec<Sums>> = on_threads(Some(threads), || {
+        spec.points
+            .par_iter()
+            .map(|point| {
+                (0..instances)
+                    .into_par_iter()
+                    .map(|k| {
+                        let seed = instance_seed(1, point.index as u64, k as u64);
+                        let inst = Instance::generate(&point.config, seed).expect("instance");
+                        let initial = inst.initial(TriangleChoice::Special, seed);
+                        variants
+                            .iter()
+                            .map(|(criterion, opts)| {
+                                let t0 = Instant::now();
+                                let loc = Localizer::with_criterion(*criterion, *opts);
+                                let Ok(res) = loc.localize(&inst.network, initial) else {
+                                    return Sums::default();
+                                };
+                                let seconds = t0.elapsed().as_secs_f64();
+                                Sums {
+                                    localized: res.localized(),
+                                    nodes: res.estimates.len(),
+                                    flips: flips(&inst.scenario.positions, &res.to_outcome()).len(),
+                                    checks: res.stats.checks,
+                                    skipped: res.stats.skipped_decidable.unwrap_or(0),
+                                    over_budget: res.stats.over_budget,
+                                    seconds,
+                                    runs: 1,
+                                }
+                            })
+                            .collect::<Vec<_>>()
+                    })
+                    .reduce(
+                        || vec![Sums::default(); variants.len()],
+                        |a, b| a.iter().zip(&b).map(|(x, y)| add(*x, *y)).collect(),
+                    )
+            })
+            .collect()
+    })
+    .expect("thread pool");
+    println!(
+        "# {instances} instances per point, {threads} threads, {:.1} s wall",
+        start.elapsed().as_secs_f64()
+    );
+    println!(
+        "| panel | δ | variant | localized | flips | checks/net | skipped decidable | over budget | ms/net |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|");
+    for (point, sums) in spec.points.iter().zip(&rows) {
+        for (name, s) in names.iter().zip(sums) {
+            let runs = s.runs.max(1) as f64;
+            println!(
+                "| {} | {} | {name} | {:.4} | {} | {:.1} | {} | {} | {:.2} |",
+                point.panel,
+                point.x,
+                s.localized as f64 / s.nodes.max(1) as f64,
+                s.flips,
+                s.checks as f64 / runs,
+                s.skipped,
+                s.over_budget,
+                1e3 * s.seconds / runs,
+            );
+        }
+    }
+}
+
+fn add(a: Sums, b: Sums) -> Sums {
+    Sums {
+        localized: a.localized + b.localized,
+        nodes: a.nodes + b.nodes,
+        flips: a.flips + b.flips,
+        checks: a.checks + b.checks,
+        skipped: a.skipped + b.skipped,
+        over_budget: a.over_budget + b.over_budget,
+        seconds: a.seconds + b.seconds,
+        runs: a.runs + b.runs,
+    }
+}
