@@ -13,13 +13,16 @@
 //! (N criterion calls per node); `ranked` (every reference ranked before
 //! any check, `early_score = ∞`); `unranked` (references checked in
 //! enumeration order, `early_score = −∞`); `slice-N` (S bisected up to N
-//! times, [`Exact::sliced`]); `noaudit` (without the audit, for timing;
+//! times, [`Exact::sliced`]); `fine` (no coarse first pass); `tol-N`
+//! (tolerance ε/N); `noaudit` (without the audit, for timing;
 //! every other variant runs it, [`LocalizerOptions::audit`]). For example
 //! `default slice-3+budget-1024`. Results: docs/coverage.md.
 
 use std::time::Instant;
 
 use afala_core::criterion::Exact;
+use afala_core::localizer::UnlocalizedReason;
+use afala_geom::Tolerance;
 use afala_core::localizer::{Localizer, LocalizerOptions};
 use afala_core::methods::TriangleChoice;
 use afala_sim::flip::flips;
@@ -47,6 +50,8 @@ fn variant(name: &str) -> (Exact, LocalizerOptions) {
             "ranked" => o.early_score = f64::INFINITY,
             "unranked" => o.early_score = f64::NEG_INFINITY,
             "slice" => e = e.sliced(count() as u32),
+            "fine" => e.coarse = None,
+            "tol" => e.tolerance = Tolerance::RelativeToEps(1.0 / count() as f64),
             _ => panic!("unknown variant part {part}"),
         }
     }
@@ -62,6 +67,10 @@ struct Sums {
     checks: u64,
     skipped: u64,
     over_budget: u64,
+    /// Unlocalized for too few localized neighbours, and ambiguous or
+    /// inconsistent.
+    too_few: usize,
+    ambiguous: usize,
     seconds: f64,
     runs: usize,
 }
@@ -97,6 +106,10 @@ fn main() {
                                     return Sums::default();
                                 };
                                 let seconds = t0.elapsed().as_secs_f64();
+                                let too_few = res
+                                    .unlocalized()
+                                    .filter(|(_, r)| *r == UnlocalizedReason::TooFewLocalizedNeighbors)
+                                    .count();
                                 Sums {
                                     localized: res.localized(),
                                     nodes: res.estimates.len(),
@@ -104,6 +117,8 @@ fn main() {
                                     checks: res.stats.checks,
                                     skipped: res.stats.skipped_decidable.unwrap_or(0),
                                     over_budget: res.stats.over_budget,
+                                    too_few,
+                                    ambiguous: res.unlocalized().count() - too_few,
                                     seconds,
                                     runs: 1,
                                 }
@@ -130,7 +145,7 @@ fn main() {
         for (name, s) in names.iter().zip(sums) {
             let runs = s.runs.max(1) as f64;
             println!(
-                "| {} | {} | {name} | {:.4} | {} | {:.1} | {} | {} | {:.2} |",
+                "| {} | {} | {name} | {:.4} | {} | {:.1} | {} | {} | {} / {} | {:.2} |",
                 point.panel,
                 point.x,
                 s.localized as f64 / s.nodes.max(1) as f64,
@@ -138,6 +153,8 @@ fn main() {
                 s.checks as f64 / runs,
                 s.skipped,
                 s.over_budget,
+                s.too_few,
+                s.ambiguous,
                 1e3 * s.seconds / runs,
             );
         }
@@ -152,6 +169,8 @@ fn add(a: Sums, b: Sums) -> Sums {
         checks: a.checks + b.checks,
         skipped: a.skipped + b.skipped,
         over_budget: a.over_budget + b.over_budget,
+        too_few: a.too_few + b.too_few,
+        ambiguous: a.ambiguous + b.ambiguous,
         seconds: a.seconds + b.seconds,
         runs: a.runs + b.runs,
     }

@@ -294,3 +294,37 @@ proptest! {
         prop_assert!(ours.is_empty(), "{ours:?}");
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(400), ..ProptestConfig::default() })]
+
+    /// Slicing S (docs/geometry.md §5a) on single configurations from a
+    /// truth, fine tolerance alone and coarse first: a decided verdict is the
+    /// true relation, never `Inconsistent`, and every configuration the
+    /// unsliced check decides is decided the same way sliced.
+    #[test]
+    fn sliced_verdicts_match_the_truth_and_extend_the_unsliced(
+        c in truth_case(),
+        depth in 1u32..6,
+        coarse in any::<bool>(),
+    ) {
+        let cfg = c.config().unwrap();
+        let base = Exact {
+            coarse: if coarse { Exact::default().coarse } else { None },
+            ..Exact::default()
+        };
+        let run = |e: Exact| e.decide(&cfg).map_err(|e| TestCaseError::fail(e.to_string()));
+        let whole = run(base.sliced(0))?;
+        let sliced = run(base.sliced(depth))?;
+        prop_assert_ne!(sliced.verdict, Verdict::Inconsistent, "{:?}", cfg);
+        if whole.verdict.is_decided() {
+            prop_assert_eq!(sliced.verdict, whole.verdict, "{:?}", cfg);
+        }
+        if sliced.verdict.is_decided() {
+            let pos = c.positions();
+            if let Some(t) = true_relation(&pos, [0, 1, 2], 3) {
+                prop_assert_eq!(sliced.verdict, t, "cfg {:?} truth {:?}", cfg, pos);
+            }
+        }
+    }
+}
