@@ -39,11 +39,15 @@ fn scenario(n: usize, r: f64, eps: f64, seed: u64) -> (Vec<Point>, Network) {
     (truth, Network::new(n, eps, &edges).unwrap())
 }
 
-fn localize(net: &Network, mode: Refinement, seed: u64) -> Option<Localization> {
-    let opts = LocalizerOptions {
+fn localize(net: &Network, mode: Refinement, seed: u64, iterative: bool) -> Option<Localization> {
+    let mut opts = LocalizerOptions {
         refinement: mode,
         ..LocalizerOptions::default()
     };
+    if iterative {
+        // The linear solve of large networks, forced on small ones.
+        opts.global.direct_max_nodes = 0;
+    }
     let initial = InitialTriangle::Choose {
         choice: TriangleChoice::Special,
         seed,
@@ -71,10 +75,11 @@ proptest! {
         n in 30usize..90,
         r in 18.0f64..40.0,
         eps in 0.05f64..2.5,
+        iterative in any::<bool>(),
     ) {
         let (truth, net) = scenario(n, r, eps, seed);
         let (Some(local), Some(global)) =
-            (localize(&net, Refinement::Local, seed), localize(&net, Refinement::Global, seed))
+            (localize(&net, Refinement::Local, seed, false), localize(&net, Refinement::Global, seed, iterative))
         else {
             return Ok(()); // no usable initial triangle
         };
@@ -125,6 +130,38 @@ proptest! {
         let (est, stats) = solve_global(&net, &start, &vec![None; 50], tri, &GlobalOptions::default());
         prop_assert!(stats.final_cost <= stats.initial_cost);
         prop_assert!(est.iter().flatten().all(|z| z[0].is_finite() && z[1].is_finite()));
+    }
+
+    /// The iterative linear solve of large networks (forced here with
+    /// `direct_max_nodes: 0`) keeps every property of the direct one and
+    /// reaches the same minimum from a start in its basin.
+    #[test]
+    fn iterative_solve_matches_the_direct_one(
+        seed in 0u64..1_000_000,
+        n in 40usize..120,
+        jitter in 0.0f64..2.0,
+    ) {
+        let (truth, net) = scenario(n, 30.0, 0.5, seed);
+        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5eed);
+        let start: Vec<Option<Point>> = truth
+            .iter()
+            .map(|t| Some([t[0] + rng.random_range(-jitter..=jitter), t[1] + rng.random_range(-jitter..=jitter)]))
+            .collect();
+        let Some(tri) = (0..n).flat_map(|a| (a + 1..n).flat_map(move |b| (b + 1..n).map(move |c| [a, b, c])))
+            .find(|&[a, b, c]| net.distance(a, b).is_some() && net.distance(b, c).is_some() && net.distance(a, c).is_some())
+        else {
+            return Ok(());
+        };
+        let none = vec![None; n];
+        let (_, direct) = solve_global(&net, &start, &none, tri, &GlobalOptions::default());
+        let iterative_options = GlobalOptions { direct_max_nodes: 0, ..GlobalOptions::default() };
+        let (est, iterative) = solve_global(&net, &start, &none, tri, &iterative_options);
+        prop_assert!(iterative.final_cost <= iterative.initial_cost);
+        prop_assert!(est.iter().flatten().all(|z| z[0].is_finite() && z[1].is_finite()));
+        prop_assert!(
+            iterative.final_cost <= direct.final_cost * 1.01 + 1e-9 * direct.initial_cost,
+            "iterative {} vs direct {}", iterative.final_cost, direct.final_cost
+        );
     }
 }
 

@@ -54,8 +54,8 @@ use crate::methods::Point;
 use crate::network::{Network, NodeId};
 use crate::point::orient;
 use crate::provenance::Provenance;
+use crate::solve::normal::NormalEquations;
 use crate::solve::rigidity::rigid_closure;
-use crate::solve::sparse::SpdPattern;
 
 /// Tuning of the global solve.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -76,6 +76,18 @@ pub struct GlobalOptions {
     /// placements are what fold a network; past this size only the final
     /// solve runs, which keeps the cost near one solve at large n).
     pub resolve_max_nodes: usize,
+    /// Systems of at most this many nodes are solved by factoring the whole
+    /// normal matrix at every step; larger ones by preconditioned conjugate
+    /// gradients ([`crate::solve::normal`]), whose cost grows like the
+    /// number of links instead of the Cholesky fill.
+    pub direct_max_nodes: usize,
+    /// The iterative solve's preconditioner: the factor of the system over
+    /// each node's this many shortest links.
+    pub preconditioner_links: usize,
+    /// The iterative solve stops at this relative residual …
+    pub pcg_tolerance: f64,
+    /// … or after this many iterations.
+    pub pcg_max_iterations: usize,
 }
 
 impl Default for GlobalOptions {
@@ -86,6 +98,10 @@ impl Default for GlobalOptions {
             max_halvings: 12,
             resolve_growth: 1.2,
             resolve_max_nodes: 1000,
+            direct_max_nodes: 5_000,
+            preconditioner_links: 12,
+            pcg_tolerance: 1e-3,
+            pcg_max_iterations: 100,
         }
     }
 }
@@ -107,7 +123,8 @@ pub struct GlobalStats {
     pub initial_cost: f64,
     /// … and after (never more than before).
     pub final_cost: f64,
-    /// Entries of the upper triangle of the normal matrix.
+    /// Entries of the upper triangle of the factored matrix: the normal
+    /// matrix, or its preconditioner on large networks.
     pub matrix_len: usize,
     /// Placed nodes that are not rigidly determined by the test of
     /// [`crate::solve::rigidity`]: they kept their certified placement.
@@ -189,27 +206,11 @@ pub fn solve_global(
             })
             .sum()
     };
-    // Pattern of JᵀJ (upper triangle): per link the 2×2 blocks aa, bb, ab;
-    // values are produced in the same order every iteration.
-    let mut entries = Vec::with_capacity(10 * links.len() + 2 * m);
-    for &(a, b, _) in &links {
-        let (lo, hi) = (a.min(b), a.max(b));
-        for (r, c) in [(lo, lo), (hi, hi)] {
-            entries.extend([(2 * r, 2 * c), (2 * r, 2 * c + 1), (2 * r + 1, 2 * c + 1)]);
-        }
-        entries.extend([
-            (2 * lo, 2 * hi),
-            (2 * lo, 2 * hi + 1),
-            (2 * lo + 1, 2 * hi),
-            (2 * lo + 1, 2 * hi + 1),
-        ]);
-    }
-    let diag_start = entries.len();
-    entries.extend((0..2 * m).map(|v| (v, v)));
-    let Ok(pattern) = SpdPattern::new(2 * m, &entries) else {
-        return (est, stats);
+    let mut normal = match NormalEquations::new(m, &links, options) {
+        Ok(normal) => normal,
+        Err(_) => return (est, stats),
     };
-    stats.matrix_len = pattern.len();
+    stats.matrix_len = normal.len();
     let mut f = cost(&z);
     stats.initial_cost = f;
     stats.final_cost = f;
@@ -217,33 +218,30 @@ pub fn solve_global(
         return (est, stats);
     }
     let mut lambda = 1e-6;
-    let mut values = vec![0.0; entries.len()];
     let mut grad = vec![0.0; 2 * m];
     let mut diag = vec![0.0; 2 * m];
+    let mut dirs = vec![[0.0; 2]; links.len()];
     let mut trial = est.clone();
     'outer: while stats.iterations < options.max_iterations {
-        // Jᵀ J and Jᵀ r at z.
-        values.iter_mut().for_each(|v| *v = 0.0);
+        // The link directions (J) and Jᵀ r at z; JᵀJ is built from the
+        // directions by the solver.
         grad.iter_mut().for_each(|v| *v = 0.0);
         diag.iter_mut().for_each(|v| *v = 0.0);
         for (k, &(a, b, d)) in links.iter().enumerate() {
             let (dx, dy) = (z[2 * a] - z[2 * b], z[2 * a + 1] - z[2 * b + 1]);
             let len = (dx * dx + dy * dy).sqrt();
-            let base = 10 * k;
             if !(len > 0.0) {
-                continue; // coincident estimates: no direction to move
+                dirs[k] = [0.0; 2]; // coincident estimates: no direction to move
+                continue;
             }
             let u = [dx / len, dy / len];
+            dirs[k] = u;
             let r = len - d;
             for c in 0..2 {
                 grad[2 * a + c] += u[c] * r;
                 grad[2 * b + c] -= u[c] * r;
             }
-            let (xx, xy, yy) = (u[0] * u[0], u[0] * u[1], u[1] * u[1]);
-            values[base..base + 6].copy_from_slice(&[xx, xy, yy, xx, xy, yy]);
-            // Off-diagonal block −u uᵀ (symmetric, so the order of a, b
-            // does not matter).
-            values[base + 6..base + 10].copy_from_slice(&[-xx, -xy, -xy, -yy]);
+            let (xx, yy) = (u[0] * u[0], u[1] * u[1]);
             for (v, w) in [(2 * a, xx), (2 * a + 1, yy), (2 * b, xx), (2 * b + 1, yy)] {
                 diag[v] += w;
             }
@@ -254,13 +252,14 @@ pub fn solve_global(
             if stats.iterations > options.max_iterations {
                 break 'outer;
             }
-            for v in 0..2 * m {
-                // Marquardt's scaling plus a floor, so that the damped
-                // matrix is positive definite even with the gauge free.
-                values[diag_start + v] = lambda * (diag[v] + 1e-9 * scale) + 1e-12 * scale;
-            }
+            // Marquardt's scaling plus a floor, so that the damped matrix
+            // is positive definite even with the gauge free.
+            let damping: Vec<f64> = diag
+                .iter()
+                .map(|&g| lambda * (g + 1e-9 * scale) + 1e-12 * scale)
+                .collect();
             let mut step: Vec<f64> = grad.iter().map(|g| -g).collect();
-            if pattern.solve(&values, &mut step).is_err() {
+            if normal.solve(&links, &dirs, &damping, &mut step).is_err() {
                 lambda *= 10.0;
                 if lambda > 1e12 {
                     break 'outer;

@@ -5,5 +5,7 @@
 //! ([`sparse`]).
 
 pub mod global;
+pub mod normal;
+pub mod pcg;
 pub mod rigidity;
 pub mod sparse;

@@ -90,6 +90,42 @@ pub struct SelectedInverse<'a> {
     z: Vec<f64>,
 }
 
+/// A supernodal Cholesky factor of an [`SpdPattern`]'s matrix
+/// ([`SpdPattern::supernodal_factor`]): solves only.
+#[derive(Debug)]
+pub struct SupernodalFactor {
+    perm: Vec<usize>,
+    llt: faer::sparse::linalg::solvers::Llt<usize, f64>,
+}
+
+impl SupernodalFactor {
+    /// Solves `A x = b` for `b`, in place.
+    ///
+    /// # Errors
+    /// [`SparseError::Length`] for a `b` of the wrong length,
+    /// [`SparseError::NonFinite`] for non-finite input or output.
+    pub fn solve_in_place(&self, b: &mut [f64]) -> Result<(), SparseError> {
+        use faer::linalg::solvers::Solve;
+        let n = self.perm.len();
+        if b.len() != n {
+            return Err(SparseError::Length(b.len(), n));
+        }
+        if b.iter().any(|v| !v.is_finite()) {
+            return Err(SparseError::NonFinite);
+        }
+        let perm = &self.perm;
+        let mut y = faer::Mat::<f64>::from_fn(n, 1, |k, _| b[perm[k]]);
+        self.llt.solve_in_place(y.as_mut());
+        for k in 0..n {
+            b[perm[k]] = y[(k, 0)];
+        }
+        if b.iter().any(|v| !v.is_finite()) {
+            return Err(SparseError::NonFinite);
+        }
+        Ok(())
+    }
+}
+
 fn faer_err(e: impl std::fmt::Debug) -> SparseError {
     SparseError::Faer(format!("{e:?}"))
 }
@@ -159,11 +195,28 @@ impl SpdPattern {
     /// As [`SpdPattern::factor`] (a non-positive pivot, non-finite input or
     /// output).
     pub fn solve(&self, values: &[f64], b: &mut [f64]) -> Result<(), SparseError> {
-        use faer::linalg::solvers::Solve;
-        if values.len() != self.slot.len() || b.len() != self.n {
+        self.supernodal_factor(values)?.solve_in_place(b)
+    }
+
+    /// faer's supernodal Cholesky factor of the matrix of `values` (as in
+    /// [`SpdPattern::factor`]), for many solves with one matrix.
+    ///
+    /// ```
+    /// use afala_core::solve::sparse::SpdPattern;
+    /// let pattern = SpdPattern::new(2, &[(0, 0), (0, 1), (1, 1)]).unwrap();
+    /// let factor = pattern.supernodal_factor(&[4.0, 1.0, 3.0]).unwrap();
+    /// let mut x = vec![1.0, 2.0];
+    /// factor.solve_in_place(&mut x).unwrap();
+    /// assert!((4.0 * x[0] + x[1] - 1.0).abs() < 1e-12);
+    /// ```
+    ///
+    /// # Errors
+    /// As [`SpdPattern::factor`].
+    pub fn supernodal_factor(&self, values: &[f64]) -> Result<SupernodalFactor, SparseError> {
+        if values.len() != self.slot.len() {
             return Err(SparseError::Length(values.len(), self.slot.len()));
         }
-        if values.iter().chain(b.iter()).any(|v| !v.is_finite()) {
+        if values.iter().any(|v| !v.is_finite()) {
             return Err(SparseError::NonFinite);
         }
         let n = self.n;
@@ -179,15 +232,10 @@ impl SpdPattern {
             faer::Side::Upper,
         )
         .map_err(|_| SparseError::NotPositiveDefinite(0))?;
-        let mut y = faer::Mat::<f64>::from_fn(n, 1, |k, _| b[self.perm[k]]);
-        llt.solve_in_place(y.as_mut());
-        for k in 0..n {
-            b[self.perm[k]] = y[(k, 0)];
-        }
-        if b.iter().any(|v| !v.is_finite()) {
-            return Err(SparseError::NonFinite);
-        }
-        Ok(())
+        Ok(SupernodalFactor {
+            perm: self.perm.clone(),
+            llt,
+        })
     }
 
     /// Entries of the upper triangle of the (permuted) matrix.

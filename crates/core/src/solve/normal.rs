@@ -1,0 +1,238 @@
+//! [`NormalEquations`]: the damped Gauss–Newton system of the global solve,
+//! `(JᵀJ + diag(damping)) s = −Jᵀr`, for the distance residuals
+//! `r_ab = |z_a − z_b| − d̂_ab`.
+//!
+//! Row `ab` of J is `(u, −u)` in the columns of a and b, u the unit
+//! direction from b to a, so JᵀJ is a sum of 2×2 blocks `±u uᵀ` per link.
+//! Two ways to solve it, by size (docs/accuracy.md measures both):
+//! - **direct**: the whole matrix factored by a supernodal Cholesky
+//!   ([`crate::solve::sparse`]) at every step. Exact, but on a dense 2-D
+//!   graph of 10⁵ nodes the pattern analysis and each factorization take
+//!   seconds each;
+//! - **iterative**: conjugate gradients ([`crate::solve::pcg`]) with the
+//!   operator applied link by link (no matrix), preconditioned by the
+//!   factor of the same system over a sparse subgraph: each node's
+//!   [`GlobalOptions::preconditioner_links`] shortest links. That subgraph
+//!   is a rigid framework over the same space, so it carries the
+//!   long-wavelength modes the start is wrong in, and its factor is cheap.
+//!
+//! ```
+//! use afala_core::solve::global::GlobalOptions;
+//! use afala_core::solve::normal::NormalEquations;
+//! // A unit right triangle, its three links, both ways of solving.
+//! let links = [(0, 1, 1.0), (1, 2, 1.0), (0, 2, 2f64.sqrt())];
+//! let dirs = [[-1.0, 0.0], [0.0, -1.0], [-0.5f64.sqrt(), -0.5f64.sqrt()]];
+//! let damping = [1e-3; 6];
+//! let rhs = [0.1, 0.0, -0.1, 0.05, 0.0, -0.05];
+//! let mut direct = rhs;
+//! NormalEquations::new(3, &links, &GlobalOptions::default())?.solve(&links, &dirs, &damping, &mut direct)?;
+//! let iterative_options = GlobalOptions { direct_max_nodes: 0, ..GlobalOptions::default() };
+//! let mut iterative = rhs;
+//! NormalEquations::new(3, &links, &iterative_options)?.solve(&links, &dirs, &damping, &mut iterative)?;
+//! for (a, b) in direct.iter().zip(&iterative) {
+//!     assert!((a - b).abs() < 1e-6 * (1.0 + a.abs()));
+//! }
+//! # Ok::<(), afala_core::solve::sparse::SparseError>(())
+//! ```
+
+use crate::solve::global::GlobalOptions;
+use crate::solve::pcg::pcg;
+use crate::solve::sparse::{SparseError, SpdPattern, SupernodalFactor};
+
+/// The normal equations of one global solve (see the module docs).
+#[derive(Debug)]
+pub struct NormalEquations {
+    pattern: SpdPattern,
+    /// The links whose blocks are in `pattern`: all of them (direct) or the
+    /// preconditioner's subgraph (iterative).
+    kept: Vec<usize>,
+    /// Whether `pattern` is the whole matrix.
+    direct: bool,
+    tolerance: f64,
+    max_iterations: usize,
+    /// The iterative solve's factor, kept between calls.
+    preconditioner: Option<SupernodalFactor>,
+}
+
+/// The upper-triangle entries of one link's three 2×2 blocks (aa, bb, ab),
+/// in the order [`NormalEquations`] writes their values.
+fn block_entries(a: usize, b: usize) -> [(usize, usize); 10] {
+    let (lo, hi) = (a.min(b), a.max(b));
+    [
+        (2 * lo, 2 * lo),
+        (2 * lo, 2 * lo + 1),
+        (2 * lo + 1, 2 * lo + 1),
+        (2 * hi, 2 * hi),
+        (2 * hi, 2 * hi + 1),
+        (2 * hi + 1, 2 * hi + 1),
+        (2 * lo, 2 * hi),
+        (2 * lo, 2 * hi + 1),
+        (2 * lo + 1, 2 * hi),
+        (2 * lo + 1, 2 * hi + 1),
+    ]
+}
+
+impl NormalEquations {
+    /// Analyses the system of `nodes` nodes (2 unknowns each) and `links`
+    /// `(a, b, d̂)`: direct when `nodes ≤ options.direct_max_nodes`, else
+    /// iterative.
+    ///
+    /// # Errors
+    /// [`SparseError`] when the pattern cannot be analysed (a link to a node
+    /// ≥ `nodes`, allocation).
+    pub fn new(
+        nodes: usize,
+        links: &[(usize, usize, f64)],
+        options: &GlobalOptions,
+    ) -> Result<Self, SparseError> {
+        let direct = nodes <= options.direct_max_nodes;
+        let kept = if direct {
+            (0..links.len()).collect()
+        } else {
+            shortest_links(nodes, links, options.preconditioner_links)
+        };
+        let mut entries = Vec::with_capacity(10 * kept.len() + 2 * nodes);
+        for &k in &kept {
+            entries.extend(block_entries(links[k].0, links[k].1));
+        }
+        entries.extend((0..2 * nodes).map(|v| (v, v)));
+        Ok(Self {
+            pattern: SpdPattern::new(2 * nodes, &entries)?,
+            kept,
+            direct,
+            tolerance: options.pcg_tolerance,
+            preconditioner: None,
+            max_iterations: options.pcg_max_iterations,
+        })
+    }
+
+    /// Entries of the upper triangle of the factored matrix (the whole one,
+    /// or the preconditioner's).
+    pub fn len(&self) -> usize {
+        self.pattern.len()
+    }
+
+    /// True when there are no unknowns.
+    pub fn is_empty(&self) -> bool {
+        self.pattern.is_empty()
+    }
+
+    /// Solves `(JᵀJ + diag(damping)) s = rhs` in place, J given by the unit
+    /// direction of each link (`[0, 0]` for a link without one).
+    ///
+    /// The iterative solve keeps its preconditioner's factor from one call
+    /// to the next (J changes little between Levenberg–Marquardt steps) and
+    /// refactors only when conjugate gradients do not converge with it. If
+    /// they still do not, the result is the last iterate, still a descent
+    /// direction, which the caller's step acceptance judges like any other.
+    ///
+    /// # Errors
+    /// [`SparseError`] when the factor fails (not positive definite,
+    /// non-finite values).
+    pub fn solve(
+        &mut self,
+        links: &[(usize, usize, f64)],
+        dirs: &[[f64; 2]],
+        damping: &[f64],
+        rhs: &mut [f64],
+    ) -> Result<(), SparseError> {
+        if self.direct {
+            return self.pattern.solve(&self.values(dirs, damping), rhs);
+        }
+        let b = rhs.to_vec();
+        let fresh = self.preconditioner.is_none();
+        if fresh {
+            self.preconditioner = Some(
+                self.pattern
+                    .supernodal_factor(&self.values(dirs, damping))?,
+            );
+        }
+        if self.iterate(links, dirs, damping, &b, rhs)? || fresh {
+            return Ok(());
+        }
+        self.preconditioner = Some(
+            self.pattern
+                .supernodal_factor(&self.values(dirs, damping))?,
+        );
+        self.iterate(links, dirs, damping, &b, rhs).map(|_| ())
+    }
+
+    /// The values of the factored pattern for these directions and damping.
+    fn values(&self, dirs: &[[f64; 2]], damping: &[f64]) -> Vec<f64> {
+        let mut values = Vec::with_capacity(10 * self.kept.len() + damping.len());
+        for &k in &self.kept {
+            let u = dirs[k];
+            let (xx, xy, yy) = (u[0] * u[0], u[0] * u[1], u[1] * u[1]);
+            // Off-diagonal block −u uᵀ (symmetric, so the order of a, b
+            // does not matter).
+            values.extend([xx, xy, yy, xx, xy, yy, -xx, -xy, -xy, -yy]);
+        }
+        values.extend_from_slice(damping);
+        values
+    }
+
+    /// One preconditioned conjugate-gradient run into `x`, the operator
+    /// applied link by link; whether it converged.
+    fn iterate(
+        &self,
+        links: &[(usize, usize, f64)],
+        dirs: &[[f64; 2]],
+        damping: &[f64],
+        b: &[f64],
+        x: &mut [f64],
+    ) -> Result<bool, SparseError> {
+        let Some(factor) = &self.preconditioner else {
+            return Ok(false);
+        };
+        let apply = |x: &[f64], y: &mut [f64]| {
+            for ((yv, xv), d) in y.iter_mut().zip(x).zip(damping) {
+                *yv = d * xv;
+            }
+            for (&(a, b, _), u) in links.iter().zip(dirs) {
+                let w = u[0] * (x[2 * a] - x[2 * b]) + u[1] * (x[2 * a + 1] - x[2 * b + 1]);
+                for c in 0..2 {
+                    y[2 * a + c] += u[c] * w;
+                    y[2 * b + c] -= u[c] * w;
+                }
+            }
+        };
+        let mut failed = false;
+        let precondition = |r: &[f64], z: &mut [f64]| {
+            z.copy_from_slice(r);
+            if factor.solve_in_place(z).is_err() {
+                failed = true;
+                z.copy_from_slice(r);
+            }
+        };
+        let out = pcg(
+            apply,
+            precondition,
+            b,
+            x,
+            self.tolerance,
+            self.max_iterations,
+        );
+        if failed || x.iter().any(|v| !v.is_finite()) {
+            return Err(SparseError::NonFinite);
+        }
+        Ok(out.converged)
+    }
+}
+
+/// Each node's `per_node` shortest links (by measured distance, ties by
+/// index), as indices into `links`, without repeats, in index order.
+fn shortest_links(nodes: usize, links: &[(usize, usize, f64)], per_node: usize) -> Vec<usize> {
+    let mut incident: Vec<Vec<usize>> = vec![Vec::new(); nodes];
+    for (k, &(a, b, _)) in links.iter().enumerate() {
+        incident[a].push(k);
+        incident[b].push(k);
+    }
+    let mut keep = vec![false; links.len()];
+    for row in &mut incident {
+        row.sort_by(|&x, &y| links[x].2.total_cmp(&links[y].2).then(x.cmp(&y)));
+        for &k in row.iter().take(per_node) {
+            keep[k] = true;
+        }
+    }
+    (0..links.len()).filter(|&k| keep[k]).collect()
+}

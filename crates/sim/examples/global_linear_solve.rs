@@ -1,0 +1,87 @@
+//! The global solve's two linear solvers side by side on one network: the
+//! direct one (the whole normal matrix factored at every step) and the
+//! iterative one (conjugate gradients preconditioned by a sparse
+//! subgraph's factor, the default above `GlobalOptions::direct_max_nodes`).
+//! Both start from the same `local` localization; the example prints each
+//! one's time, iterations, cost and RMS error after the rigid fit.
+//!
+//! ```text
+//! cargo run --release -p afala-sim --example global_linear_solve -- NODES RADIUS DELTA SIDE SEED
+//! ```
+//! (docs/accuracy.md: the scaling network of 10⁵ nodes is
+//! `100000 30 0.2 2236.068 1`.)
+
+use std::time::Instant;
+
+use afala_core::localizer::{Localizer, LocalizerOptions, Refinement};
+use afala_core::methods::{Outcome, TriangleChoice};
+use afala_core::solve::global::{GlobalOptions, solve_global};
+use afala_sim::accuracy::accuracy;
+use afala_sim::instance::{Instance, InstanceConfig};
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let a: Vec<String> = std::env::args().skip(1).collect();
+    let get = |k: usize, d: &str| a.get(k).cloned().unwrap_or_else(|| d.to_string());
+    let (n, r, delta, side, seed): (usize, f64, f64, f64, u64) = (
+        get(0, "10000").parse()?,
+        get(1, "30").parse()?,
+        get(2, "0.2").parse()?,
+        get(3, "707.107").parse()?,
+        get(4, "1").parse()?,
+    );
+    let config = InstanceConfig {
+        side,
+        ..InstanceConfig::new(n, r, delta)
+    };
+    let inst = Instance::generate(&config, seed)?;
+    let truth = &inst.scenario.positions;
+    let opts = LocalizerOptions {
+        refinement: Refinement::Local,
+        ..LocalizerOptions::default()
+    };
+    let started = Instant::now();
+    let res = Localizer::new(opts)
+        .localize(&inst.network, inst.initial(TriangleChoice::Special, seed))?;
+    println!(
+        "local localization: {} of {n} nodes in {:.2} s",
+        res.localized(),
+        started.elapsed().as_secs_f64()
+    );
+    let provenance: Vec<_> = (0..n).map(|i| res.provenance(i).copied()).collect();
+    let rms = |estimates: Vec<Option<[f64; 2]>>| {
+        let out = Outcome {
+            estimates,
+            ..res.to_outcome()
+        };
+        accuracy(truth, &inst.network, &out, inst.variance(), r / 2.0, 0).rms_fit
+    };
+    println!(
+        "  RMS after the fit: {:.4}",
+        rms(res.estimates.clone()).unwrap_or(f64::NAN)
+    );
+    for (name, direct_max_nodes) in [("direct", usize::MAX), ("iterative", 0)] {
+        let options = GlobalOptions {
+            direct_max_nodes,
+            ..GlobalOptions::default()
+        };
+        let started = Instant::now();
+        let (est, stats) = solve_global(
+            &inst.network,
+            &res.estimates,
+            &provenance,
+            res.initial,
+            &options,
+        );
+        let secs = started.elapsed().as_secs_f64();
+        println!(
+            "{name}: {secs:.2} s, {} iterations ({} accepted), cost {:.3} -> {:.3}, factored entries {}, RMS after the fit {:.4}",
+            stats.iterations,
+            stats.accepted,
+            stats.initial_cost,
+            stats.final_cost,
+            stats.matrix_len,
+            rms(est).unwrap_or(f64::NAN)
+        );
+    }
+    Ok(())
+}
