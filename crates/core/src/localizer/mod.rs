@@ -107,7 +107,9 @@ pub use localization::{Localization, LocalizeStats, NodeStatus, NodeView, Unloca
 pub use options::{LocalizerOptions, Refinement};
 
 use crate::criterion::{Criterion, Exact};
-use crate::network::Network;
+use crate::network::{Network, NodeId};
+use crate::point::Point;
+use crate::solve::global::GlobalStats;
 use crate::triangle::{choose_triangle, frame};
 use crate::{InitialTriangle, MethodError};
 use run::Run;
@@ -141,6 +143,38 @@ impl Localizer<Exact> {
 }
 
 impl<C: Criterion> Localizer<C> {
+    /// The decisions, with the incremental re-solves when `incremental`
+    /// (and the options ask for them), the local refinement and polish.
+    fn run(
+        &self,
+        net: &Network,
+        tri: [NodeId; 3],
+        placed: [Point; 3],
+        incremental: bool,
+    ) -> Localization {
+        let mut run = Run::new(self, net, tri, placed);
+        run.incremental &= incremental;
+        run.run();
+        run.polish();
+        run.finish()
+    }
+
+    /// The final global solve of a localization, in place.
+    fn solve(&self, net: &Network, out: &mut Localization) -> GlobalStats {
+        let provenance: Vec<_> = (0..out.status.len())
+            .map(|i| out.provenance(i).copied())
+            .collect();
+        let (est, stats) = crate::solve::global::solve_global(
+            net,
+            &out.estimates,
+            &provenance,
+            out.initial,
+            &self.options.global,
+        );
+        out.estimates = est;
+        stats
+    }
+
     /// A localizer with another criterion.
     pub fn with_criterion(criterion: C, options: LocalizerOptions) -> Self {
         Self { criterion, options }
@@ -179,22 +213,32 @@ impl<C: Criterion> Localizer<C> {
     ) -> Result<Localization, MethodError> {
         let tri = choose_triangle(net, initial)?;
         let placed = frame(net, tri).ok_or(MethodError::DegenerateTriangle(tri))?;
-        let mut run = Run::new(self, net, tri, placed);
-        run.run();
-        run.polish();
-        let mut out = run.finish();
+        let mut out = self.run(net, tri, placed, true);
         if self.options.refinement == Refinement::Global {
-            let provenance: Vec<_> = (0..out.status.len())
-                .map(|i| out.provenance(i).copied())
-                .collect();
-            let (est, stats) = crate::solve::global::solve_global(
-                net,
-                &out.estimates,
-                &provenance,
-                out.initial,
-                &self.options.global,
-            );
-            out.estimates = est;
+            let stats = self.solve(net, &mut out);
+            if self.options.global.second_start
+                && net.len() <= self.options.global.resolve_max_nodes
+            {
+                // The incremental re-solves usually undo a fold early, but
+                // can also lock one in; the same decisions refined locally
+                // sometimes sit in the better basin (docs/accuracy.md).
+                // Keep whichever start ends at the lower cost: over the same
+                // placed nodes the two costs sum the same links.
+                let mut alt = self.run(net, tri, placed, false);
+                let same_nodes = out
+                    .estimates
+                    .iter()
+                    .zip(&alt.estimates)
+                    .all(|(a, b)| a.is_some() == b.is_some());
+                if same_nodes {
+                    let mut alt_stats = self.solve(net, &mut alt);
+                    if alt_stats.final_cost < stats.final_cost {
+                        alt_stats.second_start = true;
+                        alt.global = Some(alt_stats);
+                        return Ok(alt);
+                    }
+                }
+            }
             out.global = Some(stats);
         }
         Ok(out)

@@ -73,6 +73,9 @@ pub(super) struct Run<'a, C: Criterion> {
     /// re-solve runs ([`Refinement::Global`]).
     placed: usize,
     next_resolve: usize,
+    /// Whether the incremental re-solves run (with [`Refinement::Global`],
+    /// except in the second start of [`Localizer::localize`](super::Localizer::localize)).
+    pub(super) incremental: bool,
 }
 
 impl<'a, C: Criterion> Run<'a, C> {
@@ -102,6 +105,7 @@ impl<'a, C: Criterion> Run<'a, C> {
             mark_d: vec![0.0; n],
             stamp: 0,
             cache: C::Cache::default(),
+            incremental: loc.options.refinement == Refinement::Global,
             placed: 3,
             next_resolve: 8,
         };
@@ -400,7 +404,7 @@ impl<'a, C: Criterion> Run<'a, C> {
         self.announce(i);
         self.placed += 1;
         let opts = &self.loc.options;
-        if opts.refinement == Refinement::Global
+        if self.incremental
             && self.placed >= self.next_resolve
             && self.placed <= opts.global.resolve_max_nodes
         {

@@ -88,6 +88,12 @@ pub struct GlobalOptions {
     pub pcg_tolerance: f64,
     /// … or after this many iterations.
     pub pcg_max_iterations: usize,
+    /// On networks of at most [`GlobalOptions::resolve_max_nodes`] nodes,
+    /// also localize without the incremental re-solves, solve from there,
+    /// and keep the lower-cost result when both placed the same nodes
+    /// ([`crate::localizer::Localizer::localize`]; it doubles the
+    /// localization's cost on those networks).
+    pub second_start: bool,
 }
 
 impl Default for GlobalOptions {
@@ -102,6 +108,7 @@ impl Default for GlobalOptions {
             preconditioner_links: 12,
             pcg_tolerance: 1e-3,
             pcg_max_iterations: 100,
+            second_start: true,
         }
     }
 }
@@ -129,6 +136,9 @@ pub struct GlobalStats {
     /// Placed nodes that are not rigidly determined by the test of
     /// [`crate::solve::rigidity`]: they kept their certified placement.
     pub not_rigid: Vec<NodeId>,
+    /// Whether this result came from the second start (no incremental
+    /// re-solves, [`GlobalOptions::second_start`]).
+    pub second_start: bool,
 }
 
 /// The global solve of `estimates` (see the module docs); `provenance[i]`
