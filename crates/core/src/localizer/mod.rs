@@ -109,7 +109,8 @@ pub use options::{LocalizerOptions, Refinement};
 use crate::criterion::{Criterion, Exact};
 use crate::network::{Network, NodeId};
 use crate::point::Point;
-use crate::solve::global::GlobalStats;
+use crate::solve::global::{GlobalStats, Start, sides_hold, solve_global};
+use crate::solve::mds::mds_start;
 use crate::triangle::{choose_triangle, frame};
 use crate::{InitialTriangle, MethodError};
 use run::Run;
@@ -164,7 +165,7 @@ impl<C: Criterion> Localizer<C> {
         let provenance: Vec<_> = (0..out.status.len())
             .map(|i| out.provenance(i).copied())
             .collect();
-        let (est, stats) = crate::solve::global::solve_global(
+        let (est, stats) = solve_global(
             net,
             &out.estimates,
             &provenance,
@@ -173,6 +174,41 @@ impl<C: Criterion> Localizer<C> {
         );
         out.estimates = est;
         stats
+    }
+
+    /// The MDS start ([`crate::solve::mds`]): solved without the sides, kept
+    /// (after a side-keeping solve from there) only if every certified side
+    /// holds and the cost is lower than `stats`'. Nodes that are not rigidly
+    /// determined keep their certified placement.
+    fn solve_from_mds(&self, net: &Network, out: &mut Localization, stats: &mut GlobalStats) {
+        let g = &self.options.global;
+        let Some(mut start) = mds_start(net, &out.estimates, g.resolve_max_nodes) else {
+            return;
+        };
+        for &i in &stats.not_rigid {
+            start[i] = out.estimates[i];
+        }
+        let provenance: Vec<_> = (0..out.status.len())
+            .map(|i| out.provenance(i).copied())
+            .collect();
+        let checked: Vec<NodeId> = (0..provenance.len())
+            .filter(|&i| provenance[i].is_some())
+            .collect();
+        let free = vec![None; provenance.len()];
+        let (start, _) = solve_global(net, &start, &free, out.initial, g);
+        if !sides_hold(&start, &provenance, &checked, out.initial, 1.0) {
+            return;
+        }
+        let (est, mds) = solve_global(net, &start, &provenance, out.initial, g);
+        if mds.final_cost < stats.final_cost
+            && sides_hold(&est, &provenance, &checked, out.initial, 1.0)
+        {
+            out.estimates = est;
+            *stats = GlobalStats {
+                start: Start::Mds,
+                ..mds
+            };
+        }
     }
 
     /// A localizer with another criterion.
@@ -215,28 +251,34 @@ impl<C: Criterion> Localizer<C> {
         let placed = frame(net, tri).ok_or(MethodError::DegenerateTriangle(tri))?;
         let mut out = self.run(net, tri, placed, true);
         if self.options.refinement == Refinement::Global {
-            let stats = self.solve(net, &mut out);
-            if self.options.global.second_start
-                && net.len() <= self.options.global.resolve_max_nodes
-            {
-                // The incremental re-solves usually undo a fold early, but
-                // can also lock one in; the same decisions refined locally
-                // sometimes sit in the better basin (docs/accuracy.md).
-                // Keep whichever start ends at the lower cost: over the same
-                // placed nodes the two costs sum the same links.
-                let mut alt = self.run(net, tri, placed, false);
-                let same_nodes = out
-                    .estimates
-                    .iter()
-                    .zip(&alt.estimates)
-                    .all(|(a, b)| a.is_some() == b.is_some());
-                if same_nodes {
-                    let mut alt_stats = self.solve(net, &mut alt);
-                    if alt_stats.final_cost < stats.final_cost {
-                        alt_stats.second_start = true;
-                        alt.global = Some(alt_stats);
-                        return Ok(alt);
+            let mut stats = self.solve(net, &mut out);
+            let g = &self.options.global;
+            if net.len() <= g.resolve_max_nodes {
+                if g.second_start {
+                    // The incremental re-solves usually undo a fold early,
+                    // but can also lock one in; the same decisions refined
+                    // locally sometimes sit in the better basin
+                    // (docs/accuracy.md). Over the same placed nodes the two
+                    // costs sum the same links.
+                    let mut alt = self.run(net, tri, placed, false);
+                    let same_nodes = out
+                        .estimates
+                        .iter()
+                        .zip(&alt.estimates)
+                        .all(|(a, b)| a.is_some() == b.is_some());
+                    if same_nodes {
+                        let alt_stats = self.solve(net, &mut alt);
+                        if alt_stats.final_cost < stats.final_cost {
+                            out = alt;
+                            stats = GlobalStats {
+                                start: Start::Local,
+                                ..alt_stats
+                            };
+                        }
                     }
+                }
+                if g.mds_start {
+                    self.solve_from_mds(net, &mut out, &mut stats);
                 }
             }
             out.global = Some(stats);

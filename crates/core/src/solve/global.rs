@@ -94,6 +94,11 @@ pub struct GlobalOptions {
     /// ([`crate::localizer::Localizer::localize`]; it doubles the
     /// localization's cost on those networks).
     pub second_start: bool,
+    /// On networks of at most [`GlobalOptions::resolve_max_nodes`] nodes,
+    /// also solve from the MDS layout ([`crate::solve::mds`]), first
+    /// without the sides, and keep the result if every certified side holds
+    /// there and its cost is lower.
+    pub mds_start: bool,
 }
 
 impl Default for GlobalOptions {
@@ -109,6 +114,7 @@ impl Default for GlobalOptions {
             pcg_tolerance: 1e-3,
             pcg_max_iterations: 100,
             second_start: true,
+            mds_start: true,
         }
     }
 }
@@ -136,9 +142,23 @@ pub struct GlobalStats {
     /// Placed nodes that are not rigidly determined by the test of
     /// [`crate::solve::rigidity`]: they kept their certified placement.
     pub not_rigid: Vec<NodeId>,
-    /// Whether this result came from the second start (no incremental
-    /// re-solves, [`GlobalOptions::second_start`]).
-    pub second_start: bool,
+    /// Which start the kept result came from.
+    pub start: Start,
+}
+
+/// The starts of the global solve (each result keeps every certified side;
+/// the localizer keeps the one of least cost).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Start {
+    /// The localization with its incremental re-solves.
+    #[default]
+    Incremental,
+    /// The same decisions refined locally ([`GlobalOptions::second_start`]).
+    Local,
+    /// Classical MDS of the shortest paths ([`GlobalOptions::mds_start`],
+    /// [`crate::solve::mds`]).
+    Mds,
 }
 
 /// The global solve of `estimates` (see the module docs); `provenance[i]`
@@ -196,16 +216,8 @@ pub fn solve_global(
         (Some(a), Some(b), Some(c)) => orient(a, b, c).signum(),
         _ => 0.0,
     };
-    let sides_ok = |est: &[Option<Point>]| -> bool {
-        let frame = match (est[o], est[p], est[q]) {
-            (Some(a), Some(b), Some(c)) => orient(a, b, c).signum() == frame_side,
-            _ => true,
-        };
-        frame
-            && checked
-                .iter()
-                .all(|&j| side_holds(est, j, provenance[j].as_ref()))
-    };
+    let sides_ok =
+        |est: &[Option<Point>]| sides_hold(est, provenance, &checked, initial, frame_side);
     let cost = |z: &[f64]| -> f64 {
         links
             .iter()
@@ -330,6 +342,29 @@ pub fn solve_global(
         est = reframed;
     }
     (est, stats)
+}
+
+/// Whether `est` keeps every certified side: each node of `checked` shows
+/// its verdict against its recorded reference ([`side_holds`]), and the
+/// initial triangle (o, p, q) has the orientation sign `frame_side` (+1 in
+/// the localizer's frame: q above o→p). One home for what the solve, its
+/// starts and the localizer accept.
+pub fn sides_hold(
+    est: &[Option<Point>],
+    provenance: &[Option<Provenance>],
+    checked: &[NodeId],
+    initial: [NodeId; 3],
+    frame_side: f64,
+) -> bool {
+    let [o, p, q] = initial;
+    let frame = match (est[o], est[p], est[q]) {
+        (Some(a), Some(b), Some(c)) => orient(a, b, c).signum() == frame_side,
+        _ => true,
+    };
+    frame
+        && checked
+            .iter()
+            .all(|&j| side_holds(est, j, provenance[j].as_ref()))
 }
 
 /// The estimates moved by the proper rigid motion that takes ô to the

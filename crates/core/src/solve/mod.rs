@@ -5,6 +5,7 @@
 //! ([`sparse`]).
 
 pub mod global;
+pub mod mds;
 pub mod normal;
 pub mod pcg;
 pub mod rigidity;
