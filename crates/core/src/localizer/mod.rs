@@ -114,7 +114,10 @@ pub use localization::{Localization, LocalizeStats, NodeStatus, NodeView, Unloca
 pub use options::{LocalizerOptions, Refinement};
 
 use crate::criterion::{Criterion, Exact};
-use crate::network::Network;
+use crate::network::{Network, NodeId};
+use crate::point::Point;
+use crate::solve::global::{GlobalStats, Start, sides_hold, solve_global};
+use crate::solve::mds::mds_start;
 use crate::triangle::{choose_triangle, frame};
 use crate::{InitialTriangle, MethodError};
 use run::Run;
@@ -148,6 +151,76 @@ impl Localizer<Exact> {
 }
 
 impl<C: Criterion> Localizer<C> {
+    /// The decisions, with the incremental re-solves when `incremental`
+    /// (and the options ask for them), the local refinement and polish.
+    fn run(
+        &self,
+        net: &Network,
+        tri: [NodeId; 3],
+        placed: [Point; 3],
+        incremental: bool,
+    ) -> Localization {
+        let mut run = Run::new(self, net, tri, placed);
+        run.incremental &= incremental;
+        run.run();
+        let skipped = self.options.audit.then(|| run.skipped_decidable());
+        run.polish();
+        let mut out = run.finish();
+        out.stats.skipped_decidable = skipped;
+        out
+    }
+
+    /// The final global solve of a localization, in place.
+    fn solve(&self, net: &Network, out: &mut Localization) -> GlobalStats {
+        let provenance: Vec<_> = (0..out.status.len())
+            .map(|i| out.provenance(i).copied())
+            .collect();
+        let (est, stats) = solve_global(
+            net,
+            &out.estimates,
+            &provenance,
+            out.initial,
+            &self.options.global,
+        );
+        out.estimates = est;
+        stats
+    }
+
+    /// The MDS start ([`crate::solve::mds`]): solved without the sides, kept
+    /// (after a side-keeping solve from there) only if every certified side
+    /// holds and the cost is lower than `stats`'. Nodes that are not rigidly
+    /// determined keep their certified placement.
+    fn solve_from_mds(&self, net: &Network, out: &mut Localization, stats: &mut GlobalStats) {
+        let g = &self.options.global;
+        let Some(mut start) = mds_start(net, &out.estimates, g.resolve_max_nodes) else {
+            return;
+        };
+        for &i in &stats.not_rigid {
+            start[i] = out.estimates[i];
+        }
+        let provenance: Vec<_> = (0..out.status.len())
+            .map(|i| out.provenance(i).copied())
+            .collect();
+        let checked: Vec<NodeId> = (0..provenance.len())
+            .filter(|&i| provenance[i].is_some())
+            .collect();
+        let free = vec![None; provenance.len()];
+        let (start, _) = solve_global(net, &start, &free, out.initial, g);
+        if !sides_hold(&start, &provenance, &checked, out.initial, 1.0) {
+            return;
+        }
+        let (est, mds) = solve_global(net, &start, &provenance, out.initial, g);
+        if mds.final_cost < stats.final_cost
+            && sides_hold(&est, &provenance, &checked, out.initial, 1.0)
+        {
+            out.estimates = est;
+            *stats = GlobalStats {
+                start: Start::Mds,
+                ..mds
+            };
+        }
+    }
+
     /// A localizer with another criterion.
     pub fn with_criterion(criterion: C, options: LocalizerOptions) -> Self {
         Self { criterion, options }
@@ -186,24 +259,38 @@ impl<C: Criterion> Localizer<C> {
     ) -> Result<Localization, MethodError> {
         let tri = choose_triangle(net, initial)?;
         let placed = frame(net, tri).ok_or(MethodError::DegenerateTriangle(tri))?;
-        let mut run = Run::new(self, net, tri, placed);
-        run.run();
-        let skipped = self.options.audit.then(|| run.skipped_decidable());
-        run.polish();
-        let mut out = run.finish();
-        out.stats.skipped_decidable = skipped;
+        let mut out = self.run(net, tri, placed, true);
         if self.options.refinement == Refinement::Global {
-            let provenance: Vec<_> = (0..out.status.len())
-                .map(|i| out.provenance(i).copied())
-                .collect();
-            let (est, stats) = crate::solve::global::solve_global(
-                net,
-                &out.estimates,
-                &provenance,
-                out.initial,
-                &self.options.global,
-            );
-            out.estimates = est;
+            let mut stats = self.solve(net, &mut out);
+            let g = &self.options.global;
+            if net.len() <= g.resolve_max_nodes {
+                if g.second_start {
+                    // The incremental re-solves usually undo a fold early,
+                    // but can also lock one in; the same decisions refined
+                    // locally sometimes sit in the better basin
+                    // (docs/accuracy.md). Over the same placed nodes the two
+                    // costs sum the same links.
+                    let mut alt = self.run(net, tri, placed, false);
+                    let same_nodes = out
+                        .estimates
+                        .iter()
+                        .zip(&alt.estimates)
+                        .all(|(a, b)| a.is_some() == b.is_some());
+                    if same_nodes {
+                        let alt_stats = self.solve(net, &mut alt);
+                        if alt_stats.final_cost < stats.final_cost {
+                            out = alt;
+                            stats = GlobalStats {
+                                start: Start::Local,
+                                ..alt_stats
+                            };
+                        }
+                    }
+                }
+                if g.mds_start {
+                    self.solve_from_mds(net, &mut out, &mut stats);
+                }
+            }
             out.global = Some(stats);
         }
         Ok(out)

@@ -5,5 +5,8 @@
 //! ([`sparse`]).
 
 pub mod global;
+pub mod mds;
+pub mod normal;
+pub mod pcg;
 pub mod rigidity;
 pub mod sparse;
