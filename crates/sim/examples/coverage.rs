@@ -22,9 +22,9 @@ use std::time::Instant;
 
 use afala_core::criterion::Exact;
 use afala_core::localizer::UnlocalizedReason;
-use afala_geom::Tolerance;
 use afala_core::localizer::{Localizer, LocalizerOptions};
 use afala_core::methods::TriangleChoice;
+use afala_geom::Tolerance;
 use afala_sim::flip::flips;
 use afala_sim::instance::Instance;
 use afala_sim::seed::instance_seed;
@@ -108,7 +108,9 @@ fn main() {
                                 let seconds = t0.elapsed().as_secs_f64();
                                 let too_few = res
                                     .unlocalized()
-                                    .filter(|(_, r)| *r == UnlocalizedReason::TooFewLocalizedNeighbors)
+                                    .filter(|(_, r)| {
+                                        *r == UnlocalizedReason::TooFewLocalizedNeighbors
+                                    })
                                     .count();
                                 Sums {
                                     localized: res.localized(),
