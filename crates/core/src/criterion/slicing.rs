@@ -71,25 +71,27 @@ impl Exact {
         // Coarse first, as the whole-S check ([`Exact::coarse`]); fine
         // when a wanted side is undecided but near exclusion.
         let first = self.coarse.unwrap_or(self.tolerance);
-        let Some(mut bounds) = self.bounds_on(cfg, lo, hi, first, cache)? else {
+        let Some(bounds) = self.bounds_on(cfg, lo, hi, first, cache)? else {
             // R_q is empty: p is not in this piece, whatever side i is on.
             return Ok(want);
         };
-        let undecided_near = |b: &[Option<DistanceBounds>; 2]| {
-            (0..2).any(|s| {
-                want[s] && !excluded(b[s], cfg.third, cfg.eps) && near_side(cfg, b[s], first)
-            })
+        let exclusions = |b: [Option<DistanceBounds>; 2]| {
+            [
+                excluded(b[0], cfg.third, cfg.eps),
+                excluded(b[1], cfg.third, cfg.eps),
+            ]
         };
-        if self.coarse.is_some() && undecided_near(&bounds) {
-            match self.bounds_on(cfg, lo, hi, self.tolerance, cache)? {
-                Some(fine) => bounds = fine,
-                None => return Ok(want),
-            }
+        let mut direct = exclusions(bounds);
+        let near = (0..2).any(|s| want[s] && !direct[s] && near_side(cfg, bounds[s], first));
+        if self.coarse.is_some() && near {
+            // Both tolerances are certified: a side either excludes stays
+            // excluded.
+            let Some(fine) = self.bounds_on(cfg, lo, hi, self.tolerance, cache)? else {
+                return Ok(want);
+            };
+            let fine = exclusions(fine);
+            direct = [direct[0] || fine[0], direct[1] || fine[1]];
         }
-        let direct = [
-            excluded(bounds[0], cfg.third, cfg.eps),
-            excluded(bounds[1], cfg.third, cfg.eps),
-        ];
         let mid = 0.5 * (lo + hi);
         let mut result = [want[0] && direct[0], want[1] && direct[1]];
         // Bisect for the wanted sides not excluded here, unless a real
