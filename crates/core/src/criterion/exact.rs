@@ -42,7 +42,7 @@ pub struct Exact {
     /// docs/geometry.md "Slicing S"). The reported bounds stay those of
     /// the whole S.
     pub slice_depth: u32,
-    /// A coarser tolerance tried first ([`Exact::coarse_first`]), or `None`.
+    /// A coarser tolerance tried first, or `None` (docs/performance.md).
     /// Sound at any tolerance (every one gives an outer approximation);
     /// the fine one runs only when the coarse check is ambiguous and a
     /// side is within reach of exclusion. Decisions then report the bounds
