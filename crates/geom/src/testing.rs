@@ -1,9 +1,10 @@
 //! Test support shared by the unit tests: exact regions as predicates, and
 //! points of them found by brute force over the measurement intervals.
 
-use crate::{Region, Ring, Side, SweptRing, Tolerance};
+use crate::{Band, Region, Ring, Side, SweptRing, Tolerance};
 
-/// `Ring(o, d_o) ∩ SR(S, d_p) ∩ H` in the local frame, `S = [op − ε, op + ε]`.
+/// `Ring(o, a) ∩ SR(S, b) ∩ H` in the local frame: `S = [op − ε, op + ε]`,
+/// `a`, `b` the bands of d_o and d_p (or any three bands).
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Exact {
     pub ring: Ring,
@@ -13,11 +14,26 @@ pub(crate) struct Exact {
 
 impl Exact {
     pub fn new(eps: f64, op: f64, d_o: f64, d_p: f64, side: Side) -> Self {
+        let band = |d| Band::around(d, eps).unwrap();
+        Self::from_bands(band(op), band(d_o), band(d_p), side)
+    }
+
+    /// The region of three bands: S, the distance to o, the distance to p.
+    pub fn from_bands(s: Band, to_o: Band, to_p: Band, side: Side) -> Self {
         Self {
-            ring: Ring::new([0.0, 0.0], d_o, eps).unwrap(),
-            swept: SweptRing::new(op - eps, op + eps, d_p, eps).unwrap(),
+            ring: Ring::with_band([0.0, 0.0], to_o).unwrap(),
+            swept: SweptRing::over(s, to_p),
             side,
         }
+    }
+
+    /// The error scale the region builder uses.
+    pub fn width(&self) -> f64 {
+        self.ring
+            .band()
+            .half_width()
+            .max(self.swept.band().half_width())
+            .max(self.swept.segment_half_width())
     }
 
     /// The configuration of a true point `z` measured exactly (so the
@@ -107,7 +123,8 @@ pub(crate) fn uniform(seed: u64) -> impl FnMut() -> f64 {
 
 /// A spread of configurations: ordinary crossings, thin and wide ε, a ring
 /// that reaches o (no angular window), near-tangent rings, a base barely
-/// longer than 2ε, and points close to line o–p.
+/// longer than 2ε, points close to line o–p, and asymmetric intervals
+/// (each of S, d_o, d_p with its own width and skew; an exact distance).
 pub(crate) fn configurations() -> Vec<Exact> {
     let mut out = vec![
         Exact::new(0.2, 20.1, 18.0, 15.2, Side::Upper),
@@ -127,6 +144,42 @@ pub(crate) fn configurations() -> Vec<Exact> {
         let angle = std::f64::consts::PI * (next() - 0.5) * 2.0;
         let r = 0.5 + 40.0 * next();
         out.push(Exact::around(eps, op, [r * angle.cos(), r * angle.sin()]));
+    }
+    let iv = |lo: f64, hi: f64| Band::between(lo, hi).unwrap();
+    out.push(Exact::from_bands(
+        iv(19.9, 20.3),
+        iv(17.0, 18.1),
+        iv(15.15, 16.0),
+        Side::Upper,
+    ));
+    out.push(Exact::from_bands(
+        iv(12.0, 12.02),
+        iv(8.0, 9.5),
+        iv(7.0, 7.0),
+        Side::Lower,
+    ));
+    out.push(Exact::from_bands(
+        iv(29.0, 31.0),
+        iv(10.0, 10.0),
+        iv(20.0, 20.01),
+        Side::Upper,
+    ));
+    for _ in 0..8 {
+        // A true point, and bands around its distances whose ends lie
+        // independently up to `w` below and above the truth.
+        let w = 10f64.powf(-2.0 + 2.5 * next());
+        let op = 2.5 * w + 40.0 * next();
+        let angle = std::f64::consts::PI * (next() - 0.5) * 2.0;
+        let r = 0.5 + 40.0 * next();
+        let z = [r * angle.cos(), r * angle.sin()];
+        let mut around = |d: f64| iv((d - w * next()).max(0.0), d + w * next());
+        let (s, a, b) = (
+            around(op),
+            around(z[0].hypot(z[1])),
+            around((z[0] - op).hypot(z[1])),
+        );
+        let side = if z[1] >= 0.0 { Side::Upper } else { Side::Lower };
+        out.push(Exact::from_bands(s, a, b, side));
     }
     out
 }

@@ -7,7 +7,7 @@
 //! every suite) or `PROPTEST_CASES` to a positive count, the first one set
 //! winning. The seeded loops below always run their fixed counts.
 
-use afala_geom::{DistanceBounds, Region, Ring, Side, SweptRing, Tolerance};
+use afala_geom::{Band, DistanceBounds, Region, Ring, Side, SweptRing, Tolerance};
 use proptest::prelude::*;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -127,6 +127,61 @@ fn exact(c: &Case, d: (f64, f64), side: Side) -> Exact {
     }
 }
 
+/// Five asymmetric intervals (S and the distances of q and i to o and p),
+/// each of its own width: the measurement intervals of a general input.
+#[derive(Debug, Clone)]
+struct IntervalCase {
+    op: Band,
+    q: (Band, Band),
+    i: (Band, Band),
+}
+
+fn interval_case() -> impl Strategy<Value = IntervalCase> {
+    // Per-measurement widths log-uniform in [0.001, 5]; the truth lies
+    // anywhere inside each interval (ends included: reading long only,
+    // short only, exact), and a width may be zero.
+    let band = || {
+        (
+            -3.0f64..0.7,
+            prop_oneof![Just(0.0), Just(1.0), 0.0f64..1.0],
+            prop::bool::weighted(0.1),
+        )
+    };
+    (
+        5.0f64..40.0,
+        (0.0f64..std::f64::consts::PI, 0.5f64..45.0),
+        (0.0f64..std::f64::consts::PI, 0.5f64..45.0),
+        prop::bool::weighted(0.25),
+        (band(), band(), band(), band(), band()),
+    )
+        .prop_filter_map("S must stay off o", |(op, q, i, i_flat, widths)| {
+            let angle = |(a, r): (f64, f64), flat: bool| {
+                let a = if flat { a * 1e-3 } else { a };
+                (r * a.cos(), r * a.sin())
+            };
+            let (qp, ip) = (angle(q, false), angle(i, i_flat));
+            let d = |p: (f64, f64), c: f64| (p.0 - c).hypot(p.1);
+            let around = |truth: f64, (lw, skew, exact): (f64, f64, bool)| {
+                let w = if exact { 0.0 } else { 10f64.powf(lw) };
+                Band::between((truth - skew * w).max(0.0), truth + (1.0 - skew) * w).unwrap()
+            };
+            let s = around(op, widths.0);
+            (s.inner() > 0.0).then(|| IntervalCase {
+                op: s,
+                q: (around(d(qp, 0.0), widths.1), around(d(qp, op), widths.2)),
+                i: (around(d(ip, 0.0), widths.3), around(d(ip, op), widths.4)),
+            })
+        })
+}
+
+fn exact_of_bands(s: Band, d: (Band, Band), side: Side) -> Exact {
+    Exact {
+        ring: Ring::with_band([0.0, 0.0], d.0).unwrap(),
+        swept: SweptRing::over(s, d.1),
+        side,
+    }
+}
+
 fn region(e: &Exact) -> Region {
     Region::new(&e.ring, &e.swept, e.side, Tolerance::default()).unwrap()
 }
@@ -182,6 +237,38 @@ proptest! {
         let i_opp = exact(&c, c.i, Side::Lower);
         check_pair(&q, &i_same, seed)?;
         check_pair(&q, &i_opp, seed.wrapping_add(1))?;
+    }
+
+    #[test]
+    fn bounds_enclose_exact_distances_of_intervals(c in interval_case(), seed in any::<u64>()) {
+        let q = exact_of_bands(c.op, c.q, Side::Upper);
+        let i_same = exact_of_bands(c.op, c.i, Side::Upper);
+        let i_opp = exact_of_bands(c.op, c.i, Side::Lower);
+        check_pair(&q, &i_same, seed)?;
+        check_pair(&q, &i_opp, seed.wrapping_add(1))?;
+    }
+}
+
+/// A ring of a reading built directly (`Ring::new`) and from its band
+/// (`Ring::with_band(Band::around)`, as core builds it) give the same
+/// region bit for bit: uniform input is unchanged by the interval types.
+#[test]
+fn ring_constructors_agree_bit_for_bit() {
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    for _ in 0..200 {
+        let eps = 10f64.powf(rng.random_range(-3.0..0.5));
+        let op = rng.random_range(5.0..40.0);
+        let (d_o, d_p) = (rng.random_range(1.0..40.0), rng.random_range(1.0..40.0));
+        let read = |d: f64| Band::around(d, eps).unwrap();
+        let a = exact_of_bands(read(op), (read(d_o), read(d_p)), Side::Upper);
+        let b = Exact {
+            ring: Ring::new([0.0, 0.0], d_o, eps).unwrap(),
+            swept: SweptRing::over(read(op), Band::around(d_p, eps).unwrap()),
+            side: Side::Upper,
+        };
+        let (ra, rb) = (region(&a), region(&b));
+        assert_eq!(ra.segments(), rb.segments());
+        assert_eq!(ra.hull(), rb.hull());
     }
 }
 

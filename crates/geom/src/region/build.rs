@@ -21,7 +21,12 @@ impl Region {
         let b = [swept_band.inner(), swept_band.outer()];
         let s = [swept.from(), swept.to()];
         let scale = a[1].max(b[1]).max(s[1]).max(f64::MIN_POSITIVE);
-        let eps = ring_band.eps().max(swept_band.eps());
+        // The error scale: the widest of the three measurements' bands
+        // (all ε for symmetric input; docs/geometry.md §1).
+        let eps = ring_band
+            .half_width()
+            .max(swept_band.half_width())
+            .max(swept.segment_half_width());
         if eps <= EXACT_EPS * scale {
             return Self::point_box(a, b, s, scale);
         }
@@ -331,7 +336,7 @@ mod tests {
     fn boundary_stays_within_the_tolerance_of_the_exact_region() {
         for e in configurations() {
             let r = e.region();
-            let eps = e.ring.band().eps();
+            let eps = e.width();
             // τ = ε/400 by default; arcs stray at most τ, the margin is
             // far smaller: 4τ is loose and still says "within about τ".
             let slack = 4.0 * eps / 400.0 + 1e-9 * r.scale();

@@ -132,7 +132,7 @@ mod tests {
         for e in configurations() {
             let r = e.region();
             let (min, max) = r.bounding_box().unwrap();
-            let eps = e.ring.band().eps();
+            let eps = e.width();
             let slack = 4.0 * eps / 400.0 + 1e-9 * r.scale();
             let polys = r.polygons();
             let n = 40;
