@@ -56,7 +56,8 @@
 //! ```
 //! use afala::{ConfigLine, Criterion, Exact, LocalConfig, Verdict};
 //! let cfg = LocalConfig::try_from(ConfigLine {
-//!     eps: 0.2, op: 20.1, oq: 18.0, pq: 15.2, oi: 17.3, pi: 12.0,
+//!     eps: Some(0.2), op: 20.1.into(), oq: 18.0.into(), pq: 15.2.into(),
+//!     oi: 17.3.into(), pi: 12.0.into(), // or any of them an interval: [lo, hi].into()
 //!     qi: None, range_lower: Some(19.5), // q and i are not neighbours: Theorem 1
 //! })?;
 //! let decision = Exact::default().decide(&cfg)?;
@@ -97,8 +98,8 @@ pub use afala_core::methods::{Method, MethodKind};
 pub use afala_core::network::{Edge, ErrorBound, Network, NetworkError, NetworkSpec, NodeId};
 pub use afala_core::provenance::{Provenance, Theorem};
 pub use afala_core::{
-    ConfigError, ConfigLine, Decision, InitialTriangle, LocalConfig, MethodError, Outcome, Point,
-    RigidMotion, ThirdConstraint, TriangleChoice, Verdict,
+    ConfigError, ConfigLine, Decision, InitialTriangle, LocalConfig, Measurement, MethodError,
+    Outcome, Point, RigidMotion, ThirdConstraint, TriangleChoice, Verdict,
 };
 pub use afala_geom::{DistanceBounds, Tolerance};
 

@@ -10,6 +10,9 @@
 //! assert!(out.json.starts_with(r#"{"verdict":"opposite","#));
 //! let bad = answer_line(r#"{"eps":-1,"op":20.1,"oq":18.0,"pq":15.2,"oi":17.3,"pi":12.0,"qi":3.0}"#, &Exact::default());
 //! assert!(!bad.ok && bad.json.starts_with(r#"{"error":"#));
+//! // Any distance may be [lo, hi]; eps may go when all are.
+//! let iv = answer_line(r#"{"op":[19.9,20.3],"oq":[17.8,18.2],"pq":[15.0,15.4],"oi":[17.1,17.5],"pi":[11.8,12.2],"qi":[23.2,23.6]}"#, &Exact::default());
+//! assert!(iv.ok && iv.json.starts_with(r#"{"verdict":"opposite","#));
 //! ```
 
 use crate::criterion::Criterion;
@@ -102,12 +105,40 @@ mod tests {
     }
 
     #[test]
+    fn missing_eps_is_named() {
+        let a = answer_line(
+            r#"{"op":[19.9,20.3],"oq":18.0,"pq":[15.0,15.4],"oi":[17.1,17.5],"pi":[11.8,12.2],"range_lower":9}"#,
+            &Exact::default(),
+        );
+        assert!(
+            !a.ok && a.json.contains("oq is a reading but no eps"),
+            "{}",
+            a.json
+        );
+        let a = answer_line(
+            r#"{"op":[0.0,20.3],"oq":[17.8,18.2],"pq":[15.0,15.4],"oi":[17.1,17.5],"pi":[11.8,12.2],"range_lower":9}"#,
+            &Exact::default(),
+        );
+        assert!(
+            !a.ok && a.json.contains("op's lower end must be positive"),
+            "{}",
+            a.json
+        );
+    }
+
+    #[test]
     fn errors_are_lines_not_panics() {
         for (extra, needle) in [
             ("", "missing the third constraint"),
             (r#","qi":3.0,"range_lower":19.5"#, "not both"),
             (r#","qi":3.0,"rnage_lower":1"#, "unknown field"),
             (r#","qi":-3.0"#, "must not be negative"),
+            (
+                r#","qi":[3.5,3.0]"#,
+                "qi = [3.5, 3]: the lower end exceeds the upper end",
+            ),
+            (r#","qi":[-1.0,3.0]"#, "qi must not be negative"),
+            (r#","qi":[1.0,2.0,3.0]"#, "two-element array"),
         ] {
             let a = ask(extra);
             assert!(!a.ok);

@@ -7,7 +7,7 @@
 //!
 //! ```
 //! use afala_core::{criterion::{Criterion, Exact}, LocalConfig, ThirdConstraint};
-//! let cfg = LocalConfig::new(0.2, 20.1, 18.0, 15.2, 17.3, 12.0, ThirdConstraint::Measured(10.4))?;
+//! let cfg = LocalConfig::new(0.2, 20.1, 18.0, 15.2, 17.3, 12.0, ThirdConstraint::qi(10.4))?;
 //! let decision = Exact::default().decide(&cfg)?;
 //! println!("{:?}", decision.verdict);
 //! # Ok::<(), afala_core::ConfigError>(())
@@ -24,6 +24,7 @@ pub mod crlb;
 mod error;
 pub mod estimate;
 pub mod localizer;
+mod measurement;
 pub mod methods;
 pub mod network;
 mod outcome;
@@ -37,6 +38,7 @@ mod verdict;
 
 pub use config::{ConfigError, ConfigLine, LocalConfig, ThirdConstraint};
 pub use error::MethodError;
+pub use measurement::{Measurement, MeasurementError};
 pub use outcome::Outcome;
 pub use point::Point;
 pub use rigid::RigidMotion;

@@ -139,7 +139,7 @@ impl Provenance {
             return None;
         }
         let third = match net.distance(q, i) {
-            Some(d) => ThirdConstraint::Measured(d),
+            Some(d) => ThirdConstraint::qi(d),
             None => ThirdConstraint::RangeLower(range_lower(
                 (net.range(q), net.range(i)),
                 (bb.max_d1(q), bb.max_d1(i)),

@@ -193,20 +193,20 @@ fn grid_criterion_on_a_clear_configuration() {
     // whose same-side placement would be within range (Theorem 1).
     let s = 200f64.sqrt();
     for eps in [0.0, 0.02, 0.2, 1.0] {
-        let t2 = LocalConfig::new(eps, 20.0, s, s, s, s, ThirdConstraint::Measured(20.0)).unwrap();
+        let t2 = LocalConfig::new(eps, 20.0, s, s, s, s, ThirdConstraint::qi(20.0)).unwrap();
         assert_eq!(Grid.decide(&t2).unwrap().verdict, Verdict::Opposite);
         let t1 =
             LocalConfig::new(eps, 20.0, s, s, s, s, ThirdConstraint::RangeLower(15.0)).unwrap();
         assert_eq!(Grid.decide(&t1).unwrap().verdict, Verdict::Opposite);
     }
     let bad = LocalConfig {
-        eps: 0.2,
-        op: 0.2,
-        oq: 1.0,
-        pq: 1.0,
-        oi: 1.0,
-        pi: 1.0,
-        third: ThirdConstraint::Measured(1.0),
+        eps: Some(0.2),
+        op: 0.2.into(),
+        oq: 1.0.into(),
+        pq: 1.0.into(),
+        oi: 1.0.into(),
+        pi: 1.0.into(),
+        third: ThirdConstraint::qi(1.0),
     };
     assert!(Grid.decide(&bad).is_err());
 }

@@ -178,7 +178,11 @@ pub(crate) fn configurations() -> Vec<Exact> {
             around(z[0].hypot(z[1])),
             around((z[0] - op).hypot(z[1])),
         );
-        let side = if z[1] >= 0.0 { Side::Upper } else { Side::Lower };
+        let side = if z[1] >= 0.0 {
+            Side::Upper
+        } else {
+            Side::Lower
+        };
         out.push(Exact::from_bands(s, a, b, side));
     }
     out

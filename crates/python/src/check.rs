@@ -106,14 +106,15 @@ pub fn check<'py>(
     tolerance: f64,
 ) -> PyResult<Bound<'py, PyAny>> {
     let c = criterion(method, tolerance)?;
+    // Python passes readings (± eps); intervals come through check lines.
     let req = ConfigLine {
-        eps,
-        op,
-        oq,
-        pq,
-        oi,
-        pi,
-        qi,
+        eps: Some(eps),
+        op: op.into(),
+        oq: oq.into(),
+        pq: pq.into(),
+        oi: oi.into(),
+        pi: pi.into(),
+        qi: qi.map(Into::into),
         range_lower,
     };
     let response = py
@@ -177,13 +178,13 @@ pub fn check_many<'py>(
     let given = |v: f64| (!v.is_nan()).then_some(v);
     let requests: Vec<ConfigLine> = (0..cols[0].len())
         .map(|k| ConfigLine {
-            eps: cols[0][k],
-            op: cols[1][k],
-            oq: cols[2][k],
-            pq: cols[3][k],
-            oi: cols[4][k],
-            pi: cols[5][k],
-            qi: given(cols[6][k]),
+            eps: Some(cols[0][k]),
+            op: cols[1][k].into(),
+            oq: cols[2][k].into(),
+            pq: cols[3][k].into(),
+            oi: cols[4][k].into(),
+            pi: cols[5][k].into(),
+            qi: given(cols[6][k]).map(Into::into),
             range_lower: given(cols[7][k]),
         })
         .collect();

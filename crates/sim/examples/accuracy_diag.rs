@@ -118,14 +118,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 continue;
             };
             let c = &p.config;
-            let (_, y) = local_coordinates(c.op, c.oi, c.pi);
-            let sin = c.op * y / (c.oi * c.pi);
+            let (op, oi, pi) = (c.op.estimate(), c.oi.estimate(), c.pi.estimate());
+            let (_, y) = local_coordinates(op, oi, pi);
+            let sin = op * y / (oi * pi);
             println!(
                 "  node {i}: error {e:.2}, step {}, theorem {:?}, ref {:?}, base {:.1}, sin at i {:.3}, degree {}",
                 p.step,
                 p.theorem,
                 p.reference,
-                c.op,
+                op,
                 sin,
                 inst.network.neighbors(i).len()
             );
@@ -168,16 +169,17 @@ pub fn entry_points(inst: &Instance, seed: u64) -> Result<(), Box<dyn std::error
         let (xt, yt) = local(truth[o], truth[q], truth[i]);
         let err = (xe - xt).hypot(ye.abs() - yt.abs());
         let c = &p.config;
-        let (_, y) = local_coordinates(c.op, c.oi, c.pi);
+        let (op, oi, pi) = (c.op.estimate(), c.oi.estimate(), c.pi.estimate());
+        let (_, y) = local_coordinates(op, oi, pi);
         rows.push((
             err,
             i,
             p.step,
-            c.op,
-            c.oi,
-            c.pi,
+            op,
+            oi,
+            pi,
             y,
-            (c.op - (truth[o][0] - truth[q][0]).hypot(truth[o][1] - truth[q][1])),
+            (op - (truth[o][0] - truth[q][0]).hypot(truth[o][1] - truth[q][1])),
         ));
     }
     rows.sort_by(|a, b| b.0.total_cmp(&a.0));

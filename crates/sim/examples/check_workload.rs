@@ -90,7 +90,13 @@ fn main() {
     );
     let mut triples: Vec<[u64; 3]> = cfgs
         .iter()
-        .map(|c| [c.op.to_bits(), c.oq.to_bits(), c.pq.to_bits()])
+        .map(|c| {
+            [
+                c.op.estimate().to_bits(),
+                c.oq.estimate().to_bits(),
+                c.pq.estimate().to_bits(),
+            ]
+        })
         .collect();
     triples.sort_unstable();
     triples.dedup();
@@ -99,7 +105,11 @@ fn main() {
         let mut lru: Vec<[u64; 3]> = Vec::new();
         let mut hits = 0;
         for c in &cfgs {
-            let k = [c.op.to_bits(), c.oq.to_bits(), c.pq.to_bits()];
+            let k = [
+                c.op.estimate().to_bits(),
+                c.oq.estimate().to_bits(),
+                c.pq.estimate().to_bits(),
+            ];
             if let Some(pos) = lru.iter().position(|e| *e == k) {
                 hits += 1;
                 lru.remove(pos);

@@ -183,7 +183,7 @@ pub fn random_search(configs: usize, seed: u64) -> (Vec<Counterexample>, Tally) 
         let d = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).hypot(a[1] - b[1]);
         let (o, p) = ([0.0, 0.0], [op, 0.0]);
         let third = if rng.random_bool(0.5) {
-            ThirdConstraint::Measured(measured(&mut rng, d(q, i), eps))
+            ThirdConstraint::qi(measured(&mut rng, d(q, i), eps))
         } else {
             // A lower bound a little under the truth (as a valid D_qi is).
             ThirdConstraint::RangeLower(d(q, i) - rng.random_range(0.0..3.0) * eps)
@@ -262,7 +262,12 @@ impl Counterexample {
         );
         s += &format!(
             "Measured: ε = {}, d̂_op = {}, d̂_oq = {}, d̂_pq = {}, d̂_oi = {}, d̂_pi = {}, {third}.\n\n",
-            c.eps, c.op, c.oq, c.pq, c.oi, c.pi
+            eps_text(c),
+            c.op,
+            c.oq,
+            c.pq,
+            c.oi,
+            c.pi
         );
         s += &format!("`afala check` line: `{}`\n\n", check_line(c));
         s += &format!(
@@ -294,14 +299,20 @@ impl Counterexample {
     }
 }
 
+/// ε as shown (`none` when every distance is an interval).
+fn eps_text(c: &LocalConfig) -> String {
+    c.eps.map_or_else(|| "none".to_string(), |e| e.to_string())
+}
+
 /// The configuration as an `afala check` input line.
 pub fn check_line(c: &LocalConfig) -> String {
     let third = match c.third {
         ThirdConstraint::Measured(v) => format!("\"qi\":{v}"),
         ThirdConstraint::RangeLower(v) => format!("\"range_lower\":{v}"),
     };
+    let eps = c.eps.map_or_else(String::new, |e| format!("\"eps\":{e},"));
     format!(
-        "{{\"eps\":{},\"op\":{},\"oq\":{},\"pq\":{},\"oi\":{},\"pi\":{},{third}}}",
-        c.eps, c.op, c.oq, c.pq, c.oi, c.pi
+        "{{{eps}\"op\":{},\"oq\":{},\"pq\":{},\"oi\":{},\"pi\":{},{third}}}",
+        c.op, c.oq, c.pq, c.oi, c.pi
     )
 }

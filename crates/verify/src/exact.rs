@@ -1,21 +1,22 @@
 //! The exact regions of one local configuration, as predicates.
 //!
-//! `Ring(o, d̂_o) ∩ SR(S, d̂_p) ∩ H` with the exact membership tests of
+//! `Ring(o, b_o) ∩ SR(S, b_p) ∩ H` (each b the band of one measurement,
+//! S the band of d_op) with the exact membership tests of
 //! `afala-geom` ([`Ring::contains`], [`SweptRing::contains`],
 //! [`Side::contains`]) and a sampler that produces points of the region from
 //! the parametrisation "distance ρ from o, distance t from some p = (x, 0) on
 //! S", favouring interval end points (where the extremes are).
 
-use afala_core::LocalConfig;
+use afala_core::{LocalConfig, Measurement};
 use afala_geom::{Region, Ring, Side, SweptRing, Tolerance};
 use rand::{Rng, RngExt};
 
 /// One exact region of the local frame.
 #[derive(Debug, Clone, Copy)]
 pub struct ExactRegion {
-    /// `Ring(o, d̂_o)`.
+    /// `Ring(o, b_o)`.
     pub ring: Ring,
-    /// `SR(S, d̂_p)`.
+    /// `SR(S, b_p)`.
     pub swept: SweptRing,
     /// The closed half-plane.
     pub side: Side,
@@ -32,12 +33,20 @@ impl ExactRegion {
         })
     }
 
-    /// R_q, R_i^same, R_i^opp of a configuration.
+    /// R_q, R_i^same, R_i^opp of a configuration, from its bands (so
+    /// readings and intervals alike). `None` when a value is invalid.
     pub fn of_config(cfg: &LocalConfig) -> Option<[Self; 3]> {
+        let region = |d_o: Measurement, d_p: Measurement, side| {
+            Some(Self {
+                ring: Ring::with_band([0.0, 0.0], cfg.band(d_o).ok()?).ok()?,
+                swept: SweptRing::over(cfg.band(cfg.op).ok()?, cfg.band(d_p).ok()?),
+                side,
+            })
+        };
         Some([
-            Self::new(cfg.eps, cfg.op, cfg.oq, cfg.pq, Side::Upper)?,
-            Self::new(cfg.eps, cfg.op, cfg.oi, cfg.pi, Side::Upper)?,
-            Self::new(cfg.eps, cfg.op, cfg.oi, cfg.pi, Side::Lower)?,
+            region(cfg.oq, cfg.pq, Side::Upper)?,
+            region(cfg.oi, cfg.pi, Side::Upper)?,
+            region(cfg.oi, cfg.pi, Side::Lower)?,
         ])
     }
 

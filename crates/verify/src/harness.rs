@@ -157,7 +157,7 @@ pub fn region_bounds(data: &[u8]) {
     }
     // The same numbers as a local configuration.
     let third = if v[7] > 32.0 {
-        ThirdConstraint::Measured(v[8])
+        ThirdConstraint::qi(v[8])
     } else {
         ThirdConstraint::RangeLower(v[8])
     };

@@ -22,7 +22,7 @@
 //! the positions alone.
 
 use afala_core::point::dist;
-use afala_core::{LocalConfig, ThirdConstraint};
+use afala_core::{LocalConfig, Measurement, ThirdConstraint};
 use afala_geom::Side;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -74,7 +74,8 @@ impl Witness {
     /// Checks every condition from the positions alone: frame (o at the
     /// origin, p on the x-axis), q in y ≥ `min_y`, i on side `side` at least
     /// `min_y` off the axis (`min_y = 0`: closed half-planes), every
-    /// distance within ±ε, and the q–i constraint.
+    /// distance within its band (±ε of a reading, or the interval), and the
+    /// q–i constraint.
     pub fn verify(&self, cfg: &LocalConfig, side: Side, min_y: f64) -> bool {
         if self.o != [0.0, 0.0] || self.p[1] != 0.0 {
             return false;
@@ -87,8 +88,12 @@ impl Witness {
             return false;
         }
         let d = self.distances();
-        let e = cfg.eps;
-        let within = |t: f64, m: f64| (t - m).abs() <= e;
+        // A reading's band is [max(0, d̂ − ε), d̂ + ε]: the test |t − d̂| ≤ ε
+        // for t ≥ 0, the interval's ends otherwise.
+        let within = |t: f64, m: Measurement| match (m, cfg.eps) {
+            (Measurement::Reading(r), Some(e)) => (t - r).abs() <= e,
+            _ => cfg.band(m).is_ok_and(|b| b.admits(t)),
+        };
         let ok = within(d.op, cfg.op)
             && within(d.oq, cfg.oq)
             && within(d.pq, cfg.pq)
@@ -100,23 +105,27 @@ impl Witness {
         }
     }
 
-    /// Every deviation `true − measured` in units of ε (`qi` only for
-    /// Theorem 2).
+    /// Every deviation `true − measured` (from the reading, or the
+    /// interval's midpoint) in units of the band's half-width (`qi` only for
+    /// Theorem 2): within ±1 means within the band.
     pub fn deviations(&self, cfg: &LocalConfig) -> [(&'static str, f64, f64, f64); 6] {
         let d = self.distances();
-        let e = cfg.eps;
-        let dev = |t: f64, m: f64| if e > 0.0 { (t - m) / e } else { 0.0 };
+        let dev = |t: f64, m: Measurement| {
+            let w = cfg.band(m).map_or(0.0, |b| b.half_width());
+            if w > 0.0 { (t - m.estimate()) / w } else { 0.0 }
+        };
         let qi_measured = match cfg.third {
             ThirdConstraint::Measured(m) => m,
-            ThirdConstraint::RangeLower(big_d) => big_d,
+            ThirdConstraint::RangeLower(big_d) => Measurement::Reading(big_d),
         };
+        let row = |name, m: Measurement, t: f64| (name, m.estimate(), t, dev(t, m));
         [
-            ("op", cfg.op, d.op, dev(d.op, cfg.op)),
-            ("oq", cfg.oq, d.oq, dev(d.oq, cfg.oq)),
-            ("pq", cfg.pq, d.pq, dev(d.pq, cfg.pq)),
-            ("oi", cfg.oi, d.oi, dev(d.oi, cfg.oi)),
-            ("pi", cfg.pi, d.pi, dev(d.pi, cfg.pi)),
-            ("qi", qi_measured, d.qi, dev(d.qi, qi_measured)),
+            row("op", cfg.op, d.op),
+            row("oq", cfg.oq, d.oq),
+            row("pq", cfg.pq, d.pq),
+            row("oi", cfg.oi, d.oi),
+            row("pi", cfg.pi, d.pi),
+            row("qi", qi_measured, d.qi),
         ]
     }
 }
@@ -131,8 +140,9 @@ pub struct SearchOptions {
     /// Required |y| of q and i (0: closed half-planes, as the criterion
     /// claims to exclude).
     pub min_y: f64,
-    /// Intervals are shrunk by `interior · max(ε, 1e-300)` on each side
-    /// (and the q–i target likewise), so a found point survives rounding.
+    /// Intervals are shrunk by `interior · max(w, 1e-300)` on each side, w
+    /// the band's half-width (and the q–i target likewise), so a found
+    /// point survives rounding.
     pub interior: f64,
 }
 
@@ -171,22 +181,42 @@ fn place(x: f64, rho: f64, t: f64) -> ([f64; 2], f64) {
 }
 
 impl Problem {
-    fn new(cfg: &LocalConfig, side: Side, opts: &SearchOptions) -> Self {
-        let e = cfg.eps;
-        let shrink = opts.interior * e.max(1e-300);
-        let iv = |m: f64| {
-            let lo = (m - e).max(0.0) + shrink;
-            let hi = m + e - shrink;
-            if lo <= hi { (lo, hi) } else { (m, m) }
+    /// The problem of a validated configuration (`None` otherwise).
+    fn new(cfg: &LocalConfig, side: Side, opts: &SearchOptions) -> Option<Self> {
+        // Each band shrunk by its own interior margin; a band too thin to
+        // shrink is kept as its midpoint.
+        let iv = |m: Measurement| -> Option<(f64, f64)> {
+            let b = cfg.band(m).ok()?;
+            let shrink = opts.interior * b.half_width().max(1e-300);
+            let (lo, hi) = (b.inner() + shrink, b.outer() - shrink);
+            let mid = 0.5 * (b.inner() + b.outer());
+            Some(if lo <= hi { (lo, hi) } else { (mid, mid) })
         };
         let target = match cfg.third {
-            ThirdConstraint::Measured(m) => (m - e + shrink, m + e - shrink),
+            ThirdConstraint::Measured(m) => {
+                let b = cfg.band(m).ok()?;
+                let shrink = opts.interior * b.half_width().max(1e-300);
+                // The unclamped lower end of a reading, as the search
+                // always did (a distance is never below 0 anyway).
+                let lo = match (m, cfg.eps) {
+                    (Measurement::Reading(r), Some(e)) => r - e,
+                    _ => b.inner(),
+                };
+                (lo + shrink, b.outer() - shrink)
+            }
             ThirdConstraint::RangeLower(big_d) => {
+                let shrink = opts.interior * cfg.resolution().ok()?.max(1e-300);
                 (big_d + shrink + 1e-12 * cfg.scale(), f64::INFINITY)
             }
         };
-        Self {
-            iv: [iv(cfg.op), iv(cfg.oq), iv(cfg.pq), iv(cfg.oi), iv(cfg.pi)],
+        Some(Self {
+            iv: [
+                iv(cfg.op)?,
+                iv(cfg.oq)?,
+                iv(cfg.pq)?,
+                iv(cfg.oi)?,
+                iv(cfg.pi)?,
+            ],
             side: match side {
                 Side::Upper => 1.0,
                 Side::Lower => -1.0,
@@ -195,7 +225,7 @@ impl Problem {
             target,
             min_y: opts.min_y,
             minimize: false,
-        }
+        })
     }
 
     fn point(&self, u: &[f64; 5]) -> [f64; 5] {
@@ -282,7 +312,7 @@ impl Problem {
 /// Searches for a witness of side `side` (the side of i; q is always in the
 /// upper half-plane). `None` when none was found.
 pub fn search(cfg: &LocalConfig, side: Side, opts: &SearchOptions) -> Option<Witness> {
-    let pb = Problem::new(cfg, side, opts);
+    let pb = Problem::new(cfg, side, opts)?;
     let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
     let mut starts: Vec<[f64; 5]> = (0..32u32)
         .map(|m| std::array::from_fn(|k| f64::from((m >> k) & 1)))
@@ -309,7 +339,7 @@ pub fn search(cfg: &LocalConfig, side: Side, opts: &SearchOptions) -> Option<Wit
 }
 
 /// The largest |q − i| over real configurations with i on `side` and every
-/// distance within ±ε (the q–i constraint ignored), with the positions;
+/// distance within its band (the q–i constraint ignored), with the positions;
 /// `None` when no configuration was found. A lower estimate of the true
 /// maximum (it is attained by the returned positions).
 pub fn max_qi(cfg: &LocalConfig, side: Side, opts: &SearchOptions) -> Option<(f64, Witness)> {
@@ -331,7 +361,7 @@ fn extreme_qi(
     let mut c = *cfg;
     // |q − i| ≥ 0 always holds: the search is then pure optimisation.
     c.third = ThirdConstraint::RangeLower(-1.0);
-    let mut pb = Problem::new(&c, side, opts);
+    let mut pb = Problem::new(&c, side, opts)?;
     pb.target.0 = f64::NEG_INFINITY;
     pb.minimize = minimize;
     let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);

@@ -70,14 +70,14 @@ fn exact_against_grid() {
         let cfg = c.config().unwrap();
         // Grid's polygons resolve about 1e-5 of the radius: below that ε
         // it answers `inconsistent` by construction (see grid.rs).
-        if cfg.eps < 0.01 {
+        if cfg.resolution().unwrap() < 0.01 {
             return Ok(());
         }
         let e = Exact::default().decide(&cfg).unwrap();
         let g = Grid.decide(&cfg).unwrap();
         let truth = true_relation(&c.positions(), [0, 1, 2], 3);
         let strict = SearchOptions {
-            min_y: 1e-3 * cfg.eps,
+            min_y: 1e-3 * cfg.resolution().unwrap(),
             ..SearchOptions::default()
         };
         let refuted = |v: Verdict, cfg: &LocalConfig, opts: &SearchOptions| {
@@ -592,7 +592,10 @@ fn grid_counterexamples_exist_and_exact_has_none() {
     assert_eq!(t1.exact_refuted, 0, "{t1:?}");
     assert!(t1.refuted > 0, "no Grid counterexample in {t1:?}");
     for c in &cases {
-        assert!(c.witness.verify(&c.cfg, c.excluded, 1e-3 * c.cfg.eps));
+        assert!(
+            c.witness
+                .verify(&c.cfg, c.excluded, 1e-3 * c.cfg.resolution().unwrap())
+        );
         assert_eq!(Grid.decide(&c.cfg).unwrap().verdict, c.grid.verdict);
         assert_ne!(
             Exact::default().decide(&c.cfg).unwrap().verdict,

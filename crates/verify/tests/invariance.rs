@@ -19,7 +19,7 @@
 
 use afala_core::criterion::{Criterion, Exact};
 use afala_core::point::dist;
-use afala_core::{Decision, LocalConfig, ThirdConstraint, Verdict};
+use afala_core::{Decision, LocalConfig, Measurement, ThirdConstraint, Verdict};
 use afala_geom::DistanceBounds;
 use afala_verify::cases::cases;
 use afala_verify::flip::true_relation;
@@ -82,7 +82,7 @@ impl World {
             // so that it is symmetric in q and i.
             ThirdConstraint::RangeLower((dqi - self.slack * self.eps).max(0.0))
         } else {
-            ThirdConstraint::Measured(m(dqi, lq, li))
+            ThirdConstraint::qi(m(dqi, lq, li))
         };
         LocalConfig::new(
             self.eps,
@@ -101,18 +101,20 @@ impl World {
 fn margins(cfg: &LocalConfig, d: &Decision) -> [f64; 2] {
     let one = |b: Option<DistanceBounds>| match b {
         None => f64::INFINITY,
-        Some(b) => match cfg.third {
-            ThirdConstraint::Measured(v) => (v - cfg.eps - b.max).max(b.min - v - cfg.eps),
-            ThirdConstraint::RangeLower(v) => v - b.max,
+        Some(b) => match (cfg.third, cfg.qi_band().unwrap()) {
+            (ThirdConstraint::RangeLower(v), _) => v - b.max,
+            (_, Some(qi)) => (qi.inner() - b.max).max(b.min - qi.outer()),
+            (_, None) => unreachable!("Theorem 2 has a band"),
         },
     };
     [one(d.same), one(d.opposite)]
 }
 
 /// The band within which rounding or a different polygonization may move a
-/// bound: 4τ (τ = ε/400) plus 1e-9 of the scale.
+/// bound: 4τ (τ = ε/400, ε the widest band's half-width) plus 1e-9 of the
+/// scale.
 fn band(cfg: &LocalConfig) -> f64 {
-    4.0 * cfg.eps / 400.0 + 1e-9 * cfg.scale()
+    4.0 * cfg.resolution().unwrap() / 400.0 + 1e-9 * cfg.scale()
 }
 
 fn near_boundary(cfg: &LocalConfig, d: &Decision) -> bool {
@@ -201,11 +203,16 @@ proptest! {
     ) {
         let Some(a) = w.config(&w.pts, [0, 1, 2, 3]) else { return Ok(()) };
         let mut b = a;
-        for v in [&mut b.eps, &mut b.op, &mut b.oq, &mut b.pq, &mut b.oi, &mut b.pi] {
-            *v *= k;
+        let scaled = |m: Measurement| match m {
+            Measurement::Reading(v) => Measurement::Reading(v * k),
+            Measurement::Interval([lo, hi]) => Measurement::Interval([lo * k, hi * k]),
+        };
+        b.eps = a.eps.map(|e| e * k);
+        for v in [&mut b.op, &mut b.oq, &mut b.pq, &mut b.oi, &mut b.pi] {
+            *v = scaled(*v);
         }
         b.third = match a.third {
-            ThirdConstraint::Measured(v) => ThirdConstraint::Measured(v * k),
+            ThirdConstraint::Measured(v) => ThirdConstraint::Measured(scaled(v)),
             ThirdConstraint::RangeLower(v) => ThirdConstraint::RangeLower(v * k),
         };
         if b.validate().is_err() {

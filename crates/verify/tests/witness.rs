@@ -152,7 +152,7 @@ fn search_finds_the_true_side() {
             m(d(p, q)),
             m(d(o, i)),
             m(d(p, i)),
-            ThirdConstraint::Measured(m(d(q, i))),
+            ThirdConstraint::qi(m(d(q, i))),
         ) else {
             continue;
         };

@@ -34,7 +34,7 @@ pub fn configs(eps: f64, n: usize, seed: u64) -> Vec<LocalConfig> {
             m(d(q, i)),
         );
         let third = if out.len() % 2 == 0 {
-            ThirdConstraint::Measured(qi)
+            ThirdConstraint::qi(qi)
         } else {
             ThirdConstraint::RangeLower((d(q, i) - 2.0 * eps).max(0.0))
         };

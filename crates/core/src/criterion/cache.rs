@@ -4,14 +4,16 @@
 //! In a localization many nodes are decided against the same reference in
 //! quick succession (on a 2,000-node network a third of all checks repeat
 //! a reference that was checked a few calls before; `examples/check_workload`
-//! in `afala-sim` counts them). R_q depends only on ε, d̂_op, d̂_oq, d̂_pq and
-//! the tolerance, so it need not be rebuilt.
+//! in `afala-sim` counts them). R_q depends only on the bands of d_op, d_oq,
+//! d_pq (each reading ± ε, or an interval) and the tolerance, so it need not
+//! be rebuilt.
 
-use afala_geom::{Region, Tolerance};
+use afala_geom::{Band, Region, Tolerance};
 
 /// Everything R_q depends on, as bits (so equal keys mean equal inputs,
-/// and a cached region is exactly the one that would be rebuilt).
-type Key = [u64; 6];
+/// and a cached region is exactly the one that would be rebuilt): the three
+/// bands' ends and half-widths, and the tolerance.
+type Key = [u64; 11];
 
 /// A small least-recently-used store of R_q regions.
 ///
@@ -25,8 +27,8 @@ type Key = [u64; 6];
 /// let exact = Exact::default();
 /// let mut cache = RegionCache::new(16);
 /// // Two nodes i checked against the same reference (o, p, q).
-/// let a = LocalConfig::new(0.2, 20.1, 18.0, 15.2, 17.3, 12.0, ThirdConstraint::Measured(10.4))?;
-/// let b = LocalConfig::new(0.2, 20.1, 18.0, 15.2, 25.0, 9.0, ThirdConstraint::Measured(12.0))?;
+/// let a = LocalConfig::new(0.2, 20.1, 18.0, 15.2, 17.3, 12.0, ThirdConstraint::qi(10.4))?;
+/// let b = LocalConfig::new(0.2, 20.1, 18.0, 15.2, 25.0, 9.0, ThirdConstraint::qi(12.0))?;
 /// let da = exact.decide_cached(&a, &mut cache)?;
 /// let db = exact.decide_cached(&b, &mut cache)?;
 /// assert_eq!((cache.hits(), cache.misses()), (1, 1));
@@ -74,20 +76,19 @@ impl RegionCache {
         self.misses
     }
 
-    /// The key of R_q for these inputs.
-    pub(crate) fn key(eps: f64, op: f64, oq: f64, pq: f64, tolerance: Tolerance) -> Key {
+    /// The key of R_q for the bands of d_op, d_oq, d_pq.
+    pub(crate) fn key([op, oq, pq]: [Band; 3], tolerance: Tolerance) -> Key {
         let (tag, value) = match tolerance {
             Tolerance::RelativeToEps(f) => (0, f),
             Tolerance::Absolute(t) => (1, t),
         };
-        [
-            eps.to_bits(),
-            op.to_bits(),
-            oq.to_bits(),
-            pq.to_bits(),
-            tag,
-            value.to_bits(),
-        ]
+        let mut key = [0u64; 11];
+        for (k, band) in [op, oq, pq].iter().enumerate() {
+            key[3 * k..3 * k + 3].copy_from_slice(&band.to_bits());
+        }
+        key[9] = tag;
+        key[10] = value.to_bits();
+        key
     }
 
     /// The region under `key`, built by `build` when it is not cached.
@@ -145,7 +146,7 @@ mod tests {
     use super::*;
 
     fn key(k: u64) -> Key {
-        [k; 6]
+        [k; 11]
     }
 
     #[test]
@@ -180,10 +181,29 @@ mod tests {
         assert_eq!((cache.hits(), cache.misses()), (0, 2));
     }
 
+    fn bands(bands: [(f64, f64); 3]) -> [Band; 3] {
+        bands.map(|(lo, hi)| Band::between(lo, hi).unwrap())
+    }
+
     #[test]
     fn keys_tell_tolerances_apart() {
-        let a = RegionCache::key(0.2, 20.0, 18.0, 15.0, Tolerance::RelativeToEps(0.01));
-        let b = RegionCache::key(0.2, 20.0, 18.0, 15.0, Tolerance::Absolute(0.01));
-        assert_ne!(a, b);
+        let b = bands([(19.8, 20.2), (17.8, 18.2), (14.8, 15.2)]);
+        let k1 = RegionCache::key(b, Tolerance::RelativeToEps(0.01));
+        let k2 = RegionCache::key(b, Tolerance::Absolute(0.01));
+        assert_ne!(k1, k2);
+    }
+
+    #[test]
+    fn keys_tell_intervals_apart() {
+        // Same readings' midpoints, different skew: different regions.
+        let tol = Tolerance::default();
+        let a = RegionCache::key(bands([(19.8, 20.2), (17.8, 18.2), (14.8, 15.2)]), tol);
+        let b = RegionCache::key(bands([(19.8, 20.2), (17.7, 18.3), (14.8, 15.2)]), tol);
+        let c = RegionCache::key(bands([(19.8, 20.2), (17.8, 18.2), (14.8, 15.25)]), tol);
+        assert!(a != b && a != c && b != c);
+        // A reading and its interval differ in half-width bits at most.
+        let read = [20.0, 18.0, 15.0].map(|d| Band::around(d, 0.25).unwrap());
+        let iv = bands([(19.75, 20.25), (17.75, 18.25), (14.75, 15.25)]);
+        assert_eq!(RegionCache::key(read, tol), RegionCache::key(iv, tol));
     }
 }

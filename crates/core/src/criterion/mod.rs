@@ -17,8 +17,8 @@ use crate::{ConfigError, Decision, LocalConfig};
 /// use afala_core::{criterion::{Criterion, Exact, Grid}, LocalConfig, ThirdConstraint, Verdict};
 /// // q ≈ (12.36, 13.08) and i ≈ (13.91, ±10.28): 2.9 apart on one side,
 /// // 23.4 across the line.
-/// let near = LocalConfig::new(0.2, 20.1, 18.0, 15.2, 17.3, 12.0, ThirdConstraint::Measured(2.9))?;
-/// let far = LocalConfig { third: ThirdConstraint::Measured(23.4), ..near };
+/// let near = LocalConfig::new(0.2, 20.1, 18.0, 15.2, 17.3, 12.0, ThirdConstraint::qi(2.9))?;
+/// let far = LocalConfig { third: ThirdConstraint::qi(23.4), ..near };
 /// let criteria: [&dyn Criterion; 2] = [&Exact::default(), &Grid];
 /// for criterion in criteria {
 ///     assert_eq!(criterion.decide(&near)?.verdict, Verdict::Same, "{}", criterion.name());
@@ -26,7 +26,7 @@ use crate::{ConfigError, Decision, LocalConfig};
 /// }
 /// // A q–i distance no side allows, and one both allow.
 /// let exact = Exact::default();
-/// let none = LocalConfig { third: ThirdConstraint::Measured(60.0), ..near };
+/// let none = LocalConfig { third: ThirdConstraint::qi(60.0), ..near };
 /// assert_eq!(exact.decide(&none)?.verdict, Verdict::Inconsistent);
 /// let both = LocalConfig { third: ThirdConstraint::RangeLower(1.0), ..near };
 /// assert_eq!(exact.decide(&both)?.verdict, Verdict::Ambiguous);
@@ -59,7 +59,7 @@ pub trait Criterion {
     /// ```
     /// use afala_core::criterion::{Criterion, Grid};
     /// use afala_core::{LocalConfig, ThirdConstraint};
-    /// let cfg = LocalConfig::new(0.2, 20.1, 18.0, 15.2, 17.3, 12.0, ThirdConstraint::Measured(23.4))?;
+    /// let cfg = LocalConfig::new(0.2, 20.1, 18.0, 15.2, 17.3, 12.0, ThirdConstraint::qi(23.4))?;
     /// let mut cache = <Grid as Criterion>::Cache::default();
     /// assert_eq!(Grid.decide_cached(&cfg, &mut cache)?, Grid.decide(&cfg)?);
     /// # Ok::<(), afala_core::ConfigError>(())

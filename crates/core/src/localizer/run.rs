@@ -294,7 +294,7 @@ impl<'a, C: Criterion> Run<'a, C> {
     /// with `stamp`), else Theorem 1's bound; `None` when it is ≤ 0.
     fn third_constraint(&self, q: NodeId, i: NodeId, stamp: u64) -> Option<ThirdConstraint> {
         if self.mark[q] == stamp {
-            return Some(ThirdConstraint::Measured(self.mark_d[q]));
+            return Some(ThirdConstraint::qi(self.mark_d[q]));
         }
         let ranges = (self.net.range(q), self.net.range(i));
         match range_lower(ranges, (self.max_d1[q], self.max_d1[i]), self.eps) {

@@ -14,16 +14,16 @@
 //! use afala_core::ThirdConstraint;
 //! // o = (0, 0), p = (20, 0); i near (12, 9) and q near (8, 12).
 //! let base = Base::new(20.0, 15.0, 12.041594578792296);
-//! let far = screen(&base, 14.422205101855956, 16.970562748477143, ThirdConstraint::Measured(21.1), 0.2);
+//! let far = screen(&base, 14.422205101855956, 16.970562748477143, ThirdConstraint::qi(21.1), 0.2);
 //! assert!(matches!(far, Screen::Score(s) if s > 3.0)); // i on the other side: decisive
 //! // With ε = 9, a measured q–i of 13 fits both sides (5 and 21.4).
-//! let loose = screen(&base, 14.422205101855956, 16.970562748477143, ThirdConstraint::Measured(13.0), 9.0);
+//! let loose = screen(&base, 14.422205101855956, 16.970562748477143, ThirdConstraint::qi(13.0), 9.0);
 //! assert_eq!(loose, Screen::SurelyAmbiguous);
 //! ```
 
-use crate::ThirdConstraint;
 use crate::estimate::local_coordinates;
 use crate::network::NodeId;
+use crate::{Measurement, ThirdConstraint};
 
 /// What the screen says of one reference.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -88,9 +88,14 @@ pub fn screen(base: &Base, oq: f64, pq: f64, third: ThirdConstraint, eps: f64) -
     let spread = eps * (2.0 + 1.0 / sin_q.max(1e-3) + 1.0 / sin_i.max(1e-3)) + 1e-12 * scale;
     let nominal = i_nominal && q_nominal;
     let score = match third {
-        ThirdConstraint::Measured(d) => {
-            let gap_s = (d_same - d).abs() - eps;
-            let gap_o = (d_opp - d).abs() - eps;
+        ThirdConstraint::Measured(m) => {
+            // How far each nominal distance lies outside d_qi's band.
+            let (gap_s, gap_o) = match m {
+                Measurement::Reading(d) => ((d_same - d).abs() - eps, (d_opp - d).abs() - eps),
+                Measurement::Interval([lo, hi]) => {
+                    ((lo - d_same).max(d_same - hi), (lo - d_opp).max(d_opp - hi))
+                }
+            };
             if nominal && gap_s < -tiny && gap_o < -tiny {
                 return Screen::SurelyAmbiguous;
             }
@@ -173,7 +178,7 @@ mod tests {
             pq: 1.0,
             oi: 1.0,
             pi: 1.0,
-            third: ThirdConstraint::Measured(1.0),
+            third: ThirdConstraint::qi(1.0),
         }
     }
 
@@ -206,7 +211,7 @@ mod tests {
         let q = [5.0, 0.0];
         let d = (q[0] - xi).hypot(q[1] - yi);
         assert_eq!(
-            screen(&base, 5.0, 5.0, ThirdConstraint::Measured(d), 0.1),
+            screen(&base, 5.0, 5.0, ThirdConstraint::qi(d), 0.1),
             Screen::SurelyAmbiguous
         );
         // Theorem 1 with D below both nominal distances excludes nothing.
@@ -219,7 +224,7 @@ mod tests {
     #[test]
     fn decisive_references_score_higher_as_eps_shrinks() {
         let base = Base::new(20.0, 15.0, 12.041594578792296);
-        let third = ThirdConstraint::Measured(21.1);
+        let third = ThirdConstraint::qi(21.1);
         let score = |eps| match screen(&base, 14.422205101855956, 16.970562748477143, third, eps) {
             Screen::Score(s) => s,
             Screen::SurelyAmbiguous => f64::NEG_INFINITY,
@@ -231,7 +236,7 @@ mod tests {
     #[test]
     fn nan_scores_become_minus_infinity() {
         let base = Base::new(10.0, 6.0, 8.0);
-        let s = screen(&base, 5.0, 5.0, ThirdConstraint::Measured(f64::NAN), 0.1);
+        let s = screen(&base, 5.0, 5.0, ThirdConstraint::qi(f64::NAN), 0.1);
         assert_eq!(s, Screen::Score(f64::NEG_INFINITY));
     }
 }

@@ -206,7 +206,7 @@ fn config(
     let oq = table.get(o, q)?;
     let pq = table.get(p, q)?;
     let third = match network.distance(i, q) {
-        Some(qi) => ThirdConstraint::Measured(qi),
+        Some(qi) => ThirdConstraint::qi(qi),
         // The paper's code: min(max D_q¹, max D_i¹), without eq. (21)'s −ε.
         None => ThirdConstraint::RangeLower(table.max_d1(q)?.min(table.max_d1(i)?)),
     };
@@ -231,7 +231,8 @@ fn place(o: Point, p: Point, q: Point, cfg: &LocalConfig, verdict: Verdict) -> O
         Verdict::Opposite => -side_q.signum(),
         Verdict::Ambiguous | Verdict::Inconsistent => return None,
     };
-    let (x, y) = crate::estimate::local_coordinates(cfg.op, cfg.oi, cfg.pi);
+    let (x, y) =
+        crate::estimate::local_coordinates(cfg.op.estimate(), cfg.oi.estimate(), cfg.pi.estimate());
     let y = sign * y;
     let out = [o[0] + x * u[0] + y * v[0], o[1] + x * u[1] + y * v[1]];
     (out[0].is_finite() && out[1].is_finite()).then_some(out)

@@ -31,7 +31,7 @@ impl TruthCase {
             let big_d = dqi - self.slack * self.eps - 1e-9 * scale;
             ThirdConstraint::RangeLower(big_d.max(0.0))
         } else {
-            ThirdConstraint::Measured(m(dqi, 5))
+            ThirdConstraint::qi(m(dqi, 5))
         };
         LocalConfig::new(
             self.eps,
@@ -127,7 +127,7 @@ pub fn free_config() -> impl Strategy<Value = LocalConfig> {
             let third = if theorem1 {
                 ThirdConstraint::RangeLower(third)
             } else {
-                ThirdConstraint::Measured(third)
+                ThirdConstraint::qi(third)
             };
             LocalConfig::new(eps, op, d[0], d[1], d[2], d[3], third).ok()
         })
@@ -160,7 +160,7 @@ pub fn tangent_config() -> impl Strategy<Value = LocalConfig> {
             let third = if theorem1 {
                 ThirdConstraint::RangeLower(t * 2.0 * op)
             } else {
-                ThirdConstraint::Measured(t * 2.0 * op)
+                ThirdConstraint::qi(t * 2.0 * op)
             };
             LocalConfig::new(eps, op, q.0, q.1, i.0, i.1, third).ok()
         })

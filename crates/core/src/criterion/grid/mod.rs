@@ -125,7 +125,7 @@ const EXACT_TOLERANCE: f64 = 1e-9;
 /// ```
 /// use afala_core::{criterion::{Criterion, Grid}, LocalConfig, ThirdConstraint, Verdict};
 /// // q and i on opposite sides of line o–p, 20 apart; they are neighbours.
-/// let cfg = LocalConfig::new(0.2, 20.0, 14.142, 14.142, 14.142, 14.142, ThirdConstraint::Measured(20.0))?;
+/// let cfg = LocalConfig::new(0.2, 20.0, 14.142, 14.142, 14.142, 14.142, ThirdConstraint::qi(20.0))?;
 /// let decision = Grid.decide(&cfg)?;
 /// assert_eq!(decision.verdict, Verdict::Opposite);
 /// # Ok::<(), afala_core::ConfigError>(())
@@ -141,7 +141,7 @@ impl Grid {
     /// [`ConfigError`] when `cfg` is invalid.
     pub fn samples(&self, cfg: &LocalConfig) -> Result<[Vec<[f64; 2]>; 3], ConfigError> {
         cfg.validate()?;
-        Ok(sample_regions(cfg))
+        sample_regions(cfg)
     }
 }
 
@@ -156,7 +156,7 @@ impl Criterion for Grid {
 
     fn decide(&self, cfg: &LocalConfig) -> Result<Decision, ConfigError> {
         cfg.validate()?;
-        let [q, same, opp] = sample_regions(cfg);
+        let [q, same, opp] = sample_regions(cfg)?;
         if q.is_empty() {
             return Ok(Decision {
                 verdict: Verdict::Inconsistent,
@@ -164,17 +164,14 @@ impl Criterion for Grid {
                 opposite: None,
             });
         }
-        let interval = match cfg.third {
-            ThirdConstraint::Measured(qi) => {
-                let tol = if cfg.eps == 0.0 {
-                    EXACT_TOLERANCE * cfg.scale()
-                } else {
-                    0.0
-                };
-                Some(((qi - cfg.eps - tol).max(0.0), qi + cfg.eps + tol))
-            }
-            ThirdConstraint::RangeLower(_) => None,
+        let tol = if cfg.resolution()? == 0.0 {
+            EXACT_TOLERANCE * cfg.scale()
+        } else {
+            0.0
         };
+        let interval = cfg
+            .qi_band()?
+            .map(|qi| ((qi.inner() - tol).max(0.0), qi.outer() + tol));
         let s = pair_stats(&q, &same, interval);
         let o = pair_stats(&q, &opp, interval);
         let excluded = |stats: &Option<PairStats>| match (stats, cfg.third) {
@@ -269,7 +266,7 @@ mod tests {
     #[test]
     fn opposite_when_qi_long() {
         for eps in [0.0, 0.02, 0.2] {
-            let c = cfg(eps, SQ, ThirdConstraint::Measured(20.0));
+            let c = cfg(eps, SQ, ThirdConstraint::qi(20.0));
             let d = Grid.decide(&c).unwrap();
             assert_eq!(d.verdict, Verdict::Opposite, "eps = {eps}: {d:?}");
             let same = d.same.unwrap();
@@ -285,7 +282,7 @@ mod tests {
     #[test]
     fn same_when_qi_short() {
         for eps in [0.0, 0.02, 0.2] {
-            let c = cfg(eps, SQ, ThirdConstraint::Measured(0.0));
+            let c = cfg(eps, SQ, ThirdConstraint::qi(0.0));
             let d = Grid.decide(&c).unwrap();
             assert_eq!(d.verdict, Verdict::Same, "eps = {eps}: {d:?}");
         }
@@ -308,11 +305,7 @@ mod tests {
     #[test]
     fn empty_q_region_is_inconsistent() {
         // oq + pq < op: the rings around o and p do not meet.
-        let c = cfg(
-            0.1,
-            [20.0, 5.0, 5.0, 14.0, 14.0],
-            ThirdConstraint::Measured(10.0),
-        );
+        let c = cfg(0.1, [20.0, 5.0, 5.0, 14.0, 14.0], ThirdConstraint::qi(10.0));
         let d = Grid.decide(&c).unwrap();
         assert_eq!(d.verdict, Verdict::Inconsistent);
         assert!(d.same.is_none() && d.opposite.is_none());
@@ -320,18 +313,18 @@ mod tests {
 
     #[test]
     fn invalid_config_is_an_error() {
-        let mut c = cfg(0.2, SQ, ThirdConstraint::Measured(20.0));
-        c.op = 0.1;
+        let mut c = cfg(0.2, SQ, ThirdConstraint::qi(20.0));
+        c.op = 0.1.into();
         assert!(matches!(
             Grid.decide(&c),
             Err(ConfigError::DegenerateBase { .. })
         ));
-        c.op = f64::NAN;
+        c.op = f64::NAN.into();
         assert!(matches!(
             Grid.decide(&c),
             Err(ConfigError::NotFinite { .. })
         ));
-        c.op = 20.0;
+        c.op = 20.0.into();
         c.third = ThirdConstraint::RangeLower(-1.0);
         assert!(matches!(Grid.decide(&c), Err(ConfigError::Negative { .. })));
         assert!(Grid.samples(&c).is_err());
@@ -342,7 +335,7 @@ mod tests {
         let c = cfg(
             0.2,
             [20.1, 18.0, 15.2, 17.3, 12.0],
-            ThirdConstraint::Measured(10.4),
+            ThirdConstraint::qi(10.4),
         );
         let [q, same, opp] = Grid.samples(&c).unwrap();
         assert!(!q.is_empty() && !same.is_empty() && !opp.is_empty());
@@ -370,10 +363,7 @@ mod tests {
 
     #[test]
     fn degenerate_inputs_do_not_hang() {
-        let thirds = [
-            ThirdConstraint::Measured(3.0),
-            ThirdConstraint::RangeLower(3.0),
-        ];
+        let thirds = [ThirdConstraint::qi(3.0), ThirdConstraint::RangeLower(3.0)];
         for third in thirds {
             for d in [
                 [1e-3, 30.0, 30.0, 30.0, 30.0],

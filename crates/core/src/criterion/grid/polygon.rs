@@ -4,6 +4,8 @@
 use std::f64::consts::TAU;
 use std::sync::LazyLock;
 
+use afala_geom::Band;
+
 use super::intervals::Intervals;
 use super::{CIRCLE_STEP, CIRCLE_VERTICES};
 
@@ -91,10 +93,11 @@ pub(super) struct Annulus {
 }
 
 impl Annulus {
-    pub(super) fn new(c: f64, d: f64, eps: f64) -> Self {
-        let r_in = (d - eps).max(0.0);
+    /// The annulus of the band's radii around `(c, 0)`.
+    pub(super) fn new(c: f64, band: Band) -> Self {
+        let r_in = band.inner();
         Self {
-            outer: CirclePoly { c, r: d + eps },
+            outer: CirclePoly { c, r: band.outer() },
             inner: (r_in > 0.0).then_some(CirclePoly { c, r: r_in }),
         }
     }

@@ -1,41 +1,51 @@
 //! The samples: every column x = k·ε/3 where a region can be, and the end
 //! points of the region's cross-section on it (ε = 0: the exact circle
-//! intersections).
+//! intersections). With intervals, ε is the configuration's resolution
+//! (the widest band's half-width) and each annulus has its band's radii.
+
+use afala_geom::Band;
 
 use super::polygon::Annulus;
 use super::{CIRCLE_STEP, MAX_COLUMNS};
-use crate::LocalConfig;
+use crate::{ConfigError, LocalConfig};
 
 /// Samples of R_q, R_i^same, R_i^opp.
-pub(super) fn sample_regions(cfg: &LocalConfig) -> [Vec<[f64; 2]>; 3] {
-    if cfg.eps == 0.0 {
-        return exact_points(cfg);
+pub(super) fn sample_regions(cfg: &LocalConfig) -> Result<[Vec<[f64; 2]>; 3], ConfigError> {
+    let resolution = cfg.resolution()?;
+    let [op, oq, pq, oi, pi] = [cfg.op, cfg.oq, cfg.pq, cfg.oi, cfg.pi].map(|m| cfg.band(m));
+    let (op, oq, pq, oi, pi) = (op?, oq?, pq?, oi?, pi?);
+    if resolution == 0.0 {
+        // Every band is a single distance.
+        return Ok(exact_points(
+            op.inner(),
+            [oq.inner(), pq.inner()],
+            [oi.inner(), pi.inner()],
+        ));
     }
-    let pair = |to_o: f64, to_p: f64| RingPair {
-        eps: cfg.eps,
-        step: cfg.eps / 3.0,
+    let pair = |to_o: Band, to_p: Band| RingPair {
+        step: resolution / 3.0,
         to_o,
         to_p,
-        ends: (cfg.op - cfg.eps, cfg.op + cfg.eps),
+        ends: (op.inner(), op.outer()),
     };
     // R_q is q's side only (H); R_i is sampled on both.
-    let q = pair(cfg.oq, cfg.pq).samples().upper;
+    let q = pair(oq, pq).samples().upper;
     let SideSamples {
         upper: same,
         lower: opp,
-    } = pair(cfg.oi, cfg.pi).samples();
-    [q, same, opp]
+    } = pair(oi, pi).samples();
+    Ok([q, same, opp])
 }
 
 /// ε = 0: the exact intersection points of the circles |z| = `a` and
-/// |z − (op, 0)| = `b`, split by H / H'.
-fn exact_points(cfg: &LocalConfig) -> [Vec<[f64; 2]>; 3] {
-    let point = |a: f64, b: f64| crate::estimate::circle_intersection(cfg.op, a, b);
-    let q = match point(cfg.oq, cfg.pq) {
+/// |z − (op, 0)| = `b` for q's and i's (a, b), split by H / H'.
+fn exact_points(op: f64, [oq, pq]: [f64; 2], [oi, pi]: [f64; 2]) -> [Vec<[f64; 2]>; 3] {
+    let point = |a: f64, b: f64| crate::estimate::circle_intersection(op, a, b);
+    let q = match point(oq, pq) {
         Some((x, y)) if y > 0.0 => vec![[x, y]],
         _ => Vec::new(),
     };
-    let (same, opp) = match point(cfg.oi, cfg.pi) {
+    let (same, opp) = match point(oi, pi) {
         Some((x, y)) if y > 0.0 => (vec![[x, y]], vec![[x, -y]]),
         Some((x, y)) => (Vec::new(), vec![[x, -y]]),
         None => (Vec::new(), Vec::new()),
@@ -47,13 +57,12 @@ fn exact_points(cfg: &LocalConfig) -> [Vec<[f64; 2]>; 3] {
 /// `r_o = A(0, a)`, on the columns `x = k·step`.
 #[derive(Debug, Clone, Copy)]
 struct RingPair {
-    eps: f64,
     /// Column spacing before any coarsening (ε/3).
     step: f64,
-    /// `a`: the measured distance to o.
-    to_o: f64,
-    /// `b`: the measured distance to p, at either end of S.
-    to_p: f64,
+    /// `a`: the band of the distance to o.
+    to_o: Band,
+    /// `b`: the band of the distance to p, at either end of S.
+    to_p: Band,
     /// `(s⁻, s⁺)`.
     ends: (f64, f64),
 }
@@ -70,18 +79,18 @@ impl RingPair {
     /// The samples of the pair's region in H and in H'.
     fn samples(&self) -> SideSamples {
         let mut out = SideSamples::default();
-        let (eps, step, a, b) = (self.eps, self.step, self.to_o, self.to_p);
+        let (step, a, b) = (self.step, self.to_o, self.to_p);
         let (sm, sp) = self.ends;
-        let ro = Annulus::new(0.0, a, eps);
-        let rm = Annulus::new(sm, b, eps);
-        let rp = Annulus::new(sp, b, eps);
+        let ro = Annulus::new(0.0, a);
+        let rm = Annulus::new(sm, b);
+        let rp = Annulus::new(sp, b);
         // Where the polygonal region can be: points of the polygonal annuli have
         // |z − c| in [r_in·cos(0.005), r_out] (an inscribed polygon contains the
         // disk of radius r·cos(half its widest angular gap)), so on each crossing
         // x = (|z|² − |z − s|² + s²)/(2s) lies in the range below.
         let shrink = (0.5 * CIRCLE_STEP).cos();
-        let (a_in, a_out) = ((a - eps).max(0.0) * shrink, a + eps);
-        let (b_in, b_out) = ((b - eps).max(0.0) * shrink, b + eps);
+        let (a_in, a_out) = (a.inner() * shrink, a.outer());
+        let (b_in, b_out) = (b.inner() * shrink, b.outer());
         let margin = 1e-9 * (a_out + b_out + sp);
         let ranges: Vec<(f64, f64)> = [sm, sp]
             .iter()
@@ -186,17 +195,17 @@ mod tests {
             let (a, b) = (1.0 + 45.0 * next(), 1.0 + 45.0 * next());
             let (sm, sp) = (op - eps, op + eps);
             let step = eps / 3.0;
+            let (ba, bb) = (Band::around(a, eps).unwrap(), Band::around(b, eps).unwrap());
             let pair = RingPair {
-                eps,
                 step,
-                to_o: a,
-                to_p: b,
+                to_o: ba,
+                to_p: bb,
                 ends: (sm, sp),
             };
             let ranged = pair.samples();
-            let ro = Annulus::new(0.0, a, eps);
-            let rm = Annulus::new(sm, b, eps);
-            let rp = Annulus::new(sp, b, eps);
+            let ro = Annulus::new(0.0, ba);
+            let rm = Annulus::new(sm, bb);
+            let rp = Annulus::new(sp, bb);
             let mut scanned = SideSamples::default();
             let kmax = ((a + eps) / step).ceil() as i64 + 2;
             for k in -kmax..=kmax {
