@@ -27,7 +27,20 @@
 //!   in a decision.
 //! * **D_qi** (eq. 21 with its −ε): for non-neighbours `q` and `i`,
 //!   `d_qi > min(r_q, r_i) ≥ min(max D_q¹ − ε, max D_i¹ − ε)
-//!   = min(max D_q¹, max D_i¹) − ε = D_qi`. So `D_qi` is a valid strict lower
+//!   = min(max D_q¹, max D_i¹) − ε = D_qi`.
+//!
+//! # Per-edge bounds
+//!
+//! When edges carry their own intervals `[lo_ij, hi_ij]` (a network with
+//! [`EdgeSpec`](crate::network::EdgeSpec) bounds; a reading ± ε is
+//! `[d̂ − ε, d̂ + ε]`), the same argument reads, per edge:
+//! `r_i ≥ d_ij ≥ lo_ij` for every neighbour, so `r_i ≥ L_i = max_j lo_ij`
+//! ([`Network::max_neighbor_lower`]), and
+//! `D_qi = min(L_q, L_i) < d_qi` for non-neighbours; the upper bound is
+//! `min_{l, j} (hi_il + hi_lj)`. With every edge at the network's ε,
+//! `L_i = max_j (d̂_ij − ε) = max D_i¹ − ε` exactly (rounding is monotone),
+//! so D_qi is bit-for-bit the formula above. Motion (ε = e_max + d_max) is
+//! already inside each interval. So `D_qi` is a valid strict lower
 //!   bound on the true distance of every non-neighbour pair, whatever the
 //!   individual ranges are; it is the only quantity of this model the
 //!   localizer relies on. (The paper's code omits the −ε; that bound can
@@ -77,8 +90,12 @@ pub struct BiBoundary {
     eps: f64,
     /// `max D_i¹` per node (`None`: isolated).
     max_d1: Vec<Option<f64>>,
+    /// `L_i`, the largest lower end of i's edges (`None`: isolated).
+    max_lower: Vec<Option<f64>>,
     /// `min D_i²` per node (`None`: no 2-hop non-neighbour).
     min_d2: Vec<Option<f64>>,
+    /// With per-edge bounds, `min (hi_il + hi_lj)` per node.
+    upper_2hop: Option<Vec<Option<f64>>>,
 }
 
 impl BiBoundary {
@@ -86,7 +103,14 @@ impl BiBoundary {
     pub fn new(net: &Network) -> Self {
         let n = net.len();
         let max_d1: Vec<Option<f64>> = (0..n).map(|i| net.max_neighbor_distance(i)).collect();
+        let max_lower: Vec<Option<f64>> = (0..n).map(|i| net.max_neighbor_lower(i)).collect();
         let mut min_d2: Vec<Option<f64>> = vec![None; n];
+        let mut upper_2hop: Option<Vec<Option<f64>>> = net.has_edge_bounds().then(|| vec![None; n]);
+        let hi = |a: NodeId, b: NodeId| match net.measurement(a, b) {
+            Some(crate::Measurement::Interval([_, hi])) => hi,
+            Some(crate::Measurement::Reading(d)) => d + net.eps(),
+            None => f64::INFINITY,
+        };
         // stamp[j] == i + 1 marks j as i itself or a neighbour of i.
         let mut stamp: Vec<usize> = vec![0; n];
         for (i, slot) in min_d2.iter_mut().enumerate() {
@@ -96,20 +120,30 @@ impl BiBoundary {
                 stamp[l] = mark;
             }
             let mut best: Option<f64> = None;
+            let mut best_hi: Option<f64> = None;
             for &(l, d_il) in net.neighbors(i) {
                 for &(j, d_lj) in net.neighbors(l) {
                     if stamp[j] != mark {
                         let two_hop = d_il + d_lj;
                         best = Some(best.map_or(two_hop, |b| b.min(two_hop)));
+                        if upper_2hop.is_some() {
+                            let h = hi(i, l) + hi(l, j);
+                            best_hi = Some(best_hi.map_or(h, |b| b.min(h)));
+                        }
                     }
                 }
             }
             *slot = best;
+            if let Some(u) = upper_2hop.as_mut() {
+                u[i] = best_hi;
+            }
         }
         Self {
             eps: net.eps(),
             max_d1,
+            max_lower,
             min_d2,
+            upper_2hop,
         }
     }
 
@@ -149,50 +183,58 @@ impl BiBoundary {
     /// # Panics
     /// If `i` is out of range.
     pub fn range(&self, i: NodeId) -> RangeBounds {
+        let upper = match &self.upper_2hop {
+            Some(u) => u[i].unwrap_or(f64::INFINITY),
+            None => self.min_d2[i].map_or(f64::INFINITY, |d| d + 2.0 * self.eps),
+        };
         RangeBounds {
-            lower: self.max_d1[i].unwrap_or(0.0) - self.eps,
-            upper: self.min_d2[i].map_or(f64::INFINITY, |d| d + 2.0 * self.eps),
+            lower: self.max_lower[i].unwrap_or(-self.eps),
+            upper,
         }
     }
 
-    /// `D_qi = min(max D_q¹, max D_i¹) − ε` (eq. 21 with the −ε), a strict
-    /// lower bound on the true distance between `q` and `i` **when they are
-    /// not neighbours** (see the module documentation). `None` when either
+    /// `L_i = max_j lo_ij` (`max D_i¹ − ε` with the network's ε on every
+    /// edge), `None` for an isolated node.
+    ///
+    /// # Panics
+    /// If `i` is out of range.
+    pub fn max_lower(&self, i: NodeId) -> Option<f64> {
+        self.max_lower[i]
+    }
+
+    /// `D_qi = min(L_q, L_i)` (eq. 21 with the −ε, per edge: see the module
+    /// documentation), a strict lower bound on the true distance between
+    /// `q` and `i` **when they are not neighbours**. `None` when either
     /// node is isolated or an id is out of range. The value can be ≤ 0,
     /// which excludes nothing.
     pub fn d_qi(&self, q: NodeId, i: NodeId) -> Option<f64> {
-        let a = (*self.max_d1.get(q)?)?;
-        let b = (*self.max_d1.get(i)?)?;
-        Some(d_qi(a, b, self.eps))
+        let a = (*self.max_lower.get(q)?)?;
+        let b = (*self.max_lower.get(i)?)?;
+        Some(a.min(b))
     }
-}
-
-/// `D_qi = min(max D_q¹, max D_i¹) − ε` from the two maxima: the one formula
-/// both [`BiBoundary::d_qi`] and the localizer use.
-pub fn d_qi(max_d1_q: f64, max_d1_i: f64, eps: f64) -> f64 {
-    max_d1_q.min(max_d1_i) - eps
 }
 
 /// Theorem 1's lower bound on the true distance of the non-neighbours q and
 /// i: `min(r_q, r_i)` when both ranges are known (the link model itself),
-/// else the bi-boundary [`d_qi`] from the nodes' largest measured distances.
-/// `None` when neither is available. The one home of this choice, used by
-/// the localizer and by [`Provenance::config_from_network`](crate::provenance::Provenance::config_from_network).
+/// else the bi-boundary `D_qi = min(L_q, L_i)` from the nodes' largest
+/// edge lower ends ([`Network::max_neighbor_lower`]: `max D¹ − ε` with a
+/// uniform ε). `None` when neither is available. The one home of this
+/// choice, used by the localizer and by
+/// [`Provenance::config_from_network`](crate::provenance::Provenance::config_from_network).
 ///
 /// ```
 /// use afala_core::bi_boundary::range_lower;
-/// assert_eq!(range_lower((Some(30.0), Some(25.0)), (Some(28.0), Some(20.0)), 0.5), Some(25.0));
-/// assert_eq!(range_lower((None, Some(25.0)), (Some(28.0), Some(20.0)), 0.5), Some(19.5));
-/// assert_eq!(range_lower((None, None), (None, Some(20.0)), 0.5), None);
+/// assert_eq!(range_lower((Some(30.0), Some(25.0)), (Some(27.5), Some(19.5))), Some(25.0));
+/// assert_eq!(range_lower((None, Some(25.0)), (Some(27.5), Some(19.5))), Some(19.5));
+/// assert_eq!(range_lower((None, None), (None, Some(19.5))), None);
 /// ```
 pub fn range_lower(
     (range_q, range_i): (Option<f64>, Option<f64>),
-    (max_d1_q, max_d1_i): (Option<f64>, Option<f64>),
-    eps: f64,
+    (lower_q, lower_i): (Option<f64>, Option<f64>),
 ) -> Option<f64> {
     match (range_q, range_i) {
         (Some(a), Some(b)) => Some(a.min(b)),
-        _ => Some(d_qi(max_d1_q?, max_d1_i?, eps)),
+        _ => Some(lower_q?.min(lower_i?)),
     }
 }
 

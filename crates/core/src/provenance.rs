@@ -138,21 +138,22 @@ impl Provenance {
         if [o, p, q, i].iter().any(|&v| v >= net.len()) {
             return None;
         }
-        let third = match net.distance(q, i) {
-            Some(d) => ThirdConstraint::qi(d),
+        let third = match net.measurement(q, i) {
+            Some(m) => ThirdConstraint::Measured(m),
             None => ThirdConstraint::RangeLower(range_lower(
                 (net.range(q), net.range(i)),
-                (bb.max_d1(q), bb.max_d1(i)),
-                net.eps(),
+                (bb.max_lower(q), bb.max_lower(i)),
             )?),
         };
-        LocalConfig::new(
-            net.eps(),
-            net.distance(o, p)?,
-            net.distance(o, q)?,
-            net.distance(p, q)?,
-            net.distance(o, i)?,
-            net.distance(p, i)?,
+        LocalConfig::from_measurements(
+            Some(net.eps()),
+            [
+                net.measurement(o, p)?,
+                net.measurement(o, q)?,
+                net.measurement(p, q)?,
+                net.measurement(o, i)?,
+                net.measurement(p, i)?,
+            ],
             third,
         )
         .ok()

@@ -126,3 +126,59 @@ proptest! {
         prop_assert!(d.verdict != wrong && d.verdict != Verdict::Inconsistent, "{cfg:?}: {d:?}");
     }
 }
+
+/// Networks whose edges carry their own asymmetric bounds (and some NLOS
+/// links told their allowance): no localized node is flipped, no check is
+/// inconsistent (every truth is inside its interval), and every provenance
+/// re-checks and matches the network (the intervals it was decided from).
+#[test]
+fn per_edge_bounds_never_flip() {
+    use afala_core::bi_boundary::BiBoundary;
+    use afala_core::localizer::Localizer;
+    use afala_core::{InitialTriangle, TriangleChoice};
+    use afala_verify::netgen::{ErrorModel, NetParams};
+    let mut localized = 0;
+    for (k, &(n, r, eps)) in [(80, 30.0, 0.2), (150, 25.0, 0.5), (150, 40.0, 1.0)]
+        .iter()
+        .enumerate()
+    {
+        for seed in 0..3u64 {
+            let t = NetParams::in_square(n, 100.0, r, eps, ErrorModel::Uniform, seed)
+                .generate()
+                .unwrap();
+            let net = t
+                .with_edge_bounds(seed + 10 * k as u64, 0.15, 3.0 * eps)
+                .unwrap();
+            assert!(net.has_edge_bounds());
+            let initial = InitialTriangle::Choose {
+                choice: TriangleChoice::Special,
+                seed,
+                range: Some(r),
+            };
+            let Ok(result) = Localizer::default().localize(&net, initial) else {
+                continue;
+            };
+            localized += result.localized();
+            let flipped = afala_verify::flip::flips(&t.positions, &result.to_outcome());
+            assert!(
+                flipped.is_empty(),
+                "n={n} eps={eps} seed={seed}: {flipped:?}"
+            );
+            assert_eq!(
+                result.stats.inconsistent, 0,
+                "every truth is in its interval"
+            );
+            let bb = BiBoundary::new(&net);
+            for i in 0..n {
+                if let Some(p) = result.provenance(i) {
+                    assert!(p.matches_network(&net, &bb, i), "node {i}");
+                    assert!(p.recheck().unwrap(), "node {i}");
+                }
+            }
+        }
+    }
+    assert!(
+        localized > 300,
+        "the interval networks localize: {localized}"
+    );
+}

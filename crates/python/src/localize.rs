@@ -239,7 +239,7 @@ pub fn localize(
         edges: pairs
             .iter()
             .zip(&dist)
-            .map(|(&[a, b], &distance)| Edge { a, b, distance })
+            .map(|(&[a, b], &distance)| Edge { a, b, distance }.into())
             .collect(),
     };
     let refine = match refine {

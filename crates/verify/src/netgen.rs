@@ -10,7 +10,7 @@
 //! `ε = e_max + d_max` (Lemmas 1–2).
 
 use afala_core::methods::Point;
-use afala_core::network::{Edge, ErrorBound, Network, NetworkError};
+use afala_core::network::{Edge, EdgeBound, EdgeSpec, ErrorBound, Network, NetworkError};
 use afala_core::point::dist;
 use rand::{Rng, RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -73,6 +73,76 @@ pub struct TrueNetwork {
     pub network: Network,
     /// Largest |d̂ − d| over the edges (≤ ε).
     pub max_error: f64,
+}
+
+impl TrueNetwork {
+    /// The same links re-measured with per-edge bounds (seeded): each edge
+    /// gets its own asymmetric bound `[d̂ − below, d̂ + above]` with
+    /// `below, above ∈ [0, 2ε]` and a reading that keeps the truth inside
+    /// (ends included, a quarter of them pinned at an end); a fraction
+    /// `nlos` of the edges reads long by up to `b_nlos` and is told so
+    /// (`below = ε + b_nlos`, `above = ε`). Edges keep the network's ε
+    /// with probability 1/4 (then the reading is within ±ε as before).
+    ///
+    /// # Errors
+    /// [`NetworkError`] only for invalid parameters.
+    pub fn with_edge_bounds(
+        &self,
+        seed: u64,
+        nlos: f64,
+        b_nlos: f64,
+    ) -> Result<Network, NetworkError> {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let eps = self.params.eps;
+        let mut edges = Vec::new();
+        for e in self.network.edges() {
+            let d = dist(self.positions[e.a], self.positions[e.b]);
+            let pick = |rng: &mut ChaCha8Rng, lo: f64, hi: f64| match rng.random_range(0..8) {
+                0 => lo,
+                1 => hi,
+                _ => rng.random_range(lo..=hi),
+            };
+            let spec = if rng.random_bool(nlos.clamp(0.0, 1.0)) {
+                // Long by up to b_nlos, plus an error within ±ε.
+                let reading =
+                    (d + pick(&mut rng, 0.0, b_nlos) + pick(&mut rng, -eps, eps)).max(0.0);
+                EdgeSpec::with_bound(
+                    Edge {
+                        a: e.a,
+                        b: e.b,
+                        distance: reading,
+                    },
+                    EdgeBound::Skewed {
+                        below: eps + b_nlos,
+                        above: eps,
+                    },
+                )
+            } else if rng.random_bool(0.25) {
+                EdgeSpec::from(Edge {
+                    a: e.a,
+                    b: e.b,
+                    distance: (d + pick(&mut rng, -eps, eps)).max(0.0),
+                })
+            } else {
+                let (below, above) = (
+                    rng.random_range(0.0..=2.0 * eps),
+                    rng.random_range(0.0..=2.0 * eps),
+                );
+                // truth ∈ [d̂ − below, d̂ + above] ⇔ d̂ ∈ [d − above, d + below].
+                let reading = pick(&mut rng, (d - above).max(0.0), d + below);
+                EdgeSpec::with_bound(
+                    Edge {
+                        a: e.a,
+                        b: e.b,
+                        distance: reading,
+                    },
+                    EdgeBound::Skewed { below, above },
+                )
+            };
+            edges.push(spec);
+        }
+        Network::from_edges(self.network.len(), self.params.bound(), &edges)
+    }
 }
 
 fn normal(rng: &mut impl Rng) -> f64 {

@@ -47,7 +47,8 @@ type Found = (Candidate, LocalConfig, Decision, Point);
 pub(super) struct Run<'a, C: Criterion> {
     pub loc: &'a Localizer<C>,
     pub net: &'a Network,
-    /// max D¹ per node (D_qi needs nothing else of the bi-boundary model).
+    /// L = max D¹ − ε per node (per edge: the largest lower end; D_qi needs
+    /// nothing else of the bi-boundary model).
     max_d1: Vec<Option<f64>>,
     eps: f64,
     tri: [NodeId; 3],
@@ -86,7 +87,7 @@ impl<'a, C: Criterion> Run<'a, C> {
         let mut run = Self {
             loc,
             net,
-            max_d1: (0..n).map(|v| net.max_neighbor_distance(v)).collect(),
+            max_d1: (0..n).map(|v| net.max_neighbor_lower(v)).collect(),
             eps: net.eps(),
             tri,
             nodes: vec![NodeState::default(); n],
@@ -297,17 +298,42 @@ impl<'a, C: Criterion> Run<'a, C> {
             return Some(ThirdConstraint::qi(self.mark_d[q]));
         }
         let ranges = (self.net.range(q), self.net.range(i));
-        match range_lower(ranges, (self.max_d1[q], self.max_d1[i]), self.eps) {
+        match range_lower(ranges, (self.max_d1[q], self.max_d1[i])) {
             Some(d) if d > 0.0 => Some(ThirdConstraint::RangeLower(d)),
             _ => None,
         }
     }
 
+    /// The configuration of `cand` for node `i`: readings ± ε, or, on a
+    /// network whose edges carry their own bounds, each edge's interval.
+    fn config(&self, i: NodeId, cand: &Candidate) -> Result<LocalConfig, crate::ConfigError> {
+        if !self.net.has_edge_bounds() {
+            return LocalConfig::new(
+                self.eps, cand.op, cand.oq, cand.pq, cand.oi, cand.pi, cand.third,
+            );
+        }
+        let (o, p, q) = (cand.o, cand.p, cand.q);
+        let m = |a, b, d: f64| self.net.measurement(a, b).unwrap_or(d.into());
+        let third = match cand.third {
+            ThirdConstraint::Measured(d) => ThirdConstraint::Measured(m(q, i, d.estimate())),
+            t @ ThirdConstraint::RangeLower(_) => t,
+        };
+        LocalConfig::from_measurements(
+            Some(self.eps),
+            [
+                m(o, p, cand.op),
+                m(o, q, cand.oq),
+                m(p, q, cand.pq),
+                m(o, i, cand.oi),
+                m(p, i, cand.pi),
+            ],
+            third,
+        )
+    }
+
     /// Runs the criterion on one reference; `Some` when it decides a side.
     fn check(&mut self, i: NodeId, cand: &Candidate) -> Option<Found> {
-        let Ok(cfg) = LocalConfig::new(
-            self.eps, cand.op, cand.oq, cand.pq, cand.oi, cand.pi, cand.third,
-        ) else {
+        let Ok(cfg) = self.config(i, cand) else {
             self.stats.errors += 1;
             return None;
         };

@@ -15,6 +15,26 @@ pub enum NetworkError {
         /// Its value.
         value: f64,
     },
+    /// An edge's own bound is malformed or invalid.
+    #[error("edge {index} ({a}, {b}): {reason}")]
+    BadEdgeBound {
+        /// Position of the edge in the input.
+        index: usize,
+        /// First end.
+        a: NodeId,
+        /// Second end.
+        b: NodeId,
+        /// What is wrong.
+        reason: String,
+    },
+    /// A repeated edge with a bound other than its first occurrence's.
+    #[error("edge {index} repeats edge {first} with another bound")]
+    ConflictingBound {
+        /// Position of the repeat.
+        index: usize,
+        /// Position of the first occurrence.
+        first: usize,
+    },
     /// A network needs at least one node.
     #[error("the network has no nodes")]
     Empty,

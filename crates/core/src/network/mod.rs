@@ -6,9 +6,13 @@ mod spec;
 mod tests;
 
 pub use error::NetworkError;
-pub use spec::{Edge, ErrorBound, NetworkSpec, NodeId};
+pub use spec::{BoundFormError, Edge, EdgeBound, EdgeSpec, ErrorBound, NetworkSpec, NodeId};
 
+use crate::Measurement;
 use crate::point::{Point, dist};
+
+/// An edge's own bound and the interval it gives.
+type OwnBound = (EdgeBound, [f64; 2]);
 
 /// A validated network of nodes and measured distances.
 ///
@@ -37,6 +41,10 @@ pub struct Network {
     flat: Vec<(NodeId, f64)>,
     /// Known communication ranges, one per node.
     ranges: Option<Vec<f64>>,
+    /// Per entry of `flat`, the edge's own bound as given and its interval
+    /// (motion included); `None` when no edge has its own bound (then
+    /// nothing is stored).
+    bands: Option<Vec<Option<OwnBound>>>,
 }
 
 impl Network {
@@ -103,6 +111,75 @@ impl Network {
         nodes: usize,
         bound: ErrorBound,
         edges: &[Edge],
+    ) -> Result<Self, NetworkError> {
+        Self::build(nodes, bound, edges, &[])
+    }
+
+    /// Builds a network whose edges may carry their own bounds
+    /// ([`EdgeSpec`]); the others use `bound`.
+    ///
+    /// ```
+    /// use afala_core::network::{Edge, EdgeBound, EdgeSpec, ErrorBound, Network, NetworkError};
+    /// use afala_core::Measurement;
+    /// let e = |a, b, distance| Edge { a, b, distance };
+    /// let edges = [
+    ///     EdgeSpec::from(e(0, 1, 10.0)),
+    ///     EdgeSpec::with_bound(e(1, 2, 8.0), EdgeBound::Skewed { below: 1.0, above: 0.1 }),
+    /// ];
+    /// let net = Network::from_edges(3, ErrorBound::Eps { eps: 0.1 }, &edges)?;
+    /// assert_eq!(net.measurement(0, 1), Some(Measurement::Reading(10.0)));
+    /// assert_eq!(net.measurement(2, 1), Some(Measurement::Interval([7.0, 8.1])));
+    /// let bad = [EdgeSpec::with_bound(e(0, 1, 10.0), EdgeBound::Interval([11.0, 9.0]))];
+    /// assert!(matches!(Network::from_edges(2, ErrorBound::Eps { eps: 0.1 }, &bad),
+    ///     Err(NetworkError::BadEdgeBound { index: 0, .. })));
+    /// # Ok::<(), NetworkError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`Network::new`], and [`NetworkError::BadEdgeBound`] naming the
+    /// edge (forms mixed, a negative or non-finite value, lo > hi), and
+    /// [`NetworkError::ConflictingBound`] for a repeated edge with another
+    /// bound.
+    pub fn from_edges(
+        nodes: usize,
+        bound: ErrorBound,
+        edges: &[EdgeSpec],
+    ) -> Result<Self, NetworkError> {
+        let d_max = match bound {
+            ErrorBound::Eps { .. } => 0.0,
+            ErrorBound::Motion { d_max, .. } => d_max,
+        };
+        let plain: Vec<Edge> = edges.iter().map(EdgeSpec::edge).collect();
+        let mut own = Vec::with_capacity(edges.len());
+        for (index, e) in edges.iter().enumerate() {
+            let reason = |reason: String| NetworkError::BadEdgeBound {
+                index,
+                a: e.a,
+                b: e.b,
+                reason,
+            };
+            let b = e.bound().map_err(|err| reason(err.to_string()))?;
+            own.push(match b {
+                None => None,
+                Some(b) => match b.measurement(e.distance, d_max) {
+                    Ok(Measurement::Interval(iv)) => Some((b, iv)),
+                    Ok(Measurement::Reading(_)) => None,
+                    Err(err) => return Err(reason(format!("its bound {err}"))),
+                },
+            });
+        }
+        if own.iter().all(Option::is_none) {
+            own.clear();
+        }
+        Self::build(nodes, bound, &plain, &own)
+    }
+
+    /// The shared constructor: `own` is empty or holds one entry per edge.
+    fn build(
+        nodes: usize,
+        bound: ErrorBound,
+        edges: &[Edge],
+        own: &[Option<OwnBound>],
     ) -> Result<Self, NetworkError> {
         let parts: &[(&'static str, f64)] = match bound {
             ErrorBound::Eps { eps } => &[("eps", eps)],
@@ -178,6 +255,8 @@ impl Network {
         // and the first occurrence comes first.
         let mut conflict: Option<NetworkError> = None;
         let mut flat: Vec<(NodeId, f64)> = Vec::with_capacity(acc);
+        let mut bands: Vec<Option<OwnBound>> =
+            Vec::with_capacity(if own.is_empty() { 0 } else { acc });
         let mut new_offsets = Vec::with_capacity(nodes + 1);
         for v in 0..nodes {
             new_offsets.push(flat.len());
@@ -187,9 +266,16 @@ impl Network {
             while k < row.len() {
                 let (n, first_distance, first) = row[k];
                 flat.push((n, first_distance));
+                if !own.is_empty() {
+                    bands.push(own[first]);
+                }
                 let mut m = k + 1;
                 while m < row.len() && row[m].0 == n {
                     let (_, distance, index) = row[m];
+                    // Bounds were validated (finite), so `!=` is faithful.
+                    if !own.is_empty() && own[index] != own[first] && conflict.is_none() {
+                        conflict = Some(NetworkError::ConflictingBound { index, first });
+                    }
                     // Same bits or both zero: an exact duplicate (distances
                     // are finite, so `!=` is a faithful comparison).
                     if distance != first_distance {
@@ -225,6 +311,7 @@ impl Network {
             offsets: new_offsets,
             flat,
             ranges: None,
+            bands: (!own.is_empty()).then_some(bands),
         })
     }
 
@@ -262,7 +349,11 @@ impl Network {
         }
         for e in self.edges() {
             let range = ranges[e.a].min(ranges[e.b]);
-            if e.distance - self.eps > range {
+            let lower = match self.measurement(e.a, e.b) {
+                Some(Measurement::Interval([lo, _])) => lo,
+                _ => e.distance - self.eps,
+            };
+            if lower > range {
                 return Err(NetworkError::EdgeBeyondRange {
                     a: e.a,
                     b: e.b,
@@ -286,19 +377,26 @@ impl Network {
     /// # Errors
     /// See [`Network::new`].
     pub fn from_spec(spec: &NetworkSpec) -> Result<Self, NetworkError> {
-        let net = Self::with_bound(spec.nodes, spec.bound, &spec.edges)?;
+        let net = Self::from_edges(spec.nodes, spec.bound, &spec.edges)?;
         match &spec.ranges {
             Some(r) => net.with_ranges(r.clone()),
             None => Ok(net),
         }
     }
 
-    /// The serialized form (edges with a < b, sorted).
+    /// The serialized form (edges with a < b, sorted, each with its own
+    /// bound as given).
     pub fn to_spec(&self) -> NetworkSpec {
         NetworkSpec {
             nodes: self.len(),
             bound: self.bound,
-            edges: self.edges().collect(),
+            edges: self
+                .edges()
+                .map(|e| match self.own_bound(e.a, e.b) {
+                    Some((b, _)) => EdgeSpec::with_bound(e, b),
+                    None => EdgeSpec::from(e),
+                })
+                .collect(),
             ranges: self.ranges.clone(),
         }
     }
@@ -390,6 +488,49 @@ impl Network {
         list.binary_search_by_key(&b, |&(n, _)| n)
             .ok()
             .map(|k| list[k].1)
+    }
+
+    /// What is known of d_ab: the reading (± [`Network::eps`]) for an edge
+    /// without its own bound, its interval (motion included) otherwise;
+    /// `None` when `a` and `b` are not neighbours.
+    pub fn measurement(&self, a: NodeId, b: NodeId) -> Option<Measurement> {
+        let d = self.distance(a, b)?;
+        Some(match self.own_bound(a, b) {
+            Some((_, iv)) => Measurement::Interval(iv),
+            None => Measurement::Reading(d),
+        })
+    }
+
+    /// The own bound of edge a–b, if it has one.
+    fn own_bound(&self, a: NodeId, b: NodeId) -> Option<OwnBound> {
+        let bands = self.bands.as_ref()?;
+        let list = self.try_neighbors(a)?;
+        let k = list.binary_search_by_key(&b, |&(n, _)| n).ok()?;
+        bands[self.offsets[a] + k]
+    }
+
+    /// True when some edge carries its own bound.
+    pub fn has_edge_bounds(&self) -> bool {
+        self.bands.is_some()
+    }
+
+    /// The least distance `node`'s farthest neighbour may truly be at:
+    /// max over neighbours of the lower end of each edge's interval
+    /// (`d̂ − ε` for an edge without its own bound, not clamped). Range
+    /// lower bound of the bi-boundary model (eq. 2, per edge); `None` for an
+    /// isolated node.
+    pub fn max_neighbor_lower(&self, node: NodeId) -> Option<f64> {
+        let row = self.try_neighbors(node)?;
+        let start = self.offsets[node];
+        row.iter()
+            .enumerate()
+            .map(
+                |(k, &(_, d))| match self.bands.as_ref().and_then(|bands| bands[start + k]) {
+                    Some((_, [lo, _])) => lo,
+                    None => d - self.eps,
+                },
+            )
+            .fold(None, |m, d| Some(m.map_or(d, |m: f64| m.max(d))))
     }
 
     /// True when `a` and `b` are neighbours.

@@ -3,6 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::measurement::{Measurement, MeasurementError, check_value};
+
 /// Index of a node: `0..network.len()`.
 pub type NodeId = usize;
 
@@ -46,6 +48,156 @@ impl ErrorBound {
     }
 }
 
+/// An edge's own error bound, overriding the network's ε for that edge.
+///
+/// Every form is a measurement error bound; with a motion bound
+/// (`ErrorBound::Motion`) the network's `d_max` is added on both sides, as
+/// for every other edge (ε = e_max + d_max, per edge).
+///
+/// ```
+/// use afala_core::network::EdgeBound;
+/// use afala_core::Measurement;
+/// assert_eq!(EdgeBound::Eps(0.5).measurement(10.0, 0.0), Ok(Measurement::Interval([9.5, 10.5])));
+/// // Non-line-of-sight: may read long by up to 2, never short.
+/// let nlos = EdgeBound::Skewed { below: 2.1, above: 0.1 };
+/// assert_eq!(nlos.measurement(10.0, 0.0), Ok(Measurement::Interval([7.9, 10.1])));
+/// assert!(EdgeBound::Interval([11.0, 10.0]).measurement(10.0, 0.0).is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum EdgeBound {
+    /// `[d̂ − e, d̂ + e]` (JSON: `"eps": e`).
+    Eps(f64),
+    /// `[d̂ − below, d̂ + above]` (JSON: `"below": b, "above": a`).
+    Skewed {
+        /// How far the truth may lie below the reading.
+        below: f64,
+        /// How far the truth may lie above the reading.
+        above: f64,
+    },
+    /// `[lo, hi]` directly (JSON: `"interval": [lo, hi]`).
+    Interval([f64; 2]),
+}
+
+impl EdgeBound {
+    /// The interval this bound gives a reading `distance`, widened by the
+    /// motion allowance `d_max` on both sides (lower end clamped at 0).
+    ///
+    /// # Errors
+    /// [`MeasurementError`] for a negative or non-finite value or lo > hi.
+    pub fn measurement(self, distance: f64, d_max: f64) -> Result<Measurement, MeasurementError> {
+        let (below, above) = match self {
+            EdgeBound::Eps(e) => (check_value(e)?, e),
+            EdgeBound::Skewed { below, above } => (check_value(below)?, check_value(above)?),
+            EdgeBound::Interval(iv) => {
+                Measurement::Interval(iv).validate()?;
+                let [lo, hi] = iv;
+                let m = Measurement::Interval([(lo - d_max).max(0.0), hi + d_max]);
+                m.validate()?;
+                return Ok(m);
+            }
+        };
+        let m = Measurement::Interval([
+            (distance - below - d_max).max(0.0),
+            distance + above + d_max,
+        ]);
+        m.validate()?;
+        Ok(m)
+    }
+}
+
+/// One edge as the network JSON gives it: an [`Edge`] and, optionally, its
+/// own bound (`"eps"`, or `"below"` and `"above"`, or `"interval"`; at most
+/// one form). Unknown fields are rejected, so a misspelt bound is an error.
+///
+/// ```
+/// use afala_core::network::{EdgeBound, EdgeSpec};
+/// let e: EdgeSpec = serde_json::from_str(r#"{"a":0,"b":1,"distance":7.0,"below":1.5,"above":0.1}"#)?;
+/// assert_eq!(e.bound(), Ok(Some(EdgeBound::Skewed { below: 1.5, above: 0.1 })));
+/// let plain: EdgeSpec = serde_json::from_str(r#"{"a":0,"b":1,"distance":7.0}"#)?;
+/// assert_eq!(serde_json::to_string(&plain)?, r#"{"a":0,"b":1,"distance":7.0}"#);
+/// let both: EdgeSpec = serde_json::from_str(r#"{"a":0,"b":1,"distance":7.0,"eps":0.1,"interval":[6,8]}"#)?;
+/// assert!(both.bound().is_err());
+/// # Ok::<(), serde_json::Error>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EdgeSpec {
+    /// One end.
+    pub a: NodeId,
+    /// The other end.
+    pub b: NodeId,
+    /// Measured distance d̂_ab (the reading; estimates use it).
+    pub distance: f64,
+    /// Own symmetric bound.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub eps: Option<f64>,
+    /// Own bound below the reading (with `above`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub below: Option<f64>,
+    /// Own bound above the reading (with `below`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub above: Option<f64>,
+    /// Own interval.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub interval: Option<[f64; 2]>,
+}
+
+/// The forms of an edge bound given together, or half of one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+#[error("give at most one bound per edge: \"eps\", or \"below\" with \"above\", or \"interval\"")]
+pub struct BoundFormError;
+
+impl EdgeSpec {
+    /// The edge's own bound, if it has one.
+    ///
+    /// # Errors
+    /// [`BoundFormError`] when forms are mixed or `below`/`above` comes
+    /// alone.
+    pub fn bound(&self) -> Result<Option<EdgeBound>, BoundFormError> {
+        match (self.eps, self.below, self.above, self.interval) {
+            (None, None, None, None) => Ok(None),
+            (Some(e), None, None, None) => Ok(Some(EdgeBound::Eps(e))),
+            (None, Some(below), Some(above), None) => Ok(Some(EdgeBound::Skewed { below, above })),
+            (None, None, None, Some(iv)) => Ok(Some(EdgeBound::Interval(iv))),
+            _ => Err(BoundFormError),
+        }
+    }
+
+    /// The edge without its bound.
+    pub fn edge(&self) -> Edge {
+        Edge {
+            a: self.a,
+            b: self.b,
+            distance: self.distance,
+        }
+    }
+
+    /// This edge with its own bound `bound`.
+    pub fn with_bound(edge: Edge, bound: EdgeBound) -> Self {
+        let mut e = Self::from(edge);
+        match bound {
+            EdgeBound::Eps(v) => e.eps = Some(v),
+            EdgeBound::Skewed { below, above } => (e.below, e.above) = (Some(below), Some(above)),
+            EdgeBound::Interval(iv) => e.interval = Some(iv),
+        }
+        e
+    }
+}
+
+impl From<Edge> for EdgeSpec {
+    fn from(e: Edge) -> Self {
+        Self {
+            a: e.a,
+            b: e.b,
+            distance: e.distance,
+            eps: None,
+            below: None,
+            above: None,
+            interval: None,
+        }
+    }
+}
+
 /// The serialized form of a network (see README: input format).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct NetworkSpec {
@@ -54,8 +206,8 @@ pub struct NetworkSpec {
     /// The error bound.
     #[serde(flatten)]
     pub bound: ErrorBound,
-    /// Measured edges.
-    pub edges: Vec<Edge>,
+    /// Measured edges, each with its own bound or the network's.
+    pub edges: Vec<EdgeSpec>,
     /// Communication range of each node, when known (`"ranges": [r_0, …]`,
     /// one per node). Neighbours iff d ≤ min(r_i, r_j); Theorem 1 then uses
     /// min(r_q, r_i) instead of the bi-boundary estimate.

@@ -1,4 +1,5 @@
 use super::*;
+use crate::Measurement;
 
 fn e(a: NodeId, b: NodeId, distance: f64) -> Edge {
     Edge { a, b, distance }
@@ -243,4 +244,103 @@ fn json_input_errors_are_errors() {
         Network::from_spec(&spec),
         Err(NetworkError::BadBound { .. })
     ));
+}
+
+#[test]
+fn per_edge_bounds_in_json() {
+    let text = r#"{"nodes":4,"eps":0.1,"edges":[{"a":0,"b":1,"distance":10.0},{"a":1,"b":2,"distance":8.0,"eps":0.5},{"a":2,"b":3,"distance":6.0,"below":2.0,"above":0.1},{"a":0,"b":3,"distance":7.0,"interval":[6.5,7.2]}]}"#;
+    let spec: NetworkSpec = serde_json::from_str(text).unwrap();
+    let net = Network::from_spec(&spec).unwrap();
+    assert_eq!(net.measurement(1, 0), Some(Measurement::Reading(10.0)));
+    assert_eq!(
+        net.measurement(2, 1),
+        Some(Measurement::Interval([7.5, 8.5]))
+    );
+    assert_eq!(
+        net.measurement(3, 2),
+        Some(Measurement::Interval([4.0, 6.1]))
+    );
+    assert_eq!(
+        net.measurement(0, 3),
+        Some(Measurement::Interval([6.5, 7.2]))
+    );
+    assert_eq!(net.measurement(0, 2), None);
+    // L_i: the largest lower end (d̂ − ε for plain edges).
+    assert_eq!(net.max_neighbor_lower(0), Some(10.0 - 0.1));
+    assert_eq!(net.max_neighbor_lower(3), Some(6.5));
+    // The bounds survive the round trip as given.
+    assert_eq!(Network::from_spec(&net.to_spec()).unwrap(), net);
+    // A network without own bounds stores nothing and reads as before.
+    let plain = Network::new(3, 0.1, &triangle()).unwrap();
+    assert!(!plain.has_edge_bounds());
+    assert_eq!(plain.measurement(0, 1), Some(Measurement::Reading(10.0)));
+}
+
+#[test]
+fn motion_widens_every_own_bound() {
+    let bound = ErrorBound::Motion {
+        e_max: 0.1,
+        d_max: 0.4,
+    };
+    let edges = [EdgeSpec::with_bound(
+        e(0, 1, 10.0),
+        EdgeBound::Skewed {
+            below: 1.0,
+            above: 0.0,
+        },
+    )];
+    let net = Network::from_edges(2, bound, &edges).unwrap();
+    assert_eq!(
+        net.measurement(0, 1),
+        Some(Measurement::Interval([8.6, 10.4]))
+    );
+}
+
+#[test]
+fn bad_edge_bounds_name_the_edge() {
+    let bad = [
+        (
+            r#"{"a":0,"b":1,"distance":1.0,"interval":[2.0,1.0]}"#,
+            "edge 1 (0, 1)",
+        ),
+        (
+            r#"{"a":0,"b":1,"distance":1.0,"eps":-0.5}"#,
+            "must not be negative",
+        ),
+        (
+            r#"{"a":0,"b":1,"distance":1.0,"below":0.5}"#,
+            "at most one bound",
+        ),
+        (
+            r#"{"a":0,"b":1,"distance":1.0,"eps":0.5,"above":0.5}"#,
+            "at most one bound",
+        ),
+        (
+            r#"{"a":0,"b":1,"distance":1.0,"interval":[-1.0,1.0]}"#,
+            "must not be negative",
+        ),
+    ];
+    for (edge, needle) in bad {
+        let text =
+            format!(r#"{{"nodes":2,"eps":0.1,"edges":[{{"a":0,"b":1,"distance":1.0}},{edge}]}}"#);
+        let spec: NetworkSpec = serde_json::from_str(&text).unwrap();
+        let err = Network::from_spec(&spec).unwrap_err();
+        assert!(
+            matches!(err, NetworkError::BadEdgeBound { index: 1, .. }),
+            "{edge}: {err}"
+        );
+        assert!(err.to_string().contains(needle), "{edge}: {err}");
+    }
+    // A misspelt bound is an error, not ignored.
+    let text = r#"{"nodes":2,"eps":0.1,"edges":[{"a":0,"b":1,"distance":1.0,"epsilon":0.5}]}"#;
+    assert!(serde_json::from_str::<NetworkSpec>(text).is_err());
+    // The same edge twice with different bounds.
+    let edges = [
+        EdgeSpec::with_bound(e(0, 1, 5.0), EdgeBound::Eps(0.2)),
+        EdgeSpec::from(e(1, 0, 5.0)),
+    ];
+    assert_eq!(
+        Network::from_edges(2, ErrorBound::Eps { eps: 0.1 }, &edges),
+        Err(NetworkError::ConflictingBound { index: 1, first: 0 })
+    );
 }
