@@ -1,7 +1,9 @@
 //! One full side check (three regions, two bound pairs, verdict) at the
 //! paper's scales, exact against the grid port on the same inputs.
 //!
-//! `cargo bench -p afala-core --bench check`
+//! `cargo bench -p afala-core --bench check`; the `*-interval` entries run
+//! the same layouts with every distance an asymmetric interval of width 2ε
+//! (docs/performance.md compares them).
 
 use afala_core::criterion::{Criterion, Exact, Grid};
 use criterion::{BenchmarkId, Criterion as Bench, criterion_group, criterion_main};
@@ -9,7 +11,7 @@ use std::hint::black_box;
 
 #[path = "support/configs.rs"]
 mod support;
-use support::configs;
+use support::{configs, interval_configs};
 
 fn bench(c: &mut Bench) {
     let mut group = c.benchmark_group("check");
@@ -31,6 +33,18 @@ fn bench(c: &mut Bench) {
                 black_box(grid.decide(black_box(&inputs[k])).ok())
             })
         });
+        let intervals = interval_configs(eps, 64, 42);
+        group.bench_with_input(
+            BenchmarkId::new("exact-interval", eps),
+            &intervals,
+            |b, inputs| {
+                let mut k = 0;
+                b.iter(|| {
+                    k = (k + 1) % inputs.len();
+                    black_box(exact.decide(black_box(&inputs[k])).ok())
+                })
+            },
+        );
     }
     group.finish();
 }

@@ -22,6 +22,7 @@ mod config;
 pub mod criterion;
 pub mod crlb;
 mod error;
+pub mod error_model;
 pub mod estimate;
 pub mod localizer;
 mod measurement;

@@ -236,6 +236,7 @@ pub fn localize(
         nodes: n,
         bound,
         ranges,
+        error_model: None,
         edges: pairs
             .iter()
             .zip(&dist)

@@ -27,6 +27,9 @@ pub enum NetworkError {
         /// What is wrong.
         reason: String,
     },
+    /// The network's error model has an invalid parameter.
+    #[error("error_model: a parameter {0}")]
+    BadErrorModel(String),
     /// A repeated edge with a bound other than its first occurrence's.
     #[error("edge {index} repeats edge {first} with another bound")]
     ConflictingBound {

@@ -376,8 +376,59 @@ impl Network {
     ///
     /// # Errors
     /// See [`Network::new`].
+    ///
+    /// With an `error_model`, every edge without its own bound is given the
+    /// model's interval of its reading (stored as that edge's own
+    /// `"interval"`, so [`Network::to_spec`] writes the intervals).
+    ///
+    /// ```
+    /// use afala_core::network::{Network, NetworkSpec};
+    /// use afala_core::Measurement;
+    /// let spec: NetworkSpec = serde_json::from_str(r#"{"nodes":2,"eps":0.1,
+    ///     "error_model":{"law":{"affine":{"a":0.1,"b":0.01}},"nlos":1.0},
+    ///     "edges":[{"a":0,"b":1,"distance":20.0}]}"#).unwrap();
+    /// let net = Network::from_spec(&spec)?;
+    /// let Some(Measurement::Interval([lo, hi])) = net.measurement(0, 1) else { unreachable!() };
+    /// assert!(lo < (20.0 - 0.1 - 1.0) / 1.01 && hi > 20.1 / 0.99);
+    /// # Ok::<(), afala_core::network::NetworkError>(())
+    /// ```
     pub fn from_spec(spec: &NetworkSpec) -> Result<Self, NetworkError> {
-        let net = Self::from_edges(spec.nodes, spec.bound, &spec.edges)?;
+        let modelled: Vec<EdgeSpec>;
+        let edges = match &spec.error_model {
+            None => &spec.edges,
+            Some(model) => {
+                model
+                    .validate()
+                    .map_err(|e| NetworkError::BadErrorModel(e.to_string()))?;
+                let mut out = Vec::with_capacity(spec.edges.len());
+                for (index, e) in spec.edges.iter().enumerate() {
+                    let own = e.bound().map_err(|err| NetworkError::BadEdgeBound {
+                        index,
+                        a: e.a,
+                        b: e.b,
+                        reason: err.to_string(),
+                    })?;
+                    out.push(match (own, model.interval(e.distance)) {
+                        (Some(_), _) => *e,
+                        (None, Ok(Measurement::Interval(iv))) => {
+                            EdgeSpec::with_bound(e.edge(), EdgeBound::Interval(iv))
+                        }
+                        (None, Ok(Measurement::Reading(_))) => *e,
+                        (None, Err(err)) => {
+                            return Err(NetworkError::BadEdgeBound {
+                                index,
+                                a: e.a,
+                                b: e.b,
+                                reason: format!("its reading {err}"),
+                            });
+                        }
+                    });
+                }
+                modelled = out;
+                &modelled
+            }
+        };
+        let net = Self::from_edges(spec.nodes, spec.bound, edges)?;
         match &spec.ranges {
             Some(r) => net.with_ranges(r.clone()),
             None => Ok(net),
@@ -398,6 +449,7 @@ impl Network {
                 })
                 .collect(),
             ranges: self.ranges.clone(),
+            error_model: None,
         }
     }
 

@@ -213,4 +213,10 @@ pub struct NetworkSpec {
     /// min(r_q, r_i) instead of the bi-boundary estimate.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ranges: Option<Vec<f64>>,
+    /// A network-wide error model (`"error_model"`): every edge without its
+    /// own bound gets the interval the model derives from its reading
+    /// ([`ErrorModel::interval`](crate::error_model::ErrorModel::interval)),
+    /// instead of ± eps.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub error_model: Option<crate::error_model::ErrorModel>,
 }
