@@ -37,6 +37,10 @@ impl UnlocalizedReason {
 }
 
 /// The state of one node after localization.
+// Most nodes are `Localized`, so the provenance (its configuration holds six
+// measurements, each a reading or an interval) is stored inline: boxing it
+// would add one allocation per localized node and save nothing.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum NodeStatus {
