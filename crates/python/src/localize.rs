@@ -236,10 +236,11 @@ pub fn localize(
         nodes: n,
         bound,
         ranges,
+        error_model: None,
         edges: pairs
             .iter()
             .zip(&dist)
-            .map(|(&[a, b], &distance)| Edge { a, b, distance })
+            .map(|(&[a, b], &distance)| Edge { a, b, distance }.into())
             .collect(),
     };
     let refine = match refine {

@@ -11,7 +11,7 @@
 //! configuration within every bound, see [`feasible_at`]) does not prove it
 //! feasible there, up to [`Exact::slice_depth`] bisections.
 
-use afala_geom::{DistanceBounds, Region, Tolerance};
+use afala_geom::{Band, DistanceBounds, Region, Tolerance};
 
 use super::RegionCache;
 use super::exact::{Exact, excluded, near_side};
@@ -30,7 +30,8 @@ impl Exact {
         cfg: &LocalConfig,
         mut cache: Option<&mut RegionCache>,
     ) -> Result<Sides, ConfigError> {
-        let (lo, hi) = (cfg.op - cfg.eps, cfg.op + cfg.eps);
+        let s = cfg.band(cfg.op)?;
+        let (lo, hi) = (s.inner(), s.outer());
         self.split(cfg, lo, hi, self.slice_depth, [true, true], &mut cache)
     }
 
@@ -75,11 +76,9 @@ impl Exact {
             // R_q is empty: p is not in this piece, whatever side i is on.
             return Ok(want);
         };
+        let qi = cfg.qi_band()?;
         let exclusions = |b: [Option<DistanceBounds>; 2]| {
-            [
-                excluded(b[0], cfg.third, cfg.eps),
-                excluded(b[1], cfg.third, cfg.eps),
-            ]
+            [excluded(b[0], cfg.third, qi), excluded(b[1], cfg.third, qi)]
         };
         let mut direct = exclusions(bounds);
         let near = (0..2).any(|s| want[s] && !direct[s] && near_side(cfg, bounds[s], first));
@@ -118,7 +117,8 @@ impl Exact {
         cache: &mut Option<&mut RegionCache>,
     ) -> Result<Option<[Option<DistanceBounds>; 2]>, ConfigError> {
         let at = Self { tolerance, ..*self };
-        let ri = at.region_on(cfg, cfg.oi, cfg.pi, lo, hi)?;
+        let segment = Band::between(lo, hi)?;
+        let ri = at.region_on(cfg, cfg.oi, cfg.pi, segment)?;
         let bounds = |rq: &Region| {
             (!rq.is_empty()).then(|| {
                 [
@@ -129,10 +129,11 @@ impl Exact {
         };
         Ok(match cache {
             Some(cache) => {
-                let key = RegionCache::key(cfg.eps, cfg.op, cfg.oq, cfg.pq, [lo, hi], tolerance);
-                bounds(cache.get_or_build(key, || at.region_on(cfg, cfg.oq, cfg.pq, lo, hi))?)
+                let bands = [cfg.band(cfg.op)?, cfg.band(cfg.oq)?, cfg.band(cfg.pq)?];
+                let key = RegionCache::key(bands, [lo, hi], tolerance);
+                bounds(cache.get_or_build(key, || at.region_on(cfg, cfg.oq, cfg.pq, segment))?)
             }
-            None => bounds(&at.region_on(cfg, cfg.oq, cfg.pq, lo, hi)?),
+            None => bounds(&at.region_on(cfg, cfg.oq, cfg.pq, segment)?),
         })
     }
 }
@@ -144,17 +145,20 @@ impl Exact {
 /// on a piece containing x_p, and bisecting it is pointless.
 fn feasible_at(cfg: &LocalConfig, xp: f64, side: f64) -> bool {
     let (Some((xq, yq)), Some((xi, yi))) = (
-        circle_intersection(xp, cfg.oq, cfg.pq),
-        circle_intersection(xp, cfg.oi, cfg.pi),
+        circle_intersection(xp, cfg.oq.estimate(), cfg.pq.estimate()),
+        circle_intersection(xp, cfg.oi.estimate(), cfg.pi.estimate()),
     ) else {
         return false;
     };
     let d = (xq - xi).hypot(yq - side * yi);
     // A relative slack keeps rounding from calling an infeasible side
     // feasible (that only stops the bisection early).
-    let slack = 1e-9 * (xp.abs() + cfg.oq + cfg.oi);
-    match cfg.third {
-        ThirdConstraint::Measured(m) => (d - m).abs() < cfg.eps - slack,
-        ThirdConstraint::RangeLower(big_d) => d > big_d + slack,
+    let slack = 1e-9 * (xp.abs() + cfg.oq.estimate() + cfg.oi.estimate());
+    match (cfg.third, cfg.qi_band()) {
+        (ThirdConstraint::Measured(_), Ok(Some(qi))) => {
+            qi.inner() + slack < d && d < qi.outer() - slack
+        }
+        (ThirdConstraint::Measured(_), _) => false,
+        (ThirdConstraint::RangeLower(big_d), _) => d > big_d + slack,
     }
 }
