@@ -116,7 +116,7 @@ pub use options::{LocalizerOptions, Refinement};
 use crate::criterion::{Criterion, Exact};
 use crate::network::{Network, NodeId};
 use crate::point::Point;
-use crate::solve::global::{GlobalStats, Start, sides_hold, solve_global, truth_cost_bound};
+use crate::solve::global::{GlobalStats, Start, sides_hold, solve_global};
 use crate::solve::mds::mds_start;
 use crate::triangle::{choose_triangle, frame};
 use crate::{InitialTriangle, MethodError};
@@ -263,11 +263,7 @@ impl<C: Criterion> Localizer<C> {
         if self.options.refinement == Refinement::Global {
             let mut stats = self.solve(net, &mut out);
             let g = &self.options.global;
-            // Another start costs a second localization; it can only help
-            // where this result is certainly not at the truth's optimum.
-            if net.len() <= g.resolve_max_nodes
-                && stats.final_cost > truth_cost_bound(net, &out.estimates)
-            {
+            if net.len() <= g.resolve_max_nodes {
                 if g.second_start {
                     // The incremental re-solves usually undo a fold early,
                     // but can also lock one in; the same decisions refined

@@ -50,7 +50,6 @@
 use serde::{Deserialize, Serialize};
 
 use crate::estimate::side_holds;
-use crate::measurement::Measurement;
 use crate::methods::Point;
 use crate::network::{Network, NodeId};
 use crate::point::orient;
@@ -343,35 +342,6 @@ pub fn solve_global(
         est = reframed;
     }
     (est, stats)
-}
-
-/// An upper bound on the cost of the true positions over the links among
-/// the placed nodes of `estimates`: each measurement is within its bound of
-/// the truth, so its residual there is at most ε (or the farther end of its
-/// interval). A solve that ends above this bound is certainly not at the
-/// truth's optimum; the localizer tries its other starts only then.
-///
-/// ```
-/// use afala_core::network::Network;
-/// use afala_core::solve::global::truth_cost_bound;
-/// let net = Network::from_positions(&[[0.0, 0.0], [3.0, 4.0], [6.0, 0.0]], 6.0, 0.5)?;
-/// let all = [Some([0.0, 0.0]), Some([3.0, 4.0]), Some([6.0, 0.0])];
-/// assert_eq!(truth_cost_bound(&net, &all), 3.0 * 0.25);
-/// assert_eq!(truth_cost_bound(&net, &[all[0], None, all[2]]), 0.25);
-/// # Ok::<(), afala_core::network::NetworkError>(())
-/// ```
-pub fn truth_cost_bound(net: &Network, estimates: &[Option<Point>]) -> f64 {
-    let placed = |v: NodeId| estimates.get(v).is_some_and(|e| e.is_some());
-    net.edges()
-        .filter(|e| placed(e.a) && placed(e.b))
-        .map(|e| {
-            let worst = match net.measurement(e.a, e.b) {
-                Some(Measurement::Interval([lo, hi])) => (e.distance - lo).max(hi - e.distance),
-                _ => net.eps(),
-            };
-            worst * worst
-        })
-        .sum()
 }
 
 /// Whether `est` keeps every certified side: each node of `checked` shows

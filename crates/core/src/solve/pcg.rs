@@ -132,7 +132,12 @@ mod tests {
         assert!(out.converged, "{out:?}");
         let mut ax = vec![0.0; n];
         apply(&x, &mut ax);
-        let res = distance(&ax, &b);
+        let res: f64 = ax
+            .iter()
+            .zip(&b)
+            .map(|(a, b)| (a - b).powi(2))
+            .sum::<f64>()
+            .sqrt();
         let norm_b = b.iter().map(|v| v * v).sum::<f64>().sqrt();
         assert!(res / norm_b <= 1e-9, "{res}");
         // Truncated: not converged, but the reported residual is honest.
@@ -140,17 +145,13 @@ mod tests {
         assert!(!out.converged);
         assert_eq!(out.iterations, 3);
         apply(&x, &mut ax);
-        let res = distance(&ax, &b);
-        assert!((res / norm_b - out.relative_residual).abs() < 1e-9);
-    }
-
-    /// ‖a − b‖.
-    fn distance(a: &[f64], b: &[f64]) -> f64 {
-        a.iter()
-            .zip(b)
-            .map(|(x, y)| (x - y).powi(2))
+        let res: f64 = ax
+            .iter()
+            .zip(&b)
+            .map(|(a, b)| (a - b).powi(2))
             .sum::<f64>()
-            .sqrt()
+            .sqrt();
+        assert!((res / norm_b - out.relative_residual).abs() < 1e-9);
     }
 
     #[test]
