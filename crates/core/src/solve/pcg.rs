@@ -132,12 +132,7 @@ mod tests {
         assert!(out.converged, "{out:?}");
         let mut ax = vec![0.0; n];
         apply(&x, &mut ax);
-        let res: f64 = ax
-            .iter()
-            .zip(&b)
-            .map(|(a, b)| (a - b).powi(2))
-            .sum::<f64>()
-            .sqrt();
+        let res = distance(&ax, &b);
         let norm_b = b.iter().map(|v| v * v).sum::<f64>().sqrt();
         assert!(res / norm_b <= 1e-9, "{res}");
         // Truncated: not converged, but the reported residual is honest.
@@ -145,13 +140,17 @@ mod tests {
         assert!(!out.converged);
         assert_eq!(out.iterations, 3);
         apply(&x, &mut ax);
-        let res: f64 = ax
-            .iter()
-            .zip(&b)
-            .map(|(a, b)| (a - b).powi(2))
-            .sum::<f64>()
-            .sqrt();
+        let res = distance(&ax, &b);
         assert!((res / norm_b - out.relative_residual).abs() < 1e-9);
+    }
+
+    /// ‖a − b‖.
+    fn distance(a: &[f64], b: &[f64]) -> f64 {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).powi(2))
+            .sum::<f64>()
+            .sqrt()
     }
 
     #[test]
