@@ -168,6 +168,52 @@ pub fn crlb(
     if !(variance.is_finite() && variance > 0.0) {
         return Err(CrlbError::Variance(variance));
     }
+    let w = 1.0 / variance;
+    weighted(truth, links, members, |_| w)
+}
+
+/// [`crlb`] with its own variance per link (`variances[k]` for
+/// `links[k]`): an error that grows with distance (`a + b·d`).
+///
+/// ```
+/// use afala_core::crlb::{crlb, crlb_per_link};
+/// let truth = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+/// let links = [(0, 1), (1, 2), (2, 3), (3, 0), (0, 2), (1, 3)];
+/// let common = crlb(&truth, &links, &[true; 4], 0.01)?;
+/// let same = crlb_per_link(&truth, &links, &[0.01; 6], &[true; 4])?;
+/// assert!((common.rms - same.rms).abs() < 1e-15);
+/// // Noisier diagonals: a larger bound.
+/// let worse = crlb_per_link(&truth, &links, &[0.01, 0.01, 0.01, 0.01, 0.04, 0.04], &[true; 4])?;
+/// assert!(worse.rms > common.rms);
+/// assert!(crlb_per_link(&truth, &links, &[0.01; 5], &[true; 4]).is_err());
+/// # Ok::<(), afala_core::crlb::CrlbError>(())
+/// ```
+///
+/// # Errors
+/// As [`crlb`]; [`CrlbError::Variance`] for a variance that is not finite
+/// and positive, or a list of another length than `links`.
+pub fn crlb_per_link(
+    truth: &[Point],
+    links: &[(NodeId, NodeId)],
+    variances: &[f64],
+    members: &[bool],
+) -> Result<Crlb, CrlbError> {
+    if variances.len() != links.len() {
+        return Err(CrlbError::Variance(f64::NAN));
+    }
+    if let Some(&v) = variances.iter().find(|&&v| !(v.is_finite() && v > 0.0)) {
+        return Err(CrlbError::Variance(v));
+    }
+    weighted(truth, links, members, |k| 1.0 / variances[k])
+}
+
+/// The bound with link `k` weighted by `weight(k)` = 1/σ_k².
+fn weighted(
+    truth: &[Point],
+    links: &[(NodeId, NodeId)],
+    members: &[bool],
+    weight: impl Fn(usize) -> f64,
+) -> Result<Crlb, CrlbError> {
     let n = truth.len();
     let mut index = vec![usize::MAX; n];
     let mut ids = Vec::new();
@@ -181,15 +227,16 @@ pub fn crlb(
         }
     }
     let m = ids.len();
-    let links: Vec<(usize, usize, [f64; 2])> = links
+    let links: Vec<(usize, usize, [f64; 2], f64)> = links
         .iter()
-        .filter(|&&(a, b)| {
+        .enumerate()
+        .filter(|&(_, &(a, b))| {
             a < n && b < n && a != b && index[a] != usize::MAX && index[b] != usize::MAX
         })
-        .filter_map(|&(a, b)| {
+        .filter_map(|(k, &(a, b))| {
             let (dx, dy) = (truth[b][0] - truth[a][0], truth[b][1] - truth[a][1]);
             let len = dx.hypot(dy);
-            (len > 0.0).then(|| (index[a], index[b], [dx / len, dy / len]))
+            (len > 0.0).then(|| (index[a], index[b], [dx / len, dy / len], weight(k)))
         })
         .collect();
     if m < 3 || links.is_empty() {
@@ -209,7 +256,7 @@ pub fn crlb(
     let far = |k: usize| (pos[k][0] - pos[a][0]).hypot(pos[k][1] - pos[a][1]);
     let b = links
         .iter()
-        .filter_map(|&(x, y, _)| match (x == a, y == a) {
+        .filter_map(|&(x, y, _, _)| match (x == a, y == a) {
             (true, _) => Some(y),
             (_, true) => Some(x),
             _ => None,
@@ -233,7 +280,6 @@ pub fn crlb(
     // Upper-triangle entries of J_r.
     let mut entries = Vec::with_capacity(links.len() * 10);
     let mut values = Vec::with_capacity(links.len() * 10);
-    let w = 1.0 / variance;
     let mut push = |i: usize, j: usize, v: f64| {
         let (ri, rj) = (red[i], red[j]);
         if ri != usize::MAX && rj != usize::MAX && ri <= rj {
@@ -241,7 +287,7 @@ pub fn crlb(
             values.push(v);
         }
     };
-    for &(x, y, u) in &links {
+    for &(x, y, u, w) in &links {
         for p in 0..2 {
             for q in 0..2 {
                 let v = w * u[p] * u[q];

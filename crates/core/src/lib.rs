@@ -15,6 +15,7 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod altitude;
 pub mod batch;
 pub mod bi_boundary;
 pub mod check;

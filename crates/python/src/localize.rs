@@ -237,6 +237,7 @@ pub fn localize(
         bound,
         ranges,
         error_model: None,
+        altitudes: None,
         edges: pairs
             .iter()
             .zip(&dist)

@@ -38,6 +38,33 @@ pub enum NetworkError {
         /// Position of the first occurrence.
         first: usize,
     },
+    /// The list of altitudes does not have one entry per node.
+    #[error("altitudes has {given} entries, but the network has {nodes} nodes")]
+    AltitudeCount {
+        /// Entries given.
+        given: usize,
+        /// Nodes.
+        nodes: usize,
+    },
+    /// A node's altitude or its bound is invalid.
+    #[error("node {node}: {reason}")]
+    BadAltitude {
+        /// The node.
+        node: NodeId,
+        /// What is wrong.
+        reason: crate::altitude::AltitudeError,
+    },
+    /// A 3-D reading that the altitudes make impossible (or otherwise
+    /// unusable): the edge is reported, never dropped.
+    #[error("edge {a}-{b}: {reason}")]
+    InconsistentEdge {
+        /// One end.
+        a: NodeId,
+        /// The other end.
+        b: NodeId,
+        /// Why.
+        reason: crate::altitude::AltitudeError,
+    },
     /// A network needs at least one node.
     #[error("the network has no nodes")]
     Empty,

@@ -9,10 +9,23 @@ pub use error::NetworkError;
 pub use spec::{BoundFormError, Edge, EdgeBound, EdgeSpec, ErrorBound, NetworkSpec, NodeId};
 
 use crate::Measurement;
+use crate::altitude::{NodeAltitude, horizontal_estimate, horizontal_floor, horizontal_interval};
 use crate::point::{Point, dist};
 
 /// An edge's own bound and the interval it gives.
 type OwnBound = (EdgeBound, [f64; 2]);
+
+/// What a network built from 3-D readings and altitudes keeps beyond its
+/// horizontal edges: Theorem 1's horizontal allowances and the input.
+#[derive(Debug, Clone, PartialEq)]
+struct Altitudes {
+    /// `M_q` per node.
+    nodes: NodeAltitude,
+    /// Per node, `L_q` of the 3-D intervals made horizontal with `M_q`.
+    floor_lower: Vec<Option<f64>>,
+    /// The input, returned by [`Network::to_spec`].
+    source: Box<NetworkSpec>,
+}
 
 /// A validated network of nodes and measured distances.
 ///
@@ -45,6 +58,8 @@ pub struct Network {
     /// (motion included); `None` when no edge has its own bound (then
     /// nothing is stored).
     bands: Option<Vec<Option<OwnBound>>>,
+    /// Set when the distances were 3-D readings made horizontal.
+    altitudes: Option<Altitudes>,
 }
 
 impl Network {
@@ -149,6 +164,17 @@ impl Network {
             ErrorBound::Eps { .. } => 0.0,
             ErrorBound::Motion { d_max, .. } => d_max,
         };
+        Self::from_edges_widened(nodes, bound, edges, d_max)
+    }
+
+    /// [`Network::from_edges`], each own bound widened by `d_max` (the
+    /// altitude path passes 0: its intervals hold the motion already).
+    fn from_edges_widened(
+        nodes: usize,
+        bound: ErrorBound,
+        edges: &[EdgeSpec],
+        d_max: f64,
+    ) -> Result<Self, NetworkError> {
         let plain: Vec<Edge> = edges.iter().map(EdgeSpec::edge).collect();
         let mut own = Vec::with_capacity(edges.len());
         for (index, e) in edges.iter().enumerate() {
@@ -312,6 +338,7 @@ impl Network {
             flat,
             ranges: None,
             bands: (!own.is_empty()).then_some(bands),
+            altitudes: None,
         })
     }
 
@@ -367,9 +394,16 @@ impl Network {
         Ok(self)
     }
 
-    /// The communication range of `node`, when the network knows it.
+    /// The communication range of `node`, when the network knows it, as
+    /// Theorem 1 may use it: with altitudes, the horizontal allowance
+    /// `√(r² − M_q²)` rounded down ([`crate::altitude`]; links are made by
+    /// 3-D distance).
     pub fn range(&self, node: NodeId) -> Option<f64> {
-        self.ranges.as_ref()?.get(node).copied()
+        let r = self.ranges.as_ref()?.get(node).copied()?;
+        Some(match &self.altitudes {
+            Some(alt) => horizontal_floor(r, alt.nodes.max_difference(node)),
+            None => r,
+        })
     }
 
     /// Builds from the serialized form.
@@ -429,15 +463,73 @@ impl Network {
             }
         };
         let net = Self::from_edges(spec.nodes, spec.bound, edges)?;
-        match &spec.ranges {
-            Some(r) => net.with_ranges(r.clone()),
+        let net = match &spec.ranges {
+            Some(r) => net.with_ranges(r.clone())?,
+            None => net,
+        };
+        match &spec.altitudes {
+            Some(alt) => net.horizontal(alt, spec),
             None => Ok(net),
         }
     }
 
+    /// The horizontal network of this 3-D one (every distance a 3-D
+    /// reading, its interval made horizontal with the altitudes; docs in
+    /// [`crate::altitude`]). `spec` is kept for [`Network::to_spec`].
+    fn horizontal(
+        &self,
+        altitudes: &[crate::altitude::Altitude],
+        spec: &NetworkSpec,
+    ) -> Result<Self, NetworkError> {
+        if altitudes.len() != self.len() {
+            return Err(NetworkError::AltitudeCount {
+                given: altitudes.len(),
+                nodes: self.len(),
+            });
+        }
+        for (node, a) in altitudes.iter().enumerate() {
+            a.validate()
+                .map_err(|reason| NetworkError::BadAltitude { node, reason })?;
+        }
+        let mut edges = Vec::with_capacity(self.edge_count());
+        for e in self.edges() {
+            let iv = match self.measurement(e.a, e.b) {
+                Some(Measurement::Interval(iv)) => iv,
+                _ => [(e.distance - self.eps).max(0.0), e.distance + self.eps],
+            };
+            let (aa, ab) = (altitudes[e.a], altitudes[e.b]);
+            let reason = |reason| NetworkError::InconsistentEdge { a: e.a, b: e.b, reason };
+            let h = horizontal_interval(iv, aa, ab).map_err(reason)?;
+            let edge = Edge {
+                distance: horizontal_estimate(e.distance, aa, ab, h),
+                ..e
+            };
+            edges.push(EdgeSpec::with_bound(edge, EdgeBound::Interval(h)));
+        }
+        let mut net = Self::from_edges_widened(self.len(), self.bound, &edges, 0.0)?;
+        net.ranges = self.ranges.clone();
+        let nodes = NodeAltitude::new(altitudes);
+        let floor_lower = (0..self.len())
+            .map(|q| {
+                self.max_neighbor_lower(q)
+                    .map(|l| horizontal_floor(l, nodes.max_difference(q)))
+            })
+            .collect();
+        net.altitudes = Some(Altitudes {
+            nodes,
+            floor_lower,
+            source: Box::new(spec.clone()),
+        });
+        Ok(net)
+    }
+
     /// The serialized form (edges with a < b, sorted, each with its own
-    /// bound as given).
+    /// bound as given). A network built from altitudes returns its input
+    /// (3-D readings and altitudes), so it is rebuilt the same.
     pub fn to_spec(&self) -> NetworkSpec {
+        if let Some(alt) = &self.altitudes {
+            return (*alt.source).clone();
+        }
         NetworkSpec {
             nodes: self.len(),
             bound: self.bound,
@@ -450,6 +542,7 @@ impl Network {
                 .collect(),
             ranges: self.ranges.clone(),
             error_model: None,
+            altitudes: None,
         }
     }
 
@@ -570,8 +663,13 @@ impl Network {
     /// max over neighbours of the lower end of each edge's interval
     /// (`d̂ − ε` for an edge without its own bound, not clamped). Range
     /// lower bound of the bi-boundary model (eq. 2, per edge); `None` for an
-    /// isolated node.
+    /// isolated node. With altitudes, the 3-D value made horizontal with
+    /// `M_node` ([`crate::altitude::horizontal_floor`]): a bound on the
+    /// horizontal distance of non-neighbours (docs/geometry.md §8).
     pub fn max_neighbor_lower(&self, node: NodeId) -> Option<f64> {
+        if let Some(alt) = &self.altitudes {
+            return *alt.floor_lower.get(node)?;
+        }
         let row = self.try_neighbors(node)?;
         let start = self.offsets[node];
         row.iter()

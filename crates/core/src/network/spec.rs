@@ -219,4 +219,10 @@ pub struct NetworkSpec {
     /// instead of ± eps.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub error_model: Option<crate::error_model::ErrorModel>,
+    /// Each node's altitude with its bound (`"altitudes": [{"h": 12.0,
+    /// "eps": 0.5}, …]`, one per node): the distances are then 3-D readings
+    /// and the network localizes in the horizontal plane
+    /// ([`crate::altitude`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub altitudes: Option<Vec<crate::altitude::Altitude>>,
 }

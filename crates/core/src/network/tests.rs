@@ -344,3 +344,56 @@ fn bad_edge_bounds_name_the_edge() {
         Err(NetworkError::ConflictingBound { index: 1, first: 0 })
     );
 }
+
+/// A 3-D network with altitudes: each edge's interval is the horizontal one
+/// of its 3-D interval (± eps here), the estimate the horizontal reading,
+/// Theorem 1's lower bounds shrink by each node's largest height
+/// difference, and `to_spec` gives the input back.
+#[test]
+fn altitudes_make_the_readings_horizontal() {
+    let json = r#"{"nodes":3,"eps":0.1,"ranges":[12.0,12.0,12.0],
+        "altitudes":[{"h":0.0,"eps":0.2},{"h":6.0,"eps":0.2},{"h":0.0,"eps":0.0}],
+        "edges":[{"a":0,"b":1,"distance":10.0},{"a":0,"b":2,"distance":5.0}]}"#;
+    let spec: NetworkSpec = serde_json::from_str(json).unwrap();
+    let net = Network::from_spec(&spec).unwrap();
+    let Some(Measurement::Interval([lo, hi])) = net.measurement(0, 1) else {
+        panic!("an interval")
+    };
+    // Δh ∈ [5.6, 6.4]: g ∈ [√(9.9² − 6.4²), √(10.1² − 5.6²)].
+    assert!(lo <= (9.9f64 * 9.9 - 6.4 * 6.4).sqrt() && lo > 7.55 - 1e-3);
+    assert!(hi >= (10.1f64 * 10.1 - 5.6 * 5.6).sqrt() && hi < 8.41);
+    assert!((net.distance(0, 1).unwrap() - 8.0).abs() < 1e-12);
+    // M_1 = 6.4 + … : the range Theorem 1 uses is below √(12² − 6.4²).
+    let m1 = 6.4;
+    assert!(net.range(1).unwrap() <= (144.0f64 - m1 * m1).sqrt());
+    // L_0 from the 3-D lower end 9.9 with M_0 = 6.4.
+    assert!(net.max_neighbor_lower(0).unwrap() <= (9.9f64 * 9.9 - 6.4 * 6.4).sqrt());
+    assert_eq!(net.to_spec(), spec);
+    assert_eq!(Network::from_spec(&net.to_spec()).unwrap(), net);
+}
+
+#[test]
+fn bad_altitudes_name_the_node_or_the_edge() {
+    let build = |alt: &str, d: f64| {
+        let json = format!(
+            r#"{{"nodes":2,"eps":0.1,"altitudes":{alt},"edges":[{{"a":0,"b":1,"distance":{d}}}]}}"#
+        );
+        Network::from_spec(&serde_json::from_str(&json).unwrap())
+    };
+    assert!(matches!(
+        build(r#"[{"h":0,"eps":0.1},{"h":1,"eps":-0.5}]"#, 5.0),
+        Err(NetworkError::BadAltitude { node: 1, .. })
+    ));
+    assert!(matches!(
+        build(r#"[{"h":0,"eps":0.1}]"#, 5.0),
+        Err(NetworkError::AltitudeCount { given: 1, nodes: 2 })
+    ));
+    let err = build(r#"[{"h":0,"eps":0.1},{"h":9,"eps":0.1}]"#, 5.0).unwrap_err();
+    assert!(matches!(err, NetworkError::InconsistentEdge { a: 0, b: 1, .. }));
+    assert!(err.to_string().starts_with("edge 0-1: the 3-D reading allows at most 5.1"));
+    // Unknown fields in an altitude are refused.
+    let bad: Result<NetworkSpec, _> = serde_json::from_str(
+        r#"{"nodes":1,"eps":0.1,"altitudes":[{"h":0,"e":0.1}],"edges":[]}"#,
+    );
+    assert!(bad.is_err());
+}
