@@ -3,7 +3,11 @@
 //!
 //! Input: the `NetworkSpec` serde form,
 //! `{"nodes": N, "eps": E, "edges": [{"a": 0, "b": 1, "distance": 20.1}, …]}`
-//! (or `"e_max"` and `"d_max"` instead of `"eps"`). Output: JSON with
+//! (or `"e_max"` and `"d_max"` instead of `"eps"`), optionally with
+//! `"ranges"` (one per node), `"error_model"` and `"altitudes"`
+//! (`[{"h": 12.0, "eps": 0.3}, …]`: the distances are then 3-D and the
+//! network is localized in the horizontal plane; docs/design.md §2a).
+//! Output: JSON with
 //! `params`, per-node `estimate`, `reference`, `provenance` and
 //! `unlocalized_reason`, and `metrics`. Each provenance's `config` is in the
 //! input format of `afala check`, so decisions can be re-checked with

@@ -15,6 +15,13 @@
 //! the Cramér–Rao bound (`afala_sim::accuracy`).
 //! `reference` is `null` for the initial triangle, unlocalized nodes and
 //! nodes a method placed without a side decision.
+//!
+//! Realistic ranging (docs/design.md §2a): `--radius-min RMIN` (per-node
+//! ranges in [RMIN, R], told to the method), `--error-model
+//! constant|affine:A,B`, `--nlos-fraction F --nlos-bias B`,
+//! `--altitude-spread H --altitude-eps E` (2.5-D). With any of them the
+//! report adds `params.radius_min`, `params.ranging` and per-node
+//! `height`; without them it is unchanged.
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -25,6 +32,7 @@ use afala_core::network::NodeId;
 use afala_sim::methods::MethodKind;
 use afala_sim::metrics::flipped_nodes;
 use afala_sim::plot::{NetworkPicture, network_figure};
+use afala_sim::ranging::{AltitudeSpread, LosLaw, Ranging};
 use afala_sim::scenario::DEFAULT_SIDE;
 use afala_sim::simulate::SimulateParams;
 
@@ -76,6 +84,47 @@ pub struct Args {
     /// costs far more than the localization at large n).
     #[arg(long, value_name = "N", default_value_t = afala_sim::instance::DEFAULT_CRLB_MAX_NODES)]
     pub crlb_max_nodes: usize,
+    /// Per-node ranges: each node's range is drawn uniformly from
+    /// [RMIN, radius] and told to the method (neighbours iff
+    /// d ≤ min(r_a, r_b); Theorem 1 uses min(r_q, r_i)).
+    #[arg(long, value_name = "RMIN")]
+    pub radius_min: Option<f64>,
+    /// Line-of-sight error law: `constant` (|e| ≤ e_max, the paper's) or
+    /// `affine:A,B` (|e| ≤ A + B·d, 0 ≤ B < 1). The error is a Gaussian of
+    /// σ(d) = bound(d)·δ/e_max clipped to ±bound(d); the method is told
+    /// the model (docs/design.md §2a).
+    #[arg(long, value_name = "constant|affine:A,B", default_value = "constant", value_parser = parse_law)]
+    pub error_model: LosLaw,
+    /// Fraction of the links that are non-line-of-sight (read long).
+    #[arg(long, value_name = "F", default_value_t = 0.0)]
+    pub nlos_fraction: f64,
+    /// Largest NLOS bias b_nlos: an NLOS link reads long by a bias uniform
+    /// in [0, b_nlos]; every link is told this allowance (never short).
+    #[arg(long, value_name = "B", default_value_t = 0.0)]
+    pub nlos_bias: f64,
+    /// UAVs at different heights: true heights uniform in [0, H]; links and
+    /// readings are 3-D, localization is horizontal (2.5-D).
+    #[arg(long, value_name = "H")]
+    pub altitude_spread: Option<f64>,
+    /// Barometer error bound E: each altitude is read within ±E (uniform),
+    /// and the method is told E. Needs --altitude-spread.
+    #[arg(long, value_name = "E", requires = "altitude_spread")]
+    pub altitude_eps: Option<f64>,
+}
+
+/// `constant` or `affine:A,B`.
+fn parse_law(s: &str) -> Result<LosLaw, String> {
+    if s == "constant" {
+        return Ok(LosLaw::Constant);
+    }
+    let usage = || format!("{s:?}: expected `constant` or `affine:A,B` (e.g. affine:0.1,0.01)");
+    let rest = s.strip_prefix("affine:").ok_or_else(usage)?;
+    let (a, b) = rest.split_once(',').ok_or_else(usage)?;
+    let num = |t: &str| t.trim().parse::<f64>().map_err(|_| usage());
+    Ok(LosLaw::Affine {
+        a: num(a)?,
+        b: num(b)?,
+    })
 }
 
 /// Runs `afala simulate`.
@@ -92,6 +141,16 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         side: args.side,
         refine: args.refine.mode(),
         crlb_max_nodes: args.crlb_max_nodes,
+        radius_min: args.radius_min,
+        ranging: Ranging {
+            law: args.error_model,
+            nlos_fraction: args.nlos_fraction,
+            nlos_bias: args.nlos_bias,
+            altitude: args.altitude_spread.map(|spread| AltitudeSpread {
+                spread,
+                eps: args.altitude_eps.unwrap_or(0.0),
+            }),
+        },
     };
     let sim = params.run().map_err(|e| e.to_string())?;
     let json = serde_json::to_string(&sim.report()).map_err(|e| e.to_string())?;

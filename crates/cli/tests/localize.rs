@@ -86,3 +86,69 @@ fn bad_input_names_the_item() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("triangle"));
 }
+
+/// `"ranges"` and `"altitudes"` are accepted (a 2.5-D network of exact 3-D
+/// readings localizes without flips), and their bad values name the item.
+#[test]
+fn ranges_and_altitudes_are_accepted_and_checked() {
+    // A 4×4 grid of spacing 6 at heights alternating 0 and 3.
+    let pos: Vec<[f64; 3]> = (0..16)
+        .map(|k| {
+            [
+                6.0 * (k % 4) as f64,
+                6.0 * (k / 4) as f64,
+                3.0 * (k % 2) as f64,
+            ]
+        })
+        .collect();
+    let mut edges = Vec::new();
+    for a in 0..16 {
+        for b in a + 1..16 {
+            let d = ((pos[a][0] - pos[b][0]).powi(2)
+                + (pos[a][1] - pos[b][1]).powi(2)
+                + (pos[a][2] - pos[b][2]).powi(2))
+            .sqrt();
+            if d <= 13.0 {
+                edges.push(format!(r#"{{"a":{a},"b":{b},"distance":{d}}}"#));
+            }
+        }
+    }
+    let alts: Vec<String> = pos
+        .iter()
+        .map(|p| format!(r#"{{"h":{},"eps":0.1}}"#, p[2]))
+        .collect();
+    let net = |alts: &str| {
+        format!(
+            r#"{{"nodes":16,"eps":0.05,"ranges":[{}],"altitudes":[{alts}],"edges":[{}]}}"#,
+            vec!["13.0"; 16].join(","),
+            edges.join(",")
+        )
+    };
+    let out = localize(&net(&alts.join(",")), &[]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(v["metrics"]["localized"].as_u64().unwrap() >= 10);
+    let mut bad = alts.clone();
+    bad[5] = r#"{"h":0,"eps":-1}"#.to_string();
+    for (input, needle) in [
+        (net(&bad.join(",")), "node 5"),
+        (net(&alts[..15].join(",")), "altitudes has 15 entries"),
+        (
+            r#"{"nodes":2,"eps":0.1,"altitudes":[{"h":0,"eps":0.1},{"h":9,"eps":0.1}],"edges":[{"a":0,"b":1,"distance":5}]}"#.to_string(),
+            "edge 0-1",
+        ),
+        (
+            r#"{"nodes":2,"eps":0.1,"edges":[{"a":0,"b":1,"distance":5,"interval":[6,4]}]}"#.to_string(),
+            "lower end exceeds",
+        ),
+    ] {
+        let out = localize(&input, &[]);
+        assert_eq!(out.status.code(), Some(2), "{input}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(needle), "{needle}: {err}");
+    }
+}

@@ -163,3 +163,55 @@ fn sweep_ci_sized_fig6() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The ranging flags: reported in `params`, heights per node, the bound
+/// absent with its reason under NLOS, no flips; bad values name the flag.
+#[test]
+fn simulate_with_realistic_ranging() {
+    let v = simulate(&[
+        "--radius-min",
+        "20",
+        "--error-model",
+        "affine:0.1,0.01",
+        "--nlos-fraction",
+        "0.2",
+        "--nlos-bias",
+        "1",
+        "--altitude-spread",
+        "8",
+        "--altitude-eps",
+        "0.3",
+    ]);
+    let p = &v["params"];
+    assert_eq!(p["radius_min"], 20.0);
+    assert_eq!(p["ranging"]["law"]["affine"]["b"], 0.01);
+    assert_eq!(p["ranging"]["altitude"]["eps"], 0.3);
+    assert!(v["nodes"][0]["height"].as_f64().unwrap() <= 8.0);
+    assert_eq!(v["metrics"]["flips"], 0);
+    assert_eq!(v["metrics"]["crlb_absent"], "altitudes");
+    let nlos = simulate(&["--nlos-fraction", "0.2", "--nlos-bias", "1"]);
+    assert_eq!(nlos["metrics"]["crlb_absent"], "biased_errors");
+    let affine = simulate(&["--error-model", "affine:0.1,0.01"]);
+    assert!(affine["metrics"]["crlb"].as_f64().is_some());
+    for (flags, needle) in [
+        (vec!["--error-model", "affine:0.1"], "affine:A,B"),
+        (vec!["--error-model", "affine:0.1,1.5"], "error-model b"),
+        (vec!["--nlos-fraction", "2"], "nlos-fraction"),
+        (vec!["--radius-min", "40"], "radius-min"),
+        (
+            vec!["--altitude-spread", "5", "--altitude-eps=-1"],
+            "altitude-eps",
+        ),
+    ] {
+        let out = afala()
+            .args([
+                "simulate", "--nodes", "30", "--radius", "30", "--delta", "0.2",
+            ])
+            .args(&flags)
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2), "{flags:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(needle), "{flags:?}: {err}");
+    }
+}

@@ -160,7 +160,7 @@ pub fn height_difference(a: Altitude, b: Altitude) -> [f64; 2] {
 /// assert_eq!(horizontal_floor(2.0, 3.0), 0.0);
 /// ```
 pub fn horizontal_floor(d: f64, m: f64) -> f64 {
-    if !(d > 0.0) {
+    if d.is_nan() || d <= 0.0 {
         return d.max(0.0);
     }
     // Squares rounded down / up by 2u each, the difference by u, the root
@@ -316,7 +316,10 @@ mod tests {
             horizontal_interval([1.0, 2.0], ok, neg),
             Err(AltitudeError::BadEps(MeasurementError::Negative(_)))
         ));
-        let nan = Altitude { h: f64::NAN, eps: 0.1 };
+        let nan = Altitude {
+            h: f64::NAN,
+            eps: 0.1,
+        };
         assert!(matches!(
             horizontal_interval([1.0, 2.0], nan, ok),
             Err(AltitudeError::BadHeight(_))

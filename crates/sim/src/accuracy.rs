@@ -31,7 +31,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use afala_core::crlb::{CrlbError, crlb};
+use afala_core::crlb::{CrlbError, crlb, crlb_per_link};
 use afala_core::methods::{Outcome, Point};
 use afala_core::network::{Network, NodeId};
 use afala_core::solve::rigidity::rigid_closure;
@@ -53,6 +53,25 @@ pub enum CrlbAbsent {
     ExactMeasurements,
     /// The network is larger than the limit given for the bound.
     TooLarge,
+    /// NLOS links read long by a bias: the errors are biased and not
+    /// Gaussian, and the Gaussian bound of the model does not apply.
+    BiasedErrors,
+    /// The horizontal distances come from 3-D readings and altitudes whose
+    /// errors are shared by every link of a node: no independent per-link
+    /// variance, so this bound is not the right one.
+    Altitudes,
+}
+
+/// The measurement noise the bound is computed for.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Noise {
+    /// One variance σ² for every link.
+    Common(f64),
+    /// σ² of each link, in [`Network::edges`] order (an error growing with
+    /// distance).
+    PerLink(Vec<f64>),
+    /// No bound is defined under this model, and why.
+    Absent(CrlbAbsent),
 }
 
 /// The fit-based accuracy of one run (see the module docs).
@@ -80,6 +99,15 @@ pub struct Accuracy {
     pub ratio: Option<f64>,
 }
 
+/// The reason a bound could not be computed.
+fn absent(e: CrlbError) -> CrlbAbsent {
+    match e {
+        CrlbError::TooSmall => CrlbAbsent::TooFewRigidNodes,
+        CrlbError::Variance(_) => CrlbAbsent::ExactMeasurements,
+        _ => CrlbAbsent::NotRigid,
+    }
+}
+
 /// Computes the accuracy of `outcome` against `truth`; `variance` is σ² of
 /// one measured distance; the bound is skipped (`TooLarge`) above
 /// `crlb_max_nodes` rigid nodes.
@@ -88,6 +116,26 @@ pub fn accuracy(
     network: &Network,
     outcome: &Outcome,
     variance: f64,
+    gross_threshold: f64,
+    crlb_max_nodes: usize,
+) -> Accuracy {
+    accuracy_with(
+        truth,
+        network,
+        outcome,
+        &Noise::Common(variance),
+        gross_threshold,
+        crlb_max_nodes,
+    )
+}
+
+/// [`accuracy`] under any [`Noise`]: the bound with per-link variances, or
+/// absent with the model's reason.
+pub fn accuracy_with(
+    truth: &[Point],
+    network: &Network,
+    outcome: &Outcome,
+    noise: &Noise,
     gross_threshold: f64,
     crlb_max_nodes: usize,
 ) -> Accuracy {
@@ -117,18 +165,15 @@ pub fn accuracy(
     let rigid = rigid_closure(network, &placed, outcome.initial);
     acc.rigid = rigid.iter().filter(|&&r| r).count();
     let links: Vec<(NodeId, NodeId)> = network.edges().map(|e| (e.a, e.b)).collect();
-    let bound = if acc.rigid < 3 {
-        Err(CrlbAbsent::TooFewRigidNodes)
-    } else if variance.is_nan() || variance <= 0.0 {
-        Err(CrlbAbsent::ExactMeasurements)
-    } else if acc.rigid > crlb_max_nodes {
-        Err(CrlbAbsent::TooLarge)
-    } else {
-        crlb(truth, &links, &rigid, variance).map_err(|e| match e {
-            CrlbError::TooSmall => CrlbAbsent::TooFewRigidNodes,
-            CrlbError::Variance(_) => CrlbAbsent::ExactMeasurements,
-            _ => CrlbAbsent::NotRigid,
-        })
+    let exact = |v: f64| v.is_nan() || v <= 0.0;
+    let bound = match noise {
+        _ if acc.rigid < 3 => Err(CrlbAbsent::TooFewRigidNodes),
+        Noise::Absent(why) => Err(*why),
+        Noise::Common(v) if exact(*v) => Err(CrlbAbsent::ExactMeasurements),
+        Noise::PerLink(v) if v.iter().all(|&v| exact(v)) => Err(CrlbAbsent::ExactMeasurements),
+        _ if acc.rigid > crlb_max_nodes => Err(CrlbAbsent::TooLarge),
+        Noise::Common(v) => crlb(truth, &links, &rigid, *v).map_err(absent),
+        Noise::PerLink(v) => crlb_per_link(truth, &links, v, &rigid).map_err(absent),
     };
     match bound {
         Ok(b) => {

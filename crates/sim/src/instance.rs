@@ -13,18 +13,19 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use afala_core::methods::{InitialTriangle, Method, Outcome, Point, TriangleChoice};
-use afala_core::network::{Edge, ErrorBound, Network};
+use afala_core::network::{Edge, EdgeSpec, ErrorBound, Network, NetworkSpec};
 
 use crate::SimError;
 use afala_core::crlb::ErrorVariance;
 use afala_core::localizer::Refinement;
 
-use crate::accuracy::accuracy;
+use crate::accuracy::{CrlbAbsent, Noise, accuracy_with};
 use crate::align::RigidMotion;
 use crate::measurement::MeasurementModel;
 use crate::methods::MethodKind;
 use crate::metrics::{Metrics, evaluate};
 use crate::motion::MotionModel;
+use crate::ranging::{NoVariance, Ranging};
 use crate::scenario::{DEFAULT_SIDE, Ranges, Scenario};
 
 /// Above this many rigid nodes the bound is skipped (reported as
@@ -46,6 +47,13 @@ pub struct InstanceConfig {
     pub e_max: Option<f64>,
     /// Largest motion per time unit.
     pub d_max: f64,
+    /// Ranging beyond the paper's model: distance-dependent error, NLOS
+    /// links, altitudes ([`crate::ranging`]); the default is the paper's.
+    #[serde(default, skip_serializing_if = "Ranging::is_paper")]
+    pub ranging: Ranging,
+    /// Tell the method each node's range (`"ranges"`, used by Theorem 1).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub tell_ranges: bool,
 }
 
 impl InstanceConfig {
@@ -59,6 +67,8 @@ impl InstanceConfig {
             delta,
             e_max: None,
             d_max: 0.0,
+            ranging: Ranging::default(),
+            tell_ranges: false,
         }
     }
 
@@ -89,6 +99,8 @@ pub struct Instance {
     pub scenario: Scenario,
     /// The measured network the methods see.
     pub network: Network,
+    /// True heights, for an instance with altitudes.
+    pub heights: Option<Vec<f64>>,
     /// The Cramér–Rao bound is computed up to this many rigid nodes
     /// (default [`DEFAULT_CRLB_MAX_NODES`]; its cost, the selected inverse
     /// of a simplicial Cholesky factor, grows much faster than the
@@ -127,6 +139,9 @@ impl Instance {
     /// # Errors
     /// [`SimError::BadParameter`] for parameters out of range.
     pub fn generate(config: &InstanceConfig, seed: u64) -> Result<Self, SimError> {
+        if !(config.ranging.is_paper() && !config.tell_ranges) {
+            return Self::generate_ranging(config, seed);
+        }
         let measurement = MeasurementModel::with_clip(config.delta, config.e_max())?;
         let motion = MotionModel::new(config.d_max)?;
         let scenario = Scenario::generate(
@@ -158,9 +173,106 @@ impl Instance {
             seed,
             scenario,
             network,
+            heights: None,
             crlb_max_nodes: DEFAULT_CRLB_MAX_NODES,
             refinement: Refinement::default(),
         })
+    }
+
+    /// [`Instance::generate`] with a [`Ranging`] model or told ranges: the
+    /// readings drawn from the model, the network told the same model
+    /// (its `error_model`, `ranges`, `altitudes`).
+    fn generate_ranging(config: &InstanceConfig, seed: u64) -> Result<Self, SimError> {
+        let ranging = config.ranging;
+        ranging.validate()?;
+        // Checks δ and e_max by name.
+        MeasurementModel::with_clip(config.delta, config.e_max())?;
+        let motion = MotionModel::new(config.d_max)?;
+        let scenario = Scenario::generate(
+            config.nodes,
+            config.side,
+            &config.ranges,
+            &mut stream(seed, 0),
+        )?;
+        let (mut err_rng, mut mot_rng) = (stream(seed, 1), stream(seed, 2));
+        let mut nlos_rng = stream(seed, 3);
+        let (heights, altitudes) = match ranging.altitude {
+            Some(alt) => {
+                let (z, told) = Ranging::heights(alt, config.nodes, &mut stream(seed, 4));
+                (Some(z), Some(told))
+            }
+            None => (None, None),
+        };
+        let mut edges = Vec::new();
+        for (a, b, g) in scenario.links() {
+            // Links by 3-D distance when the nodes fly at different heights.
+            let d = match &heights {
+                Some(z) => g.hypot(z[a] - z[b]),
+                None => g,
+            };
+            if d > scenario.ranges[a].min(scenario.ranges[b]) {
+                continue;
+            }
+            let m = motion.perturbation(&mut mot_rng);
+            // The error law applies to the distance when it was measured.
+            let at_measurement = (d + m).abs();
+            let distance = ranging.read(
+                at_measurement,
+                (config.delta, config.e_max()),
+                &mut err_rng,
+                &mut nlos_rng,
+            )?;
+            edges.push(EdgeSpec::from(Edge { a, b, distance }));
+        }
+        let spec = NetworkSpec {
+            nodes: config.nodes,
+            bound: ErrorBound::Motion {
+                e_max: config.e_max(),
+                d_max: config.d_max,
+            },
+            edges,
+            ranges: config.tell_ranges.then(|| scenario.ranges.clone()),
+            error_model: ranging.error_model(config.e_max()),
+            altitudes,
+        };
+        let network = Network::from_spec(&spec)?;
+        Ok(Self {
+            config: config.clone(),
+            seed,
+            scenario,
+            network,
+            heights,
+            crlb_max_nodes: DEFAULT_CRLB_MAX_NODES,
+            refinement: Refinement::default(),
+        })
+    }
+
+    /// The error variance of each link, in [`Network::edges`] order, or why
+    /// there is none ([`Noise`]).
+    pub fn noise(&self) -> Noise {
+        let r = &self.config.ranging;
+        match (r.no_variance(), r.law) {
+            (Some(NoVariance::Altitudes), _) => Noise::Absent(CrlbAbsent::Altitudes),
+            (Some(NoVariance::Biased), _) => Noise::Absent(CrlbAbsent::BiasedErrors),
+            (None, crate::ranging::LosLaw::Constant) => Noise::Common(self.variance()),
+            (None, crate::ranging::LosLaw::Affine { .. }) => {
+                let (delta, e_max) = (self.config.delta, self.config.e_max());
+                Noise::PerLink(
+                    self.network
+                        .edges()
+                        .map(|e| {
+                            let d = self.scenario.distance(e.a, e.b);
+                            ErrorVariance::new(
+                                r.sigma(d, delta, e_max),
+                                r.los_bound(d, e_max),
+                                self.config.d_max,
+                            )
+                            .map_or(0.0, |v| v.total())
+                        })
+                        .collect(),
+                )
+            }
+        }
     }
 
     /// σ² of one measured distance under this instance's error model: the
@@ -231,11 +343,11 @@ impl Instance {
             &aligned,
             self.config.radius() / 2.0,
         );
-        metrics.accuracy = accuracy(
+        metrics.accuracy = accuracy_with(
             truth,
             &self.network,
             &outcome,
-            self.variance(),
+            &self.noise(),
             self.config.radius() / 2.0,
             self.crlb_max_nodes,
         );

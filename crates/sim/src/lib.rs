@@ -35,6 +35,7 @@ pub mod metrics;
 pub mod motion;
 #[cfg(feature = "plot")]
 pub mod plot;
+pub mod ranging;
 pub mod scenario;
 pub mod seed;
 pub mod simulate;

@@ -27,6 +27,7 @@ use crate::SimError;
 use crate::accuracy::CrlbAbsent;
 use crate::instance::{Instance, InstanceConfig, Run};
 use crate::methods::MethodKind;
+use crate::ranging::Ranging;
 use crate::scenario::{DEFAULT_SIDE, Ranges};
 
 /// The parameters of `afala simulate` (same names, same defaults).
@@ -54,6 +55,14 @@ pub struct SimulateParams {
     pub refine: Refinement,
     /// Largest rigid subgraph whose Cramér–Rao bound is computed.
     pub crlb_max_nodes: usize,
+    /// Per-node ranges uniform in `[radius_min, radius]`, told to the
+    /// method (`None`: every node has range `radius`).
+    #[serde(default)]
+    pub radius_min: Option<f64>,
+    /// Error law, NLOS links and altitudes ([`crate::ranging`]; the
+    /// default is the paper's model).
+    #[serde(default)]
+    pub ranging: Ranging,
 }
 
 impl SimulateParams {
@@ -73,6 +82,8 @@ impl SimulateParams {
             side: DEFAULT_SIDE,
             refine: Refinement::default(),
             crlb_max_nodes: crate::instance::DEFAULT_CRLB_MAX_NODES,
+            radius_min: None,
+            ranging: Ranging::default(),
         }
     }
 
@@ -81,10 +92,18 @@ impl SimulateParams {
         InstanceConfig {
             nodes: self.nodes,
             side: self.side,
-            ranges: Ranges::Common(self.radius),
+            ranges: match self.radius_min {
+                Some(min) => Ranges::Uniform {
+                    min,
+                    max: self.radius,
+                },
+                None => Ranges::Common(self.radius),
+            },
             delta: self.delta,
             e_max: self.epsilon,
             d_max: self.dmax,
+            ranging: self.ranging,
+            tell_ranges: self.radius_min.is_some(),
         }
     }
 
@@ -94,6 +113,15 @@ impl SimulateParams {
     /// [`SimError::BadParameter`] naming a parameter out of range, or
     /// [`SimError::Method`] when the method cannot start.
     pub fn run(&self) -> Result<Simulation, SimError> {
+        if let Some(min) = self.radius_min
+            && !(min.is_finite() && min > 0.0 && min <= self.radius)
+        {
+            return Err(crate::bad(
+                "radius-min",
+                min,
+                "must be a finite number in (0, radius]",
+            ));
+        }
         let mut instance = Instance::generate(&self.config(), self.seed)?;
         instance.refinement = self.refine;
         instance.crlb_max_nodes = self.crlb_max_nodes;
@@ -155,6 +183,12 @@ pub struct SimParamsReport {
     pub initial: [NodeId; 3],
     /// Measured links.
     pub links: usize,
+    /// Smallest per-node range, when ranges were drawn.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub radius_min: Option<f64>,
+    /// The ranging model, when not the paper's.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ranging: Option<Ranging>,
 }
 
 /// One node of the simulate report.
@@ -164,6 +198,9 @@ pub struct SimNodeReport {
     pub id: NodeId,
     /// True position.
     pub truth: Point,
+    /// True height, for a simulation with altitudes.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub height: Option<f64>,
     /// Estimate in the truth frame, `null` when unlocalized.
     pub estimate: Option<Point>,
     /// The reference that decided its side.
@@ -233,11 +270,14 @@ impl Simulation {
                 side: p.side,
                 initial: self.run.outcome.initial,
                 links: self.instance.network.edge_count(),
+                radius_min: p.radius_min,
+                ranging: (!p.ranging.is_paper()).then_some(p.ranging),
             },
             nodes: (0..truth.len())
                 .map(|i| SimNodeReport {
                     id: i,
                     truth: truth[i],
+                    height: self.instance.heights.as_ref().map(|z| z[i]),
                     estimate: self.run.aligned[i],
                     reference: self.run.outcome.references[i],
                 })

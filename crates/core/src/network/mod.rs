@@ -498,7 +498,11 @@ impl Network {
                 _ => [(e.distance - self.eps).max(0.0), e.distance + self.eps],
             };
             let (aa, ab) = (altitudes[e.a], altitudes[e.b]);
-            let reason = |reason| NetworkError::InconsistentEdge { a: e.a, b: e.b, reason };
+            let reason = |reason| NetworkError::InconsistentEdge {
+                a: e.a,
+                b: e.b,
+                reason,
+            };
             let h = horizontal_interval(iv, aa, ab).map_err(reason)?;
             let edge = Edge {
                 distance: horizontal_estimate(e.distance, aa, ab, h),

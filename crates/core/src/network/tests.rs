@@ -389,11 +389,16 @@ fn bad_altitudes_name_the_node_or_the_edge() {
         Err(NetworkError::AltitudeCount { given: 1, nodes: 2 })
     ));
     let err = build(r#"[{"h":0,"eps":0.1},{"h":9,"eps":0.1}]"#, 5.0).unwrap_err();
-    assert!(matches!(err, NetworkError::InconsistentEdge { a: 0, b: 1, .. }));
-    assert!(err.to_string().starts_with("edge 0-1: the 3-D reading allows at most 5.1"));
-    // Unknown fields in an altitude are refused.
-    let bad: Result<NetworkSpec, _> = serde_json::from_str(
-        r#"{"nodes":1,"eps":0.1,"altitudes":[{"h":0,"e":0.1}],"edges":[]}"#,
+    assert!(matches!(
+        err,
+        NetworkError::InconsistentEdge { a: 0, b: 1, .. }
+    ));
+    assert!(
+        err.to_string()
+            .starts_with("edge 0-1: the 3-D reading allows at most 5.1")
     );
+    // Unknown fields in an altitude are refused.
+    let bad: Result<NetworkSpec, _> =
+        serde_json::from_str(r#"{"nodes":1,"eps":0.1,"altitudes":[{"h":0,"e":0.1}],"edges":[]}"#);
     assert!(bad.is_err());
 }
