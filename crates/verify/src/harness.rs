@@ -11,9 +11,9 @@ use afala_core::check::answer_line;
 use afala_core::criterion::{Criterion, Exact, Grid};
 use afala_core::localizer::{Localizer, NodeStatus};
 use afala_core::methods::{InitialTriangle, TriangleChoice};
-use afala_core::network::{Edge, Network, NetworkSpec};
-use afala_core::{LocalConfig, ThirdConstraint};
-use afala_geom::{DistanceBounds, MAX_VALUE, Region, Ring, Side, SweptRing, Tolerance};
+use afala_core::network::{Edge, EdgeBound, EdgeSpec, ErrorBound, Network, NetworkSpec};
+use afala_core::{LocalConfig, Measurement, ThirdConstraint};
+use afala_geom::{Band, DistanceBounds, MAX_VALUE, Region, Ring, Side, SweptRing, Tolerance};
 
 /// Above [`MAX_VALUE`] squared distances come near f64 overflow
 /// (√f64::MAX ≈ 1.3e154). The constructors reject such inputs (finding 1
@@ -113,13 +113,34 @@ impl<'a> Floats<'a> {
 
 /// (ii) Region construction and bounds from arbitrary f64s: no panic;
 /// whenever bounds are reported they are ordered, finite and symmetric in
-/// their arguments up to rounding, and mirroring preserves them.
+/// their arguments up to rounding, and mirroring preserves them. In
+/// interval mode (the first byte's `/ 3` is odd) every distance is an
+/// asymmetric band `[d − |a|, d + |b|]` (issue 14) and the configuration
+/// spells each field as an interval.
 pub fn region_bounds(data: &[u8]) {
     let (v, tolerance) = region_inputs(data);
+    let intervals = data.first().is_some_and(|b| (b / 3) % 2 == 1);
     let (eps, s_lo, s_hi) = (v[0], v[1], v[1] + v[2].abs());
+    // The asymmetric offsets, read after the nine values.
+    let mut more = Floats::new(data);
+    let off: Vec<f64> = (0..13).map(|_| more.next_f64()).skip(9).collect();
+    let band = |d: f64, below: f64, above: f64| {
+        if intervals {
+            Band::between((d - below.abs()).max(0.0), d + above.abs())
+        } else {
+            Band::around(d, eps)
+        }
+    };
     let build = |d_o: f64, d_p: f64, side: Side| -> Option<Region> {
-        let ring = Ring::new([0.0, 0.0], d_o, eps).ok()?;
-        let swept = SweptRing::new(s_lo, s_hi, d_p, eps).ok()?;
+        let ring = Ring::with_band([0.0, 0.0], band(d_o, off[0], off[1]).ok()?).ok()?;
+        let swept = if intervals {
+            SweptRing::over(
+                Band::between(s_lo, s_hi).ok()?,
+                band(d_p, off[2], off[3]).ok()?,
+            )
+        } else {
+            SweptRing::new(s_lo, s_hi, d_p, eps).ok()?
+        };
         Region::new(&ring, &swept, side, tolerance).ok()
     };
     let a = build(v[3], v[4], Side::Upper);
@@ -161,7 +182,30 @@ pub fn region_bounds(data: &[u8]) {
     } else {
         ThirdConstraint::RangeLower(v[8])
     };
-    if let Ok(cfg) = LocalConfig::new(eps, v[1], v[3], v[4], v[5], v[6], third) {
+    let cfg = if intervals {
+        let iv = |d: f64, below: f64, above: f64| {
+            Measurement::Interval([d - below.abs(), d + above.abs()])
+        };
+        let third = match third {
+            ThirdConstraint::Measured(Measurement::Reading(d)) => {
+                ThirdConstraint::Measured(iv(d, off[1], off[2]))
+            }
+            t => t,
+        };
+        let fields = [
+            Measurement::Interval([s_lo, s_hi]),
+            iv(v[3], off[0], off[1]),
+            iv(v[4], off[2], off[3]),
+            Measurement::Reading(v[5]),
+            iv(v[6], off[3], off[0]),
+        ];
+        // `eps` left out when it is not a valid bound: the readings then
+        // need it and the configuration is rejected, by name.
+        LocalConfig::from_measurements((eps >= 0.0).then_some(eps), fields, third)
+    } else {
+        LocalConfig::new(eps, v[1], v[3], v[4], v[5], v[6], third)
+    };
+    if let Ok(cfg) = cfg {
         for criterion in [&Exact::default() as &dyn Criterion, &Grid] {
             if let Ok(d) = criterion.decide(&cfg) {
                 for b in [d.same, d.opposite].into_iter().flatten() {
@@ -175,51 +219,74 @@ pub fn region_bounds(data: &[u8]) {
 /// (iii) Network input plus localization. The first byte picks the mode:
 /// even — the rest is `NetworkSpec` JSON; odd — a small network built from
 /// the bytes (node count, ε, edges with distances), which reaches the
-/// localizer far more often than random JSON does. No panic; a localized
-/// node has a finite estimate and its recorded configuration matches the
-/// network.
+/// localizer far more often than random JSON does; with bit 1 also set,
+/// each edge reads a tag and may carry its own bound (`eps`, `below`/
+/// `above` or an interval, issue 14). No panic; a localized node has a
+/// finite estimate and its recorded configuration matches the network.
 pub fn network(data: &[u8]) {
-    let Some((&mode, rest)) = data.split_first() else {
+    let Some((net, mode)) = network_input(data) else {
         return;
     };
+    network_properties(&net, mode);
+}
+
+/// The network [`network`] builds from `data`, with the mode byte; `None`
+/// when the input is rejected (which must not panic either).
+pub fn network_input(data: &[u8]) -> Option<(Network, u8)> {
+    let (&mode, rest) = data.split_first()?;
     let net = if mode % 2 == 0 {
-        let Ok(text) = std::str::from_utf8(rest) else {
-            return;
-        };
-        let Ok(spec) = serde_json::from_str::<NetworkSpec>(text) else {
-            return;
-        };
+        let text = std::str::from_utf8(rest).ok()?;
+        let spec = serde_json::from_str::<NetworkSpec>(text).ok()?;
         // Huge node counts are valid (up to 2^24) but make every run slow;
         // the constructor's own limit is exercised by the JSON below it.
         if spec.nodes > 4096 {
             let _ = Network::from_spec(&spec);
-            return;
+            return None;
         }
-        match Network::from_spec(&spec) {
-            Ok(n) => n,
-            Err(_) => return,
-        }
+        Network::from_spec(&spec).ok()?
     } else {
+        let own_bounds = mode & 2 != 0;
         let mut f = Floats::new(rest);
         let nodes = (f.next_f64().abs() as usize % 24).max(1);
         let eps = f.next_f64();
         let mut edges = Vec::new();
         while let Some(pair) = f.take(2) {
             let (a, b) = (usize::from(pair[0]) % nodes, usize::from(pair[1]) % nodes);
-            edges.push(Edge {
+            let edge = Edge {
                 a,
                 b,
                 distance: f.next_f64(),
+            };
+            let tag = if own_bounds {
+                f.take(1).map_or(0, |t| t[0] % 4)
+            } else {
+                0
+            };
+            edges.push(match tag {
+                1 => EdgeSpec::with_bound(edge, EdgeBound::Eps(f.next_f64())),
+                2 => EdgeSpec::with_bound(
+                    edge,
+                    EdgeBound::Skewed {
+                        below: f.next_f64(),
+                        above: f.next_f64(),
+                    },
+                ),
+                3 => {
+                    let lo = f.next_f64();
+                    EdgeSpec::with_bound(edge, EdgeBound::Interval([lo, lo + f.next_f64()]))
+                }
+                _ => EdgeSpec::from(edge),
             });
             if edges.len() > 200 {
                 break;
             }
         }
-        match Network::new(nodes, eps, &edges) {
-            Ok(n) => n,
-            Err(_) => return,
-        }
+        Network::from_edges(nodes, ErrorBound::Eps { eps }, &edges).ok()?
     };
+    Some((net, mode))
+}
+
+fn network_properties(net: &Network, mode: u8) {
     let spec = net.to_spec();
     let text = serde_json::to_string(&spec).expect("encodes");
     let back: NetworkSpec = serde_json::from_str(&text).expect("decodes");
@@ -227,10 +294,10 @@ pub fn network(data: &[u8]) {
     // `float_roundtrip`).
     assert_eq!(
         Network::from_spec(&back).as_ref(),
-        Ok(&net),
+        Ok(net),
         "spec round trip"
     );
-    let bb = afala_core::bi_boundary::BiBoundary::new(&net);
+    let bb = afala_core::bi_boundary::BiBoundary::new(net);
     for initial in [
         InitialTriangle::Choose {
             choice: TriangleChoice::Random,
@@ -244,7 +311,7 @@ pub fn network(data: &[u8]) {
         },
         InitialTriangle::Given([0, 1, 2]),
     ] {
-        let Ok(loc) = Localizer::default().localize(&net, initial) else {
+        let Ok(loc) = Localizer::default().localize(net, initial) else {
             continue;
         };
         for (i, s) in loc.status.iter().enumerate() {
@@ -259,7 +326,7 @@ pub fn network(data: &[u8]) {
                 NodeStatus::Unlocalized(_) => assert!(loc.estimates[i].is_none()),
             }
             if let NodeStatus::Localized(p) = s {
-                assert!(p.matches_network(&net, &bb, i), "provenance of {i}");
+                assert!(p.matches_network(net, &bb, i), "provenance of {i}");
             }
         }
     }

@@ -10,7 +10,9 @@
 //! `ε = e_max + d_max` (Lemmas 1–2).
 
 use afala_core::methods::Point;
-use afala_core::network::{Edge, EdgeBound, EdgeSpec, ErrorBound, Network, NetworkError};
+use afala_core::network::{
+    Edge, EdgeBound, EdgeSpec, ErrorBound, Network, NetworkError, NetworkSpec, NodeId,
+};
 use afala_core::point::dist;
 use rand::{Rng, RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -33,6 +35,26 @@ pub enum ErrorModel {
         /// δ / ε.
         delta_share: f64,
         /// Pin both parts at their bounds.
+        pinned: bool,
+    },
+    /// Each edge with its own bound (issue 14): the ±ε network re-measured
+    /// by [`TrueNetwork::with_edge_bounds`], asymmetric bounds up to 2ε on
+    /// either side and a fraction `nlos` of links reading long by up to 2ε.
+    EdgeBounds {
+        /// Fraction of NLOS links.
+        nlos: f64,
+    },
+    /// The affine law `|e| ≤ a + b·d` with `a = a_share·ε`, plus a fraction
+    /// `nlos` of links reading long by up to 2ε, told to the network as its
+    /// `"error_model"` (so every edge is the interval the model derives).
+    Affine {
+        /// a / ε.
+        a_share: f64,
+        /// The proportional part b (< 1).
+        b: f64,
+        /// Fraction of NLOS links.
+        nlos: f64,
+        /// Pin the LOS error at ±(a + b·d) and the bias at 0 or 2ε.
         pinned: bool,
     },
 }
@@ -71,11 +93,32 @@ pub struct TrueNetwork {
     pub ranges: Vec<f64>,
     /// The measured network.
     pub network: Network,
-    /// Largest |d̂ − d| over the edges (≤ ε).
+    /// Largest |d̂ − d| over the edges as first drawn (≤ ε for the ±ε
+    /// models; [`ErrorModel::Affine`] and [`ErrorModel::EdgeBounds`] are
+    /// checked against their own intervals by
+    /// [`TrueNetwork::outside_bounds`]).
     pub max_error: f64,
 }
 
 impl TrueNetwork {
+    /// The edges whose stated interval misses the true distance by more
+    /// than `slack` (the generator's own check: empty for every model).
+    pub fn outside_bounds(&self, slack: f64) -> Vec<(NodeId, NodeId, f64, [f64; 2])> {
+        let net = &self.network;
+        net.edges()
+            .filter_map(|e| {
+                let d = dist(self.positions[e.a], self.positions[e.b]);
+                // An edge without a usable band counts as outside.
+                let band = net
+                    .measurement(e.a, e.b)
+                    .and_then(|m| m.band(Some(net.eps())).ok());
+                let (lo, hi) = band.map_or((f64::NAN, f64::NAN), |b| (b.inner(), b.outer()));
+                let inside = d >= lo - slack && d <= hi + slack;
+                (!inside).then_some((e.a, e.b, d, [lo, hi]))
+            })
+            .collect()
+    }
+
     /// The same links re-measured with per-edge bounds (seeded): each edge
     /// gets its own asymmetric bound `[d̂ − below, d̂ + above]` with
     /// `below, above ∈ [0, 2ε]` and a reading that keeps the truth inside
@@ -170,6 +213,50 @@ impl NetParams {
         }
     }
 
+    /// The error model the network is told, for [`ErrorModel::Affine`].
+    pub fn told_model(&self) -> Option<afala_core::error_model::ErrorModel> {
+        use afala_core::error_model::{ErrorLaw, ErrorModel as Told};
+        match self.errors {
+            ErrorModel::Affine { a_share, b, .. } => Some(Told {
+                law: ErrorLaw::Affine {
+                    a: a_share.clamp(0.0, 1.0) * self.eps,
+                    b: b.clamp(0.0, 0.5),
+                },
+                nlos: 2.0 * self.eps,
+            }),
+            _ => None,
+        }
+    }
+
+    /// A reading of the true distance `d` under the affine model.
+    fn affine_reading(&self, d: f64, rng: &mut impl Rng) -> f64 {
+        let ErrorModel::Affine { nlos, pinned, .. } = self.errors else {
+            unreachable!("affine only")
+        };
+        let Some(told) = self.told_model() else {
+            unreachable!("affine only")
+        };
+        let afala_core::error_model::ErrorLaw::Affine { a, b } = told.law else {
+            unreachable!("affine law")
+        };
+        let bound = a + b * d;
+        let e = if pinned {
+            sign(rng) * bound
+        } else {
+            rng.random_range(-1.0..=1.0) * bound
+        };
+        let bias = if rng.random_bool(nlos.clamp(0.0, 1.0)) {
+            if pinned {
+                told.nlos
+            } else {
+                rng.random_range(0.0..=told.nlos)
+            }
+        } else {
+            0.0
+        };
+        (d + e + bias).max(0.0)
+    }
+
     /// `nodes` uniform in a `side` × `side` square with one range `radius`
     /// and no special layouts (the paper's setting).
     ///
@@ -222,6 +309,11 @@ impl NetParams {
                 } else {
                     rng.random_range(-1.0..=1.0) * eps
                 }
+            }
+            // Drawn per edge by `affine_reading`; re-drawn by
+            // `with_edge_bounds` (±ε first).
+            ErrorModel::Affine { .. } | ErrorModel::EdgeBounds { .. } => {
+                rng.random_range(-1.0..=1.0) * eps
             }
             ErrorModel::Motion { pinned, .. } => {
                 let ErrorBound::Motion { e_max, d_max } = self.bound() else {
@@ -313,20 +405,37 @@ impl NetParams {
             for b in a + 1..n {
                 let d = dist(pos[a], pos[b]);
                 if d <= ranges[a].min(ranges[b]) {
-                    let e = self.error(&mut rng);
-                    let m = (d + e).abs();
+                    let m = if matches!(self.errors, ErrorModel::Affine { .. }) {
+                        self.affine_reading(d, &mut rng)
+                    } else {
+                        (d + self.error(&mut rng)).abs()
+                    };
                     max_error = max_error.max((m - d).abs());
                     edges.push(Edge { a, b, distance: m });
                 }
             }
         }
-        let network = Network::with_bound(n, self.bound(), &edges)?;
-        Ok(TrueNetwork {
+        let network = match self.told_model() {
+            None => Network::with_bound(n, self.bound(), &edges)?,
+            Some(model) => Network::from_spec(&NetworkSpec {
+                nodes: n,
+                bound: self.bound(),
+                edges: edges.iter().copied().map(EdgeSpec::from).collect(),
+                ranges: None,
+                error_model: Some(model),
+            })?,
+        };
+        let mut tn = TrueNetwork {
             params: *self,
             positions: pos,
             ranges,
             network,
             max_error,
-        })
+        };
+        if let ErrorModel::EdgeBounds { nlos } = self.errors {
+            tn.network =
+                tn.with_edge_bounds(self.seed ^ 0x9e37_79b9_7f4a_7c15, nlos, 2.0 * self.eps)?;
+        }
+        Ok(tn)
     }
 }

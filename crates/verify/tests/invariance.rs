@@ -13,6 +13,8 @@
 //!   relaxed regions differ and one labelling may decide where the other is
 //!   ambiguous. What holds there is non-contradiction: from a truth, both
 //!   labellings are sound, so they never decide opposite sides.
+//! - Every pair may be given as an interval around its true distance
+//!   instead of a reading (issue 14); the same invariances hold.
 //! - Scaling every distance and ε by k scales the bounds by k, within the
 //!   tolerance-relative looseness (τ = ε/400 per region, so 4τ·k), and the
 //!   verdict is unchanged outside that band.
@@ -36,24 +38,35 @@ struct World {
     errors: [f64; 6],
     theorem1: bool,
     slack: f64,
+    /// Pairs given as intervals (same order as `errors`): `(w, t)` is
+    /// `[d − t·w·ε, d + (1 − t)·w·ε]` around the true d; `None`: a reading.
+    intervals: [Option<(f64, f64)>; 6],
 }
 
 fn world() -> impl Strategy<Value = World> {
     let pt = || (-30.0f64..30.0, -30.0f64..30.0).prop_map(|(x, y)| [x, y]);
     let err = || prop_oneof![Just(1.0), Just(-1.0), -1.0f64..=1.0];
+    let iv = || {
+        prop_oneof![
+            3 => Just(None),
+            1 => (0.0f64..4.0, prop_oneof![Just(0.0), Just(1.0), 0.0f64..1.0]).prop_map(Some),
+        ]
+    };
     (
         [pt(), pt(), pt(), pt()],
         prop_oneof![1 => Just(0.0), 8 => (-3.0f64..0.5).prop_map(|l| 10f64.powf(l))],
         [err(), err(), err(), err(), err(), err()],
         any::<bool>(),
         0.0f64..2.0,
+        [iv(), iv(), iv(), iv(), iv(), iv()],
     )
-        .prop_map(|(pts, eps, errors, theorem1, slack)| World {
+        .prop_map(|(pts, eps, errors, theorem1, slack, intervals)| World {
             pts,
             eps,
             errors,
             theorem1,
             slack,
+            intervals,
         })
 }
 
@@ -63,34 +76,44 @@ impl World {
     fn config(&self, pts: &[P; 4], labels: [usize; 4]) -> Option<LocalConfig> {
         let [o, p, q, i] = labels.map(|k| pts[k]);
         // Errors belong to the unordered pair, so relabelling keeps them.
-        let pair = |a: usize, b: usize| -> f64 {
-            let (a, b) = (a.min(b), a.max(b));
-            match (a, b) {
-                (0, 1) => self.errors[0],
-                (0, 2) => self.errors[1],
-                (1, 2) => self.errors[2],
-                (0, 3) => self.errors[3],
-                (1, 3) => self.errors[4],
-                _ => self.errors[5],
+        let pair = |a: usize, b: usize| -> usize {
+            match (a.min(b), a.max(b)) {
+                (0, 1) => 0,
+                (0, 2) => 1,
+                (1, 2) => 2,
+                (0, 3) => 3,
+                (1, 3) => 4,
+                _ => 5,
             }
         };
         let [lo, lp, lq, li] = labels;
-        let m = |d: f64, a: usize, b: usize| (d + pair(a, b) * self.eps).abs();
+        let m = |d: f64, a: usize, b: usize| {
+            let k = pair(a, b);
+            match self.intervals[k] {
+                Some((w, t)) => Measurement::Interval([
+                    (d - t * w * self.eps).max(0.0),
+                    d + (1.0 - t) * w * self.eps,
+                ]),
+                None => Measurement::Reading((d + self.errors[k] * self.eps).abs()),
+            }
+        };
         let dqi = dist(q, i);
         let third = if self.theorem1 {
             // A valid lower bound, computed from the same labelled distance
             // so that it is symmetric in q and i.
             ThirdConstraint::RangeLower((dqi - self.slack * self.eps).max(0.0))
         } else {
-            ThirdConstraint::qi(m(dqi, lq, li))
+            ThirdConstraint::Measured(m(dqi, lq, li))
         };
-        LocalConfig::new(
-            self.eps,
-            m(dist(o, p), lo, lp),
-            m(dist(o, q), lo, lq),
-            m(dist(p, q), lp, lq),
-            m(dist(o, i), lo, li),
-            m(dist(p, i), lp, li),
+        LocalConfig::from_measurements(
+            Some(self.eps),
+            [
+                m(dist(o, p), lo, lp),
+                m(dist(o, q), lo, lq),
+                m(dist(p, q), lp, lq),
+                m(dist(o, i), lo, li),
+                m(dist(p, i), lp, li),
+            ],
             third,
         )
         .ok()

@@ -1,13 +1,16 @@
-//! (b) Soundness: with every measurement error within ±ε, no node localized
+//! (b) Soundness: with every measurement within its stated bound, no node localized
 //! by `afala` is flipped (docs/design.md §1), no recorded verdict contradicts the
 //! truth, and no decision comes out `Inconsistent` (both sides excluded
 //! while the truth sits on one of them would mean an unsound bound).
 //!
 //! Networks of 15–40 nodes (or given by `AFALA_VERIFY_NODES=lo-hi`) with
 //! uniform, pinned (exactly ±ε), clipped-normal, mixed and motion errors
-//! (ε = δ + d_max), per-node ranges, nodes moved (nearly) onto lines through
+//! (ε = δ + d_max), per-edge asymmetric bounds with NLOS links, the affine
+//! error model with NLOS links (told as the network's `"error_model"`),
+//! per-node ranges, nodes moved (nearly) onto lines through
 //! two others and nodes at the edge of another's range. Local soundness is
-//! also checked directly on single configurations from a truth.
+//! also checked directly on single configurations from a truth, readings
+//! and intervals mixed (`common::truth_case`).
 //!
 //! `AFALA_VERIFY_CASES=N` runs N network cases (the long run of
 //! docs/verification.md used 100 000 in release).
@@ -38,6 +41,15 @@ fn error_model() -> impl Strategy<Value = ErrorModel> {
             delta_share,
             pinned
         }),
+        (0.0f64..=0.5).prop_map(|nlos| ErrorModel::EdgeBounds { nlos }),
+        (0.0f64..=1.0, 0.0f64..0.05, 0.0f64..=0.5, any::<bool>()).prop_map(
+            |(a_share, b, nlos, pinned)| ErrorModel::Affine {
+                a_share,
+                b,
+                nlos,
+                pinned
+            }
+        ),
     ]
 }
 
@@ -103,15 +115,12 @@ fn check_network(
     choice: TriangleChoice,
 ) -> Result<Option<(usize, usize, usize)>, TestCaseError> {
     let net = &tn.network;
-    let eps = net.eps();
-    // |d̂ − d| ≤ ε up to the rounding of d ± ε (a few ulps of the scale,
-    // far inside the geometry's 1e-12·scale margins).
+    // Every truth inside its stated interval, up to the rounding of d ± ε
+    // (a few ulps of the scale, far inside the geometry's 1e-12·scale
+    // margins).
     let slack = 1e-14 * tn.params.side().max(tn.params.radius);
-    prop_assert!(
-        tn.max_error <= eps + slack,
-        "generator: {} > {eps}",
-        tn.max_error
-    );
+    let outside = tn.outside_bounds(slack);
+    prop_assert!(outside.is_empty(), "generator: {outside:?}");
     let initial = InitialTriangle::Choose {
         choice,
         seed: tn.params.seed,
@@ -178,6 +187,7 @@ struct Totals {
     theorem2: u64,
     pinned_cases: u64,
     motion_cases: u64,
+    interval_cases: u64,
 }
 
 /// The main property: random bounded-error networks, from the special
@@ -206,6 +216,7 @@ fn afala_never_flips() {
         match params.errors {
             ErrorModel::Pinned => t.pinned_cases += 1,
             ErrorModel::Motion { .. } => t.motion_cases += 1,
+            ErrorModel::EdgeBounds { .. } | ErrorModel::Affine { .. } => t.interval_cases += 1,
             _ => {}
         }
         drop(t);
@@ -227,12 +238,13 @@ fn afala_never_flips() {
     });
     let t = totals.into_inner().unwrap();
     eprintln!(
-        "afala_never_flips: {} network cases ({} pinned, {} motion), {} localizations \
+        "afala_never_flips: {} network cases ({} pinned, {} motion, {} per-edge intervals), {} localizations \
          ({} without a triangle), {} of {} nodes localized; {} non-initial nodes checked \
          ({} by Theorem 1, {} by Theorem 2); {:.1} s",
         t.cases,
         t.pinned_cases,
         t.motion_cases,
+        t.interval_cases,
         t.runs,
         t.no_triangle,
         t.localized,
@@ -326,5 +338,39 @@ proptest! {
                 prop_assert_eq!(sliced.verdict, t, "cfg {:?} truth {:?}", cfg, pos);
             }
         }
+    }
+}
+
+/// Finding 7 of docs/verification.md: with the affine model, short links
+/// get intervals reaching 0, and bases on them used to be counted as
+/// localizer errors. The network that showed it: no errors, no flips.
+#[test]
+fn zero_lower_ends_are_not_errors() {
+    let params = NetParams {
+        nodes: 25,
+        radius: 29.23823391365217,
+        per_node_ranges: false,
+        degree: 9.122427660776122,
+        eps: 1.0,
+        errors: ErrorModel::Affine {
+            a_share: 0.8558545451953409,
+            b: 0.0,
+            nlos: 0.0,
+            pinned: true,
+        },
+        collinear: 2,
+        edge_of_range: 2,
+        seed: 10461628750985086954,
+    };
+    let tn = params.generate().unwrap();
+    for choice in [TriangleChoice::Special, TriangleChoice::Random] {
+        let initial = InitialTriangle::Choose {
+            choice,
+            seed: params.seed,
+            range: Some(params.radius),
+        };
+        let loc = Localizer::default().localize(&tn.network, initial).unwrap();
+        assert_eq!(loc.stats.errors, 0, "{:?}", loc.stats);
+        assert!(flips(&tn.positions, &loc.to_outcome()).is_empty());
     }
 }

@@ -12,7 +12,7 @@ use crate::network::{Network, NodeId};
 use crate::point::{Point, orient};
 use crate::provenance::{Provenance, Theorem};
 use crate::solve::global::solve_global;
-use crate::{Decision, LocalConfig, ThirdConstraint, Verdict};
+use crate::{Decision, LocalConfig, Measurement, ThirdConstraint, Verdict};
 
 /// What the run knows of one node.
 #[derive(Debug, Clone, Copy, Default)]
@@ -316,10 +316,17 @@ impl<'a, C: Criterion> Run<'a, C> {
     }
 
     /// d̂_op and the estimates ô, p̂ when (o, p) can be a base: measured,
-    /// d̂_op > ε, both placed and apart.
+    /// with a positive lower end (d̂_op > ε for a reading), both placed and
+    /// apart.
     pub(super) fn usable_base(&self, o: NodeId, p: NodeId) -> Option<(f64, Point, Point)> {
         let op = self.net.distance(o, p)?;
-        if !(op > self.eps) {
+        // o and p must be apart by every distance the measurement allows
+        // (a configuration whose d_op may be 0 fixes no frame).
+        let apart = match self.net.measurement(o, p)? {
+            Measurement::Reading(d) => d > self.eps,
+            Measurement::Interval([lo, _]) => lo > 0.0,
+        };
+        if !apart {
             return None;
         }
         let (oh, ph) = (self.est(o)?, self.est(p)?);

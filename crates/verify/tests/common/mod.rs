@@ -2,7 +2,7 @@
 #![allow(dead_code)]
 
 use afala_core::point::dist;
-use afala_core::{LocalConfig, ThirdConstraint};
+use afala_core::{LocalConfig, Measurement, ThirdConstraint};
 use proptest::prelude::*;
 
 /// A true local configuration (o at the origin, p on +x, q with y > 0, i
@@ -18,28 +18,46 @@ pub struct TruthCase {
     /// Theorem 1 (no q–i edge) with D_qi = |q − i| − slack·ε − 1e-9·scale.
     pub theorem1: bool,
     pub slack: f64,
+    /// Fields given as intervals instead of readings (issue 14): `(w, t)`
+    /// is the interval `[d − t·w·ε, d + (1 − t)·w·ε]` around the true d, of
+    /// width w·ε (w ∈ [0, 4], so up to twice a reading's) with the truth at
+    /// the fraction t of it (often an end: t ∈ {0, 1}). `None`: a reading.
+    pub intervals: [Option<(f64, f64)>; 6],
+    /// Leave `eps` out when every measured field is an interval.
+    pub drop_eps: bool,
 }
 
 impl TruthCase {
     /// The measured configuration (`None` when d̂_op ≤ ε).
     pub fn config(&self) -> Option<LocalConfig> {
         let o = [0.0, 0.0];
-        let m = |d: f64, k: usize| (d + self.errors[k] * self.eps).abs();
+        let m = |d: f64, k: usize| match self.intervals[k] {
+            Some((w, t)) => Measurement::Interval([
+                (d - t * w * self.eps).max(0.0),
+                d + (1.0 - t) * w * self.eps,
+            ]),
+            None => Measurement::Reading((d + self.errors[k] * self.eps).abs()),
+        };
         let dqi = dist(self.q, self.i);
         let third = if self.theorem1 {
             let scale = dqi.max(dist(o, self.p));
             let big_d = dqi - self.slack * self.eps - 1e-9 * scale;
             ThirdConstraint::RangeLower(big_d.max(0.0))
         } else {
-            ThirdConstraint::qi(m(dqi, 5))
+            ThirdConstraint::Measured(m(dqi, 5))
         };
-        LocalConfig::new(
-            self.eps,
-            m(dist(o, self.p), 0),
-            m(dist(o, self.q), 1),
-            m(dist(self.p, self.q), 2),
-            m(dist(o, self.i), 3),
-            m(dist(self.p, self.i), 4),
+        let measured = if self.theorem1 { 5 } else { 6 };
+        let all_intervals = self.intervals[..measured].iter().all(Option::is_some);
+        let eps = (!(self.drop_eps && all_intervals)).then_some(self.eps);
+        LocalConfig::from_measurements(
+            eps,
+            [
+                m(dist(o, self.p), 0),
+                m(dist(o, self.q), 1),
+                m(dist(self.p, self.q), 2),
+                m(dist(o, self.i), 3),
+                m(dist(self.p, self.i), 4),
+            ],
             third,
         )
         .ok()
@@ -80,6 +98,22 @@ fn angle() -> impl Strategy<Value = f64> {
     ]
 }
 
+/// How the six fields are given: all readings (half the cases), or each
+/// field independently a reading or an interval around the truth.
+fn intervals() -> impl Strategy<Value = ([Option<(f64, f64)>; 6], bool)> {
+    let one = || {
+        prop_oneof![
+            2 => Just(None),
+            1 => (0.0f64..4.0, 0.0f64..1.0).prop_map(Some),
+            1 => (0.0f64..4.0, prop_oneof![Just(0.0), Just(1.0)]).prop_map(Some),
+        ]
+    };
+    prop_oneof![
+        1 => Just(([None; 6], false)),
+        1 => ([one(), one(), one(), one(), one(), one()], any::<bool>()),
+    ]
+}
+
 pub fn truth_case() -> impl Strategy<Value = TruthCase> {
     (
         eps(),
@@ -96,9 +130,19 @@ pub fn truth_case() -> impl Strategy<Value = TruthCase> {
         ],
         any::<bool>(),
         0.0f64..3.0,
+        intervals(),
     )
         .prop_map(
-            |(eps, op, (aq, rq), (ai, ri, below), errors, theorem1, slack)| {
+            |(
+                eps,
+                op,
+                (aq, rq),
+                (ai, ri, below),
+                errors,
+                theorem1,
+                slack,
+                (intervals, drop_eps),
+            )| {
                 let si = if below { -1.0 } else { 1.0 };
                 TruthCase {
                     eps,
@@ -108,6 +152,8 @@ pub fn truth_case() -> impl Strategy<Value = TruthCase> {
                     errors,
                     theorem1,
                     slack,
+                    intervals,
+                    drop_eps,
                 }
             },
         )
