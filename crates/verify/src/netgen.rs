@@ -423,6 +423,7 @@ impl NetParams {
                 edges: edges.iter().copied().map(EdgeSpec::from).collect(),
                 ranges: None,
                 error_model: Some(model),
+                altitudes: None,
             })?,
         };
         let mut tn = TrueNetwork {
