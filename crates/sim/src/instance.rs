@@ -139,7 +139,7 @@ impl Instance {
     /// # Errors
     /// [`SimError::BadParameter`] for parameters out of range.
     pub fn generate(config: &InstanceConfig, seed: u64) -> Result<Self, SimError> {
-        if !(config.ranging.is_paper() && !config.tell_ranges) {
+        if !config.ranging.is_paper() || config.tell_ranges {
             return Self::generate_ranging(config, seed);
         }
         let measurement = MeasurementModel::with_clip(config.delta, config.e_max())?;
