@@ -124,7 +124,8 @@ fn ranges_and_altitudes_are_accepted_and_checked() {
             edges.join(",")
         )
     };
-    let out = localize(&net(&alts.join(",")), &[]);
+    // The grid has no triangle of the special rule (sides > 4/5 range).
+    let out = localize(&net(&alts.join(",")), &["--triangle", "random"]);
     assert!(
         out.status.success(),
         "{}",
