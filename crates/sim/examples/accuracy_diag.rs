@@ -121,14 +121,29 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let (op, oi, pi) = (c.op.estimate(), c.oi.estimate(), c.pi.estimate());
             let (_, y) = local_coordinates(op, oi, pi);
             let sin = op * y / (oi * pi);
+            // Links of i whose residual at the estimate exceeds the error
+            // bound: a position no bounded-error truth can have.
+            let eps = inst.network.eps();
+            let zi = res.estimates[i].unwrap_or_default();
+            let over: Vec<String> = inst
+                .network
+                .neighbors(i)
+                .iter()
+                .filter_map(|&(j, d)| {
+                    let zj = res.estimates[j]?;
+                    let r = (zi[0] - zj[0]).hypot(zi[1] - zj[1]) - d;
+                    (r.abs() > eps).then(|| format!("{j}:{r:+.1}"))
+                })
+                .collect();
             println!(
-                "  node {i}: error {e:.2}, step {}, theorem {:?}, ref {:?}, base {:.1}, sin at i {:.3}, degree {}",
+                "  node {i}: error {e:.2}, step {}, theorem {:?}, ref {:?}, base {:.1}, sin at i {:.3}, degree {}, links beyond eps {eps}: [{}]",
                 p.step,
                 p.theorem,
                 p.reference,
                 op,
                 sin,
-                inst.network.neighbors(i).len()
+                inst.network.neighbors(i).len(),
+                over.join(" ")
             );
         }
         let _ = Outcome::clone(&out);
