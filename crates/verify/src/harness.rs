@@ -7,6 +7,7 @@
 //! Depends on `afala_core`, `afala_geom` and `serde_json` only.
 
 use afala_core::Decision;
+use afala_core::altitude::Altitude;
 use afala_core::check::answer_line;
 use afala_core::criterion::{Criterion, Exact, Grid};
 use afala_core::localizer::{Localizer, NodeStatus};
@@ -249,6 +250,16 @@ pub fn network_input(data: &[u8]) -> Option<(Network, u8)> {
         let mut f = Floats::new(rest);
         let nodes = (f.next_f64().abs() as usize % 24).max(1);
         let eps = f.next_f64();
+        // Bit 2: UAVs at different heights, each node's altitude and bound
+        // read before the edges (whose distances are then 3-D readings).
+        let altitudes = (mode & 4 != 0).then(|| {
+            (0..nodes)
+                .map(|_| Altitude {
+                    h: f.next_f64(),
+                    eps: f.next_f64(),
+                })
+                .collect::<Vec<_>>()
+        });
         let mut edges = Vec::new();
         while let Some(pair) = f.take(2) {
             let (a, b) = (usize::from(pair[0]) % nodes, usize::from(pair[1]) % nodes);
@@ -281,7 +292,15 @@ pub fn network_input(data: &[u8]) -> Option<(Network, u8)> {
                 break;
             }
         }
-        Network::from_edges(nodes, ErrorBound::Eps { eps }, &edges).ok()?
+        Network::from_spec(&NetworkSpec {
+            nodes,
+            bound: ErrorBound::Eps { eps },
+            edges,
+            ranges: None,
+            error_model: None,
+            altitudes,
+        })
+        .ok()?
     };
     Some((net, mode))
 }

@@ -7,8 +7,12 @@
 //! `d_ij ≤ min(r_i, r_j)` for the (f64) true distance d_ij. Every measured
 //! distance is `|d + e|` with `|e| ≤ ε`, drawn by an [`ErrorModel`]; pinned
 //! errors are exactly ±ε. With motion the network is told
-//! `ε = e_max + d_max` (Lemmas 1–2).
+//! `ε = e_max + d_max` (Lemmas 1–2). With [`Heights::Spread`] the nodes
+//! fly at different heights: links and readings are 3-D, the network is told
+//! each node's barometer altitude and bound, and the truth it must keep is
+//! the horizontal layout.
 
+use afala_core::altitude::Altitude;
 use afala_core::methods::Point;
 use afala_core::network::{
     Edge, EdgeBound, EdgeSpec, ErrorBound, Network, NetworkError, NetworkSpec, NodeId,
@@ -59,6 +63,22 @@ pub enum ErrorModel {
     },
 }
 
+/// The nodes' heights (issue 14, 2.5-D).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum Heights {
+    /// All in one plane: readings are horizontal distances.
+    Planar,
+    /// True heights uniform in [0, spread], read by a barometer within
+    /// ±eps (pinned at ±eps half the time); links and readings are 3-D and
+    /// the network is told the altitudes.
+    Spread {
+        /// Height range.
+        spread: f64,
+        /// Barometer bound.
+        eps: f64,
+    },
+}
+
 /// Parameters of one network case.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct NetParams {
@@ -78,6 +98,8 @@ pub struct NetParams {
     pub collinear: usize,
     /// Nodes moved to the edge of another node's range.
     pub edge_of_range: usize,
+    /// Heights of the nodes.
+    pub heights: Heights,
     /// Seed of every random draw.
     pub seed: u64,
 }
@@ -91,6 +113,10 @@ pub struct TrueNetwork {
     pub positions: Vec<Point>,
     /// Communication ranges.
     pub ranges: Vec<f64>,
+    /// True heights, with [`Heights::Spread`].
+    pub heights: Option<Vec<f64>>,
+    /// The altitudes the network is told (barometer readings and bounds).
+    pub altitudes: Option<Vec<Altitude>>,
     /// The measured network.
     pub network: Network,
     /// Largest |d̂ − d| over the edges as first drawn (≤ ε for the ±ε
@@ -101,6 +127,15 @@ pub struct TrueNetwork {
 }
 
 impl TrueNetwork {
+    /// The true distance a link measures: horizontal, or 3-D with heights.
+    pub fn true_distance(&self, a: NodeId, b: NodeId) -> f64 {
+        let d = dist(self.positions[a], self.positions[b]);
+        match &self.heights {
+            Some(h) => d.hypot(h[a] - h[b]),
+            None => d,
+        }
+    }
+
     /// The edges whose stated interval misses the true distance by more
     /// than `slack` (the generator's own check: empty for every model).
     pub fn outside_bounds(&self, slack: f64) -> Vec<(NodeId, NodeId, f64, [f64; 2])> {
@@ -139,7 +174,7 @@ impl TrueNetwork {
         let eps = self.params.eps;
         let mut edges = Vec::new();
         for e in self.network.edges() {
-            let d = dist(self.positions[e.a], self.positions[e.b]);
+            let d = self.true_distance(e.a, e.b);
             let pick = |rng: &mut ChaCha8Rng, lo: f64, hi: f64| match rng.random_range(0..8) {
                 0 => lo,
                 1 => hi,
@@ -184,7 +219,14 @@ impl TrueNetwork {
             };
             edges.push(spec);
         }
-        Network::from_edges(self.network.len(), self.params.bound(), &edges)
+        Network::from_spec(&NetworkSpec {
+            nodes: self.network.len(),
+            bound: self.params.bound(),
+            edges,
+            ranges: None,
+            error_model: None,
+            altitudes: self.altitudes.clone(),
+        })
     }
 }
 
@@ -287,6 +329,7 @@ impl NetParams {
             errors,
             collinear: 0,
             edge_of_range: 0,
+            heights: Heights::Planar,
             seed,
         }
     }
@@ -399,11 +442,33 @@ impl NetParams {
                 ];
             }
         }
+        // Heights from their own stream, so planar cases draw as before.
+        let (heights, altitudes) = match self.heights {
+            Heights::Planar => (None, None),
+            Heights::Spread { spread, eps } => {
+                let mut hr = ChaCha8Rng::seed_from_u64(self.seed ^ 0x0005_eed0_fa17_17de);
+                let (spread, eps) = (spread.max(0.0), eps.max(0.0));
+                let h: Vec<f64> = (0..n).map(|_| hr.random_range(0.0..=spread)).collect();
+                let told = h
+                    .iter()
+                    .map(|&t| {
+                        let e = if hr.random_bool(0.5) {
+                            sign(&mut hr) * eps
+                        } else {
+                            hr.random_range(-eps..=eps)
+                        };
+                        Altitude { h: t + e, eps }
+                    })
+                    .collect();
+                (Some(h), Some(told))
+            }
+        };
         let mut edges = Vec::new();
         let mut max_error: f64 = 0.0;
         for a in 0..n {
             for b in a + 1..n {
-                let d = dist(pos[a], pos[b]);
+                let flat = dist(pos[a], pos[b]);
+                let d = heights.as_ref().map_or(flat, |h| flat.hypot(h[a] - h[b]));
                 if d <= ranges[a].min(ranges[b]) {
                     let m = if matches!(self.errors, ErrorModel::Affine { .. }) {
                         self.affine_reading(d, &mut rng)
@@ -415,20 +480,22 @@ impl NetParams {
                 }
             }
         }
-        let network = match self.told_model() {
-            None => Network::with_bound(n, self.bound(), &edges)?,
-            Some(model) => Network::from_spec(&NetworkSpec {
+        let network = match (self.told_model(), &altitudes) {
+            (None, None) => Network::with_bound(n, self.bound(), &edges)?,
+            (model, _) => Network::from_spec(&NetworkSpec {
                 nodes: n,
                 bound: self.bound(),
                 edges: edges.iter().copied().map(EdgeSpec::from).collect(),
                 ranges: None,
-                error_model: Some(model),
-                altitudes: None,
+                error_model: model,
+                altitudes: altitudes.clone(),
             })?,
         };
         let mut tn = TrueNetwork {
             params: *self,
             positions: pos,
+            heights,
+            altitudes,
             ranges,
             network,
             max_error,

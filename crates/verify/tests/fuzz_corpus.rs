@@ -44,7 +44,8 @@ fn network_corpus() {
     run("network", harness::network);
 }
 
-/// The seeds of the interval forms (issue 14) reach the localizer: their
+/// The seeds of the interval and altitude forms (issue 14) reach the
+/// localizer: their
 /// networks are accepted, carry per-edge intervals, and localize nodes
 /// beyond the initial triangle, so the fuzzer starts from inputs that
 /// exercise the interval path and not only its rejections.
@@ -53,7 +54,12 @@ fn interval_seeds_reach_the_localizer() {
     use afala_core::localizer::Localizer;
     use afala_core::methods::{InitialTriangle, TriangleChoice};
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/corpus/network");
-    for seed in ["seed-error-model", "seed-structured-bounds"] {
+    for seed in [
+        "seed-error-model",
+        "seed-structured-bounds",
+        "seed-altitudes",
+        "seed-structured-altitudes",
+    ] {
         let data = std::fs::read(root.join(seed)).unwrap();
         let (net, _) = harness::network_input(&data).unwrap_or_else(|| panic!("{seed} rejected"));
         assert!(net.has_edge_bounds(), "{seed}: no per-edge interval");

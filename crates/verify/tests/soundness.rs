@@ -7,6 +7,7 @@
 //! uniform, pinned (exactly ±ε), clipped-normal, mixed and motion errors
 //! (ε = δ + d_max), per-edge asymmetric bounds with NLOS links, the affine
 //! error model with NLOS links (told as the network's `"error_model"`),
+//! UAVs at different heights (3-D readings and barometer altitudes),
 //! per-node ranges, nodes moved (nearly) onto lines through
 //! two others and nodes at the edge of another's range. Local soundness is
 //! also checked directly on single configurations from a truth, readings
@@ -27,7 +28,7 @@ use afala_core::provenance::Theorem;
 use afala_sim::instance::{Instance, InstanceConfig};
 use afala_verify::cases::{cases, cases_div};
 use afala_verify::flip::{flips, true_relation, wrong_verdicts};
-use afala_verify::netgen::{ErrorModel, NetParams, TrueNetwork};
+use afala_verify::netgen::{ErrorModel, Heights, NetParams, TrueNetwork};
 use common::truth_case;
 use proptest::prelude::*;
 
@@ -50,6 +51,16 @@ fn error_model() -> impl Strategy<Value = ErrorModel> {
                 pinned
             }
         ),
+    ]
+}
+
+/// Planar three times in four, else UAVs at heights spread over up to 30
+/// (about the range) with barometer bounds up to 1.
+fn heights() -> impl Strategy<Value = Heights> {
+    prop_oneof![
+        3 => Just(Heights::Planar),
+        1 => (0.0f64..30.0, prop_oneof![Just(0.0), 0.0f64..1.0])
+            .prop_map(|(spread, eps)| Heights::Spread { spread, eps }),
     ]
 }
 
@@ -78,6 +89,7 @@ fn net_params() -> impl Strategy<Value = NetParams> {
         error_model(),
         0usize..5,
         0usize..5,
+        heights(),
         any::<u64>(),
     )
         .prop_map(
@@ -90,6 +102,7 @@ fn net_params() -> impl Strategy<Value = NetParams> {
                 errors,
                 collinear,
                 edge_of_range,
+                heights,
                 seed,
             )| {
                 NetParams {
@@ -101,6 +114,7 @@ fn net_params() -> impl Strategy<Value = NetParams> {
                     errors,
                     collinear,
                     edge_of_range,
+                    heights,
                     seed,
                 }
             },
@@ -188,6 +202,7 @@ struct Totals {
     pinned_cases: u64,
     motion_cases: u64,
     interval_cases: u64,
+    height_cases: u64,
 }
 
 /// The main property: random bounded-error networks, from the special
@@ -219,6 +234,9 @@ fn afala_never_flips() {
             ErrorModel::EdgeBounds { .. } | ErrorModel::Affine { .. } => t.interval_cases += 1,
             _ => {}
         }
+        if matches!(params.heights, Heights::Spread { .. }) {
+            t.height_cases += 1;
+        }
         drop(t);
         for choice in [TriangleChoice::Special, TriangleChoice::Random] {
             let stats = check_network(&tn, choice)?;
@@ -238,13 +256,14 @@ fn afala_never_flips() {
     });
     let t = totals.into_inner().unwrap();
     eprintln!(
-        "afala_never_flips: {} network cases ({} pinned, {} motion, {} per-edge intervals), {} localizations \
+        "afala_never_flips: {} network cases ({} pinned, {} motion, {} per-edge intervals, {} at different heights), {} localizations \
          ({} without a triangle), {} of {} nodes localized; {} non-initial nodes checked \
          ({} by Theorem 1, {} by Theorem 2); {:.1} s",
         t.cases,
         t.pinned_cases,
         t.motion_cases,
         t.interval_cases,
+        t.height_cases,
         t.runs,
         t.no_triangle,
         t.localized,
@@ -360,6 +379,7 @@ fn zero_lower_ends_are_not_errors() {
         },
         collinear: 2,
         edge_of_range: 2,
+        heights: Heights::Planar,
         seed: 10461628750985086954,
     };
     let tn = params.generate().unwrap();
