@@ -206,6 +206,66 @@ pub(crate) fn segment_inside_polygon(
     }
 }
 
+/// The boundary of `outer` minus the interiors of the convex,
+/// counter-clockwise `holes`, as segments, without building the
+/// difference: the parts of outer's edges outside every hole, and the
+/// parts of each hole's edges inside (or on) outer and outside every other
+/// hole. The difference's boundary lies in their union, so their endpoints
+/// hold its vertices (its hull) and the segments its boundary (its least
+/// distances).
+pub(crate) fn boundary_minus_convex(
+    outer: &[[f64; 2]],
+    holes: &[Vec<[f64; 2]>],
+) -> Vec<[[f64; 2]; 2]> {
+    let hole_boxes: Vec<Aabb> = holes.iter().map(|h| bbox(h)).collect();
+    // The pieces of segment p–q outside every hole but `skip`.
+    let outside_all = |p: [f64; 2], q: [f64; 2], skip: usize, out: &mut Vec<[[f64; 2]; 2]>| {
+        let mut pieces = vec![[p, q]];
+        let mut next = Vec::new();
+        for (k, hole) in holes.iter().enumerate() {
+            if k == skip || pieces.is_empty() {
+                continue;
+            }
+            next.clear();
+            for &[a, b] in &pieces {
+                // A piece whose box misses the hole's box lies wholly outside it.
+                if disjoint(segment_box(a, b), hole_boxes[k]) {
+                    next.push([a, b]);
+                } else if a != b {
+                    segment_outside_convex(a, b, hole, &mut next);
+                }
+            }
+            std::mem::swap(&mut pieces, &mut next);
+        }
+        out.extend(pieces);
+    };
+    let mut segments = Vec::with_capacity(outer.len() + 8);
+    for k in 0..outer.len() {
+        let (p, q) = (outer[k], outer[(k + 1) % outer.len()]);
+        if p != q {
+            outside_all(p, q, usize::MAX, &mut segments);
+        }
+    }
+    let outer_box = bbox(outer);
+    let boxes = edge_boxes(outer);
+    let (mut scratch, mut inside) = (Vec::with_capacity(8), Vec::new());
+    for (h, hole) in holes.iter().enumerate() {
+        for k in 0..hole.len() {
+            let (a, b) = (hole[k], hole[(k + 1) % hole.len()]);
+            if a == b || disjoint(segment_box(a, b), outer_box) {
+                continue;
+            }
+            inside.clear();
+            segment_inside_polygon(a, b, outer, &boxes, &mut scratch, &mut inside);
+            for &[c, d] in &inside {
+                outside_all(c, d, h, &mut segments);
+            }
+        }
+    }
+    segments.retain(|[p, q]| p != q);
+    segments
+}
+
 /// Bounding boxes of a closed polygon's edges.
 pub(crate) fn edge_boxes(poly: &[[f64; 2]]) -> Vec<Aabb> {
     (0..poly.len())

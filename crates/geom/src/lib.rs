@@ -32,7 +32,10 @@ mod arc;
 mod band;
 mod bounds;
 mod clip;
+mod constraint;
+mod dilation;
 mod error;
+mod far;
 mod hull;
 mod margin;
 mod planar;
@@ -47,6 +50,7 @@ mod window;
 
 pub use band::Band;
 pub use bounds::DistanceBounds;
+pub use constraint::Reach;
 pub use error::{GeomError, MAX_VALUE};
 pub use planar::apex;
 pub use region::{Construction, Region};

@@ -6,10 +6,10 @@ use std::sync::OnceLock;
 
 use super::outline::{capsule_polygon, estimate_half_extent, lens_polygon, window_polygon};
 use super::{Construction, EXACT_EPS, Region, Shape, U, WHOLE_RADIUS};
-use crate::clip::{clip_to_convex, edge_boxes, segment_inside_polygon, segment_outside_convex};
+use crate::clip::{boundary_minus_convex, clip_to_convex};
 use crate::hull::convex_hull;
 use crate::margin::inflation;
-use crate::planar::{bbox, disjoint, segment_box};
+use crate::planar::bbox;
 use crate::window::{Window, angular_window};
 use crate::{Ring, SweptRing, Tolerance};
 
@@ -124,7 +124,7 @@ impl Region {
     }
 
     /// A plain polygon: its edges and hull.
-    fn from_shape(shape: Shape, scale: f64, construction: Construction) -> Self {
+    pub(super) fn from_shape(shape: Shape, scale: f64, construction: Construction) -> Self {
         let mut segments = Vec::new();
         if let Shape::Polygon(v) = &shape {
             for k in 0..v.len() {
@@ -138,41 +138,30 @@ impl Region {
     }
 
     /// `outer` minus the interior of the convex `hole`, described by its
-    /// boundary without building it: the parts of outer's edges outside
-    /// the hole and the parts of the hole's edges inside outer. The
+    /// boundary without building it ([`boundary_minus_convex`]). The
     /// region's vertices are among these segments' endpoints, so their hull
     /// is the region's hull.
     fn from_difference(outer: Vec<[f64; 2]>, hole: Vec<[f64; 2]>, scale: f64) -> Self {
-        let mut segments = Vec::with_capacity(outer.len() + hole.len() + 4);
-        let hole_box = bbox(&hole);
-        for k in 0..outer.len() {
-            let (p, q) = (outer[k], outer[(k + 1) % outer.len()]);
-            // An edge whose box misses the hole's box lies wholly outside it.
-            if disjoint(segment_box(p, q), hole_box) {
-                segments.push([p, q]);
-            } else if p != q {
-                segment_outside_convex(p, q, &hole, &mut segments);
-            }
-        }
-        let outer_box = bbox(&outer);
-        let boxes = edge_boxes(&outer);
-        let mut scratch = Vec::with_capacity(8);
-        for k in 0..hole.len() {
-            let (a, b) = (hole[k], hole[(k + 1) % hole.len()]);
-            if a != b && !disjoint(segment_box(a, b), outer_box) {
-                segment_inside_polygon(a, b, &outer, &boxes, &mut scratch, &mut segments);
-            }
-        }
-        segments.retain(|[p, q]| p != q);
+        Self::from_differences(outer, vec![hole], scale)
+    }
+
+    /// `outer` minus the interiors of the convex `holes`, as
+    /// [`Region::from_difference`].
+    pub(super) fn from_differences(
+        outer: Vec<[f64; 2]>,
+        holes: Vec<Vec<[f64; 2]>>,
+        scale: f64,
+    ) -> Self {
+        let segments = boundary_minus_convex(&outer, &holes);
         Self::finish(
-            Shape::Minus(outer, hole),
+            Shape::Minus(outer, holes),
             segments,
             scale,
             Construction::Polygons,
         )
     }
 
-    fn finish(
+    pub(super) fn finish(
         shape: Shape,
         segments: Vec<[[f64; 2]; 2]>,
         scale: f64,
@@ -224,11 +213,17 @@ impl Region {
         let shape = match &self.shape {
             Shape::Empty => Shape::Empty,
             Shape::Polygon(v) => Shape::Polygon(flip(v)),
-            Shape::Minus(outer, hole) => {
-                let mut h = flip(hole);
-                h.reverse();
-                Shape::Minus(flip(outer), h)
-            }
+            Shape::Minus(outer, holes) => Shape::Minus(
+                flip(outer),
+                holes
+                    .iter()
+                    .map(|hole| {
+                        let mut h = flip(hole);
+                        h.reverse();
+                        h
+                    })
+                    .collect(),
+            ),
         };
         Self {
             shape,

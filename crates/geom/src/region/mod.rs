@@ -14,6 +14,7 @@ use crate::error::GeomError;
 use crate::{Ring, Side, SweptRing, Tolerance};
 
 mod build;
+mod cut;
 mod outline;
 mod query;
 
@@ -33,8 +34,9 @@ enum Shape {
     /// A polygon (a vertex loop; it may carry zero-width bridges from
     /// Sutherland–Hodgman clipping).
     Polygon(Vec<[f64; 2]>),
-    /// A polygon minus the interior of a convex, counter-clockwise polygon.
-    Minus(Vec<[f64; 2]>, Vec<[f64; 2]>),
+    /// A polygon minus the interiors of convex, counter-clockwise polygons
+    /// (the lens; the removed sets of [`Region::within_reach`]).
+    Minus(Vec<[f64; 2]>, Vec<Vec<[f64; 2]>>),
 }
 
 /// How a region's polygons were obtained (for diagnostics and tests).

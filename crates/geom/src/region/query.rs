@@ -29,9 +29,11 @@ impl Region {
         self.polygons.get_or_init(|| match &self.shape {
             Shape::Empty => MultiPolygon(Vec::new()),
             Shape::Polygon(v) => MultiPolygon(vec![to_polygon(v)]),
-            Shape::Minus(outer, hole) => {
-                MultiPolygon(vec![to_polygon(outer)]).difference(&to_polygon(hole))
-            }
+            Shape::Minus(outer, holes) => holes
+                .iter()
+                .fold(MultiPolygon(vec![to_polygon(outer)]), |acc, hole| {
+                    acc.difference(&to_polygon(hole))
+                }),
         })
     }
 
@@ -84,7 +86,9 @@ impl Region {
         match &self.shape {
             Shape::Empty => false,
             Shape::Polygon(v) => winding(v, z) != 0,
-            Shape::Minus(outer, hole) => winding(outer, z) != 0 && !inside_convex(hole, z),
+            Shape::Minus(outer, holes) => {
+                winding(outer, z) != 0 && !holes.iter().any(|hole| inside_convex(hole, z))
+            }
         }
     }
 

@@ -1,0 +1,115 @@
+//! The outer Minkowski dilation of a convex polygon by a disk: a convex
+//! polygon containing `conv(hull) ⊕ disk(b)` grown by a margin, the part
+//! of [`Region::within_reach`](crate::Region::within_reach) that bounds
+//! how far a point can be from a region (docs/geometry.md §8).
+
+use std::f64::consts::PI;
+
+use crate::arc::circumscribed_step;
+
+/// At most this many support directions (the polygon is sound at any
+/// count; the cap only bounds the work on degenerate tolerances).
+const MAX_DIRECTIONS: usize = 1024;
+
+/// The f64 rounding allowance, in units of f64's epsilon.
+const U: f64 = f64::EPSILON;
+
+/// A convex, counter-clockwise polygon containing
+/// `conv(hull) ⊕ disk(b + m)`: the intersection of the support half-planes
+/// `{x : u·x ≤ max_v u·v + b + m + e}` over N equally spaced directions
+/// u, with N chosen so that the polygon strays at most `tau` beyond the
+/// rounded corners (`(b + m)(1/cos(π/N) − 1) ≤ τ`). `e` covers the
+/// rounding of the vertices (each the meet of two neighbouring support
+/// lines, an error below `16 U (|h| + scale) / sin(2π/N)`). Every
+/// half-plane holds the dilation exactly, so their intersection does, at
+/// any N. `None` when `hull` is empty.
+pub(crate) fn dilation_outer(
+    hull: &[[f64; 2]],
+    b: f64,
+    m: f64,
+    tau: f64,
+    scale: f64,
+) -> Option<Vec<[f64; 2]>> {
+    if hull.is_empty() || !b.is_finite() {
+        return None;
+    }
+    let r = b + m;
+    // The half-angle step of a circumscribed polygon of sagitta τ.
+    let step = circumscribed_step(r, tau).min(PI / 4.0);
+    let n = ((2.0 * PI / step).ceil() as usize).clamp(8, MAX_DIRECTIONS);
+    let delta = 2.0 * PI / n as f64;
+    let dirs: Vec<[f64; 2]> = (0..n)
+        .map(|k| {
+            let t = delta * k as f64;
+            [t.cos(), t.sin()]
+        })
+        .collect();
+    let mut h: Vec<f64> = dirs
+        .iter()
+        .map(|u| {
+            hull.iter()
+                .map(|v| u[0] * v[0] + u[1] * v[1])
+                .fold(f64::NEG_INFINITY, f64::max)
+                + r
+        })
+        .collect();
+    let h_max = h.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let e = 16.0 * U * (h_max + scale) / delta.sin() + 1e-12 * scale;
+    for v in &mut h {
+        *v += e;
+    }
+    Some(
+        (0..n)
+            .map(|k| {
+                let j = (k + 1) % n;
+                let (u, w) = (dirs[k], dirs[j]);
+                let det = u[0] * w[1] - u[1] * w[0];
+                [
+                    (h[k] * w[1] - h[j] * u[1]) / det,
+                    (u[0] * h[j] - w[0] * h[k]) / det,
+                ]
+            })
+            .collect(),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bounds::point_segment_distance;
+    use crate::clip::winding;
+    use crate::testing::uniform;
+
+    #[test]
+    fn holds_every_point_within_b_of_the_hull_and_little_more() {
+        let mut next = uniform(5);
+        for _ in 0..50 {
+            let c = [40.0 * next() - 20.0, 40.0 * next()];
+            let hull = crate::hull::convex_hull(
+                (0..6)
+                    .map(|_| [c[0] + 3.0 * next(), c[1] + 2.0 * next()])
+                    .collect(),
+            );
+            let b = 0.5 + 20.0 * next();
+            let tau = 0.01;
+            let poly = dilation_outer(&hull, b, 0.0, tau, 40.0).unwrap();
+            for _ in 0..400 {
+                // A point of the hull plus a vector of length ≤ b.
+                let (s, t) = (next(), next());
+                let v = [hull[0], hull[hull.len() / 2]];
+                let base = [v[0][0] + s * (v[1][0] - v[0][0]), v[0][1] + s * (v[1][1] - v[0][1])];
+                let (rho, th) = (b * next().sqrt(), 2.0 * PI * t);
+                let z = [base[0] + rho * th.cos(), base[1] + rho * th.sin()];
+                assert_ne!(winding(&poly, z), 0, "{z:?} outside");
+            }
+            // The vertices stray at most about τ beyond distance b.
+            for p in &poly {
+                let d = (0..hull.len())
+                    .map(|k| point_segment_distance(*p, hull[k], hull[(k + 1) % hull.len()]))
+                    .fold(f64::INFINITY, f64::min);
+                assert!(d <= b + 1.1 * tau + 1e-9, "{d} vs {b}");
+            }
+        }
+        assert!(dilation_outer(&[], 1.0, 0.0, 0.01, 1.0).is_none());
+    }
+}

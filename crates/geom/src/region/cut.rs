@@ -1,0 +1,145 @@
+//! Cutting a [`Region`] by what a measurement to another region allows:
+//! [`Region::within_reach`].
+
+use super::{Construction, Region, Shape};
+use crate::clip::clip_to_convex;
+use crate::dilation::dilation_outer;
+use crate::far::near_all_inner;
+use crate::margin::inflation;
+use crate::{Reach, Tolerance};
+
+impl Region {
+    /// An outer approximation of the points x of `self` that satisfy
+    /// `reach` to some point y of `from`: `{x ∈ self : ∃ y ∈ from,
+    /// |x − y| ∈ band}` for [`Reach::Band`], `{x ∈ self : maxdist(x, from)
+    /// ≥ D}` for [`Reach::AtLeast`] (docs/geometry.md §8).
+    ///
+    /// Such an x lies within `b = band.outer()` of from's hull (so inside
+    /// an outer polygon of `hull ⊕ disk(b)`, which clips self's outer
+    /// polygon) and is not closer than `a = reach.inner()` to every hull
+    /// vertex (so outside an inner polygon of `⋂_v D°(v, a)`, removed like
+    /// the lens). Arcs are polygonized to the sagitta of `tolerance` at
+    /// error scale `width`. Empty when either region is.
+    ///
+    /// ```
+    /// use afala_geom::{Band, Reach, Region, Ring, Side, SweptRing, Tolerance};
+    /// let eps = 0.5;
+    /// let s = SweptRing::new(20.0 - eps, 20.0 + eps, 16.0, eps)?;
+    /// let w = Region::new(&Ring::new([0.0, 0.0], 12.0, eps)?, &s, Side::Upper, Tolerance::default())?;
+    /// let q = Region::new(&Ring::new([0.0, 0.0], 16.0, eps)?,
+    ///     &SweptRing::new(20.0 - eps, 20.0 + eps, 12.0, eps)?, Side::Upper, Tolerance::default())?;
+    /// // w ≈ (3.6, 11.4) and q ≈ (12.8, 9.6) are about 9.4 apart: on w's
+    /// // upper side a distance of 9.4 fits, one of 25 does not.
+    /// let near = w.within_reach(&q, Reach::Band(Band::around(9.4, eps)?), Tolerance::default(), eps);
+    /// assert!(!near.is_empty() && near.contains([3.6, 11.4]));
+    /// let far = w.within_reach(&q, Reach::AtLeast(25.0), Tolerance::default(), eps);
+    /// assert!(far.is_empty());
+    /// # Ok::<(), afala_geom::GeomError>(())
+    /// ```
+    pub fn within_reach(
+        &self,
+        from: &Region,
+        reach: Reach,
+        tolerance: Tolerance,
+        width: f64,
+    ) -> Region {
+        let (Some((lo, hi)), Some((flo, fhi))) = (self.bbox, from.bbox) else {
+            return Region::empty();
+        };
+        let scale = self.scale.max(from.scale).max(f64::MIN_POSITIVE);
+        let tau = tolerance.sagitta(width, scale);
+        let half = [lo[0], lo[1], hi[0], hi[1], flo[0], flo[1], fhi[0], fhi[1]]
+            .iter()
+            .fold(0.0f64, |a, v| a.max(v.abs()));
+        let m = inflation(half, scale);
+        let (outer, mut holes) = match &self.shape {
+            Shape::Empty => return Region::empty(),
+            Shape::Polygon(v) => (v.clone(), Vec::new()),
+            Shape::Minus(outer, holes) => (outer.clone(), holes.clone()),
+        };
+        let outer = match reach
+            .outer()
+            .and_then(|b| dilation_outer(from.hull(), b, m, tau, scale))
+        {
+            Some(dilation) => clip_to_convex(&outer, &dilation),
+            None => outer,
+        };
+        if outer.len() < 3 {
+            return Region::empty();
+        }
+        if let Some(near) = near_all_inner(from.hull(), reach.inner(), m, tau) {
+            holes.push(near);
+        }
+        if holes.is_empty() {
+            Self::from_shape(Shape::Polygon(outer), scale, Construction::Polygons)
+        } else {
+            Self::from_differences(outer, holes, scale)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Band;
+    use crate::testing::{configurations, uniform};
+
+    fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
+        (a[0] - b[0]).hypot(a[1] - b[1])
+    }
+
+    /// Every sampled exact point x of one region that has a sampled exact
+    /// point y of another at a distance the constraint admits stays in the
+    /// cut, for bands around |x − y| and for "at least" bounds up to
+    /// maxdist(x, samples); and the cut does remove points.
+    #[test]
+    fn the_cut_holds_every_feasible_point() {
+        let all = configurations();
+        let mut next = uniform(77);
+        let (mut kept, mut removed) = (0, 0);
+        let tol = Tolerance::default();
+        for (k, a) in all.iter().enumerate() {
+            let b = &all[(k + 3) % all.len()];
+            let (ra, rb) = (a.region(), b.region());
+            let (xs, ys) = (a.samples(6), b.samples(6));
+            for x in xs.iter().take(12) {
+                let y = ys[(next() * ys.len() as f64) as usize % ys.len()];
+                let d = dist(*x, y);
+                let width = 0.01 + 2.0 * next();
+                let lo = (d - width * next()).max(0.0);
+                let band = Band::between(lo, d + width * next()).unwrap();
+                let cut = ra.within_reach(&rb, Reach::Band(band), tol, a.width());
+                assert!(cut.contains(*x), "{a:?} / {b:?}: {x:?} at {d} from {y:?} lost");
+                let far = ys.iter().map(|y| dist(*x, *y)).fold(0.0, f64::max);
+                let at_least = far * (1.0 - 0.05 * next());
+                let cut = ra.within_reach(&rb, Reach::AtLeast(at_least), tol, a.width());
+                assert!(cut.contains(*x), "{a:?} / {b:?}: {x:?} ≥ {at_least} lost");
+                // A band clear of every sampled distance removes x when the
+                // band is far from all of b.
+                let near = ys.iter().map(|y| dist(*x, *y)).fold(f64::INFINITY, f64::min);
+                let tight = Band::around(0.5 * near, 0.01 * near).unwrap();
+                if ra
+                    .within_reach(&rb, Reach::Band(tight), tol, a.width())
+                    .contains(*x)
+                {
+                    kept += 1;
+                } else {
+                    removed += 1;
+                }
+            }
+        }
+        assert!(removed > 20, "the cut removed only {removed} (kept {kept})");
+    }
+
+    #[test]
+    fn empty_inputs_give_empty_cuts() {
+        let r = configurations()[0].region();
+        let any = Reach::AtLeast(0.0);
+        let tol = Tolerance::default();
+        assert!(r.within_reach(&Region::empty(), any, tol, 0.2).is_empty());
+        assert!(Region::empty().within_reach(&r, any, tol, 0.2).is_empty());
+        // Nothing required: the region itself (its boundary, bit for bit).
+        let same = r.within_reach(&r, any, tol, 0.2);
+        assert_eq!(same.hull(), r.hull());
+    }
+}
