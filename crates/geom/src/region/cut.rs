@@ -28,10 +28,10 @@ impl Region {
     /// let w = Region::new(&Ring::new([0.0, 0.0], 12.0, eps)?, &s, Side::Upper, Tolerance::default())?;
     /// let q = Region::new(&Ring::new([0.0, 0.0], 16.0, eps)?,
     ///     &SweptRing::new(20.0 - eps, 20.0 + eps, 12.0, eps)?, Side::Upper, Tolerance::default())?;
-    /// // w ≈ (3.6, 11.4) and q ≈ (12.8, 9.6) are about 9.4 apart: on w's
-    /// // upper side a distance of 9.4 fits, one of 25 does not.
-    /// let near = w.within_reach(&q, Reach::Band(Band::around(9.4, eps)?), Tolerance::default(), eps);
-    /// assert!(!near.is_empty() && near.contains([3.6, 11.4]));
+    /// // w ≈ (7.2, 9.6) and q ≈ (12.8, 9.6) are 5.6 apart: on w's upper
+    /// // side a distance of 5.6 fits, one of 25 does not.
+    /// let near = w.within_reach(&q, Reach::Band(Band::around(5.6, eps)?), Tolerance::default(), eps);
+    /// assert!(!near.is_empty() && near.contains([7.2, 9.6]));
     /// let far = w.within_reach(&q, Reach::AtLeast(25.0), Tolerance::default(), eps);
     /// assert!(far.is_empty());
     /// # Ok::<(), afala_geom::GeomError>(())
