@@ -4,11 +4,13 @@
 mod cache;
 mod exact;
 mod grid;
+mod joint;
 mod slicing;
 
 pub use cache::{CheckCache, RegionCache};
 pub use exact::Exact;
 pub use grid::Grid;
+pub use joint::{Joint, JointDecision, JointNeighbor};
 
 use crate::{ConfigError, Decision, LocalConfig};
 
