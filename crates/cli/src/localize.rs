@@ -14,7 +14,7 @@ use std::io::{Read, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use afala_core::localizer::{Localization, Localizer, LocalizerOptions};
+use afala_core::localizer::{JointOptions, Localization, Localizer, LocalizerOptions};
 use afala_core::methods::{InitialTriangle, TriangleChoice};
 use afala_core::network::{Network, NetworkSpec};
 use afala_core::report::{LocalizeReport, ReportSettings, TriangleRule};
@@ -57,6 +57,10 @@ pub struct Args {
     /// Same as `--refine none` (kept for old scripts).
     #[arg(long)]
     pub no_refine: bool,
+    /// Run the joint criterion where the single checks leave a node
+    /// ambiguous (decisions by it carry theorem 3 and the neighbour used).
+    #[arg(long)]
+    pub joint: bool,
 }
 
 impl Args {
@@ -96,6 +100,10 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
     let options = LocalizerOptions {
         refine: args.refinement() != RefineArg::None,
         refinement: args.refinement().mode(),
+        joint: JointOptions {
+            enabled: args.joint,
+            ..JointOptions::default()
+        },
         ..LocalizerOptions::default()
     };
     let result = Localizer::new(options)

@@ -62,6 +62,10 @@ pub struct Args {
     /// `afala`'s estimation after the certified decisions.
     #[arg(long, value_enum, default_value = "global")]
     pub refine: RefineArg,
+    /// Run `afala`'s joint criterion where the single checks leave a node
+    /// ambiguous (docs/coverage.md "Joint criterion").
+    #[arg(long)]
+    pub joint: bool,
 }
 
 /// Subcommands of `afala sweep`.
@@ -118,6 +122,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
     let figure = Figure::from_number(number).ok_or("--figure must be 5, 6, 7 or 8")?;
     let mut spec = SweepSpec::paper(figure);
     spec.refinement = args.refine.mode();
+    spec.joint = args.joint;
     let methods = if args.methods.is_empty() {
         MethodKind::ALL.to_vec()
     } else {

@@ -5,7 +5,7 @@ use afala_geom::DistanceBounds;
 use serde::{Deserialize, Serialize};
 
 use crate::bi_boundary::{BiBoundary, range_lower};
-use crate::criterion::{Criterion, Exact};
+use crate::criterion::{Criterion, Exact, Joint, JointNeighbor};
 use crate::network::{Network, NodeId};
 use crate::{ConfigError, LocalConfig, ThirdConstraint, Verdict};
 
@@ -18,6 +18,9 @@ pub enum Theorem {
     One,
     /// Theorem 2 (trilateration): d̂_qi was measured. Serialized as `2`.
     Two,
+    /// The joint criterion ([`Joint`]): q and another localized node w
+    /// together excluded the side ([`Provenance::joint`]). Serialized as `3`.
+    Three,
 }
 
 impl Theorem {
@@ -35,13 +38,14 @@ impl From<Theorem> for u8 {
         match t {
             Theorem::One => 1,
             Theorem::Two => 2,
+            Theorem::Three => 3,
         }
     }
 }
 
-/// A theorem number other than 1 or 2.
+/// A theorem number other than 1, 2 or 3.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
-#[error("theorem must be 1 or 2, got {0}")]
+#[error("theorem must be 1, 2 or 3, got {0}")]
 pub struct UnknownTheorem(pub u8);
 
 impl TryFrom<u8> for Theorem {
@@ -50,6 +54,7 @@ impl TryFrom<u8> for Theorem {
         match v {
             1 => Ok(Theorem::One),
             2 => Ok(Theorem::Two),
+            3 => Ok(Theorem::Three),
             _ => Err(UnknownTheorem(v)),
         }
     }
@@ -101,6 +106,55 @@ pub struct Provenance {
     /// order nodes were placed (a node's references were all placed at
     /// earlier steps).
     pub step: u32,
+    /// With [`Theorem::Three`]: the localized node w whose measurements,
+    /// with `config`, excluded the side ([`Joint`]); absent otherwise, and
+    /// when i's region cut by q alone was empty.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub joint: Option<JointUse>,
+}
+
+/// The joint neighbour of a [`Theorem::Three`] decision: which node, and
+/// its measurements as the criterion saw them.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct JointUse {
+    /// The node w.
+    pub node: NodeId,
+    /// Its measurements to o, p, q and i.
+    pub neighbor: JointNeighbor,
+}
+
+impl JointUse {
+    /// What node `w` gives as a joint neighbour of `i` for `reference`
+    /// in `net`: its measurements to o and p, and to q and i (measured, or
+    /// the bound of [`range_lower`]). `None` when o–w or p–w is missing or
+    /// a bound is unavailable.
+    pub fn from_network(
+        net: &Network,
+        bb: &BiBoundary,
+        reference: [NodeId; 3],
+        i: NodeId,
+        w: NodeId,
+    ) -> Option<JointNeighbor> {
+        let [o, p, q] = reference;
+        if [o, p, q, i, w].iter().any(|&v| v >= net.len()) {
+            return None;
+        }
+        let pair = |a: NodeId, b: NodeId| -> Option<ThirdConstraint> {
+            Some(match net.measurement(a, b) {
+                Some(m) => ThirdConstraint::Measured(m),
+                None => ThirdConstraint::RangeLower(range_lower(
+                    (net.range(a), net.range(b)),
+                    (bb.max_lower(a), bb.max_lower(b)),
+                )?),
+            })
+        };
+        Some(JointNeighbor {
+            ow: net.measurement(o, w)?,
+            pw: net.measurement(p, w)?,
+            qw: pair(q, w)?,
+            wi: pair(w, i)?,
+        })
+    }
 }
 
 impl Provenance {
@@ -118,7 +172,14 @@ impl Provenance {
     ///
     /// # Errors
     /// See [`Provenance::recheck`].
+    /// A [`Theorem::Three`] decision is re-checked by [`Joint`] (the
+    /// criterion given is for the single theorems).
     pub fn recheck_with(&self, criterion: &impl Criterion) -> Result<bool, ConfigError> {
+        if self.theorem == Theorem::Three {
+            let ws: Vec<JointNeighbor> = self.joint.iter().map(|j| j.neighbor).collect();
+            let d = Joint::default().decide(&self.config, &ws)?;
+            return Ok(d.verdict == self.verdict);
+        }
         Ok(criterion.decide(&self.config)?.verdict == self.verdict)
     }
 
@@ -165,8 +226,13 @@ impl Provenance {
     ///
     /// `bb` must be [`BiBoundary::new`] of the same network (build it once
     /// when checking many nodes).
+    /// For a [`Theorem::Three`] decision the joint neighbour's
+    /// measurements must match too ([`JointUse::from_network`]).
     pub fn matches_network(&self, net: &Network, bb: &BiBoundary, i: NodeId) -> bool {
-        Self::config_from_network(net, bb, self.reference, i) == Some(self.config)
+        let joint_matches = self.joint.is_none_or(|j| {
+            JointUse::from_network(net, bb, self.reference, i, j.node) == Some(j.neighbor)
+        });
+        joint_matches && Self::config_from_network(net, bb, self.reference, i) == Some(self.config)
     }
 }
 
@@ -178,7 +244,8 @@ mod tests {
     fn theorem_serializes_as_a_number() {
         assert_eq!(serde_json::to_string(&Theorem::Two).unwrap(), "2");
         assert_eq!(serde_json::from_str::<Theorem>("1").unwrap(), Theorem::One);
-        assert!(serde_json::from_str::<Theorem>("3").is_err());
+        assert_eq!(serde_json::from_str::<Theorem>("3").unwrap(), Theorem::Three);
+        assert!(serde_json::from_str::<Theorem>("4").is_err());
         let cfg = LocalConfig::new(
             0.1,
             10.0,

@@ -17,7 +17,7 @@ use afala_core::network::{Edge, ErrorBound, Network};
 
 use crate::SimError;
 use afala_core::crlb::ErrorVariance;
-use afala_core::localizer::Refinement;
+use afala_core::localizer::{JointOptions, LocalizerOptions, Refinement};
 
 use crate::accuracy::accuracy;
 use crate::align::RigidMotion;
@@ -96,6 +96,9 @@ pub struct Instance {
     pub crlb_max_nodes: usize,
     /// `afala`'s estimation after the decisions (default: global).
     pub refinement: Refinement,
+    /// Whether `afala` runs the joint criterion where the single checks
+    /// are ambiguous ([`afala_core::localizer::JointOptions`]).
+    pub joint: bool,
 }
 
 /// One method run on one instance.
@@ -160,6 +163,7 @@ impl Instance {
             network,
             crlb_max_nodes: DEFAULT_CRLB_MAX_NODES,
             refinement: Refinement::default(),
+            joint: JointOptions::default().enabled,
         })
     }
 
@@ -191,7 +195,16 @@ impl Instance {
         choice: TriangleChoice,
         triangle_seed: u64,
     ) -> Result<Run, SimError> {
-        let method = kind.build_with(self.config.radius(), self.refinement);
+        let options = LocalizerOptions {
+            refine: self.refinement != Refinement::None,
+            refinement: self.refinement,
+            joint: JointOptions {
+                enabled: self.joint,
+                ..JointOptions::default()
+            },
+            ..LocalizerOptions::default()
+        };
+        let method = kind.build_options(self.config.radius(), options);
         self.run_method(method.as_ref(), self.initial(choice, triangle_seed))
     }
 

@@ -153,7 +153,7 @@ fn check_network(
             );
             match prov.theorem {
                 Theorem::One => t1 += 1,
-                Theorem::Two => t2 += 1,
+                Theorem::Two | Theorem::Three => t2 += 1,
             }
         }
     }

@@ -86,6 +86,17 @@ pub struct LocalizeStats {
     /// (any one would have placed the node); 0 means it missed nothing.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub skipped_decidable: Option<u64>,
+    /// Joint criterion calls ([`JointOptions`](super::JointOptions); absent
+    /// from the JSON when 0).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub joint_checks: u64,
+    /// Nodes the joint criterion placed (absent from the JSON when 0).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub joint_decided: u64,
+}
+
+fn is_zero(v: &u64) -> bool {
+    *v == 0
 }
 
 /// One node of a [`Localization`] ([`Localization::nodes`]).

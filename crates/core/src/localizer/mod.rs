@@ -111,7 +111,7 @@ mod run;
 pub mod screen;
 
 pub use localization::{Localization, LocalizeStats, NodeStatus, NodeView, UnlocalizedReason};
-pub use options::{LocalizerOptions, Refinement};
+pub use options::{JointOptions, LocalizerOptions, Refinement};
 
 use crate::criterion::{Criterion, Exact};
 use crate::network::{Network, NodeId};

@@ -72,6 +72,36 @@ pub struct LocalizerOptions {
     pub refinement: Refinement,
     /// Tuning of the global solve ([`crate::solve::global`]).
     pub global: GlobalOptions,
+    /// The joint criterion ([`crate::criterion::Joint`]) where the single
+    /// checks leave a node ambiguous ([`JointOptions`]).
+    pub joint: JointOptions,
+}
+
+/// When and how much the localizer runs the joint criterion
+/// ([`crate::criterion::Joint`]): after a visit's single checks decide
+/// nothing, on the node's references whose neighbourhood changed since
+/// its last visit, within a per-node budget. Sound whatever the numbers:
+/// they only bound the work.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct JointOptions {
+    /// Run it at all.
+    pub enabled: bool,
+    /// Joint checks per node over the whole run, at most.
+    pub max_checks_per_node: usize,
+    /// Joint neighbours w tried per reference, at most (those linked to
+    /// the node first).
+    pub max_neighbors: usize,
+}
+
+impl Default for JointOptions {
+    fn default() -> Self {
+        Self {
+            enabled: false,
+            max_checks_per_node: 32,
+            max_neighbors: 16,
+        }
+    }
 }
 
 /// Estimation after the certified decisions. None of them reads back into
@@ -104,6 +134,7 @@ impl Default for LocalizerOptions {
             audit: false,
             refinement: Refinement::Global,
             global: GlobalOptions::default(),
+            joint: JointOptions::default(),
         }
     }
 }

@@ -10,7 +10,7 @@ use crate::criterion::{CheckCache, Criterion};
 use crate::estimate::{local_coordinates, place, refine};
 use crate::network::{Network, NodeId};
 use crate::point::{Point, orient};
-use crate::provenance::{Provenance, Theorem};
+use crate::provenance::{JointUse, Provenance, Theorem};
 use crate::solve::global::solve_global;
 use crate::{Decision, LocalConfig, ThirdConstraint, Verdict};
 
@@ -31,6 +31,9 @@ pub(super) struct NodeState {
     /// Criterion calls spent on it so far (against
     /// [`LocalizerOptions::max_checks_per_node`](super::LocalizerOptions::max_checks_per_node)).
     pub checks: u32,
+    /// Joint checks spent on it so far (against
+    /// [`JointOptions::max_checks_per_node`](super::JointOptions::max_checks_per_node)).
+    pub joint_checks: u32,
 }
 
 impl NodeState {
@@ -44,15 +47,27 @@ impl NodeState {
     }
 }
 
+mod joint;
+
 /// A decided reference, ready to be accepted.
-type Found = (Candidate, LocalConfig, Decision, Point);
+type Found = (Candidate, LocalConfig, Decision, Point, Via);
+
+/// Which criterion decided a reference.
+#[derive(Debug, Clone, Copy)]
+enum Via {
+    /// The run's criterion (Theorems 1–2).
+    Single,
+    /// The joint criterion, with the neighbour w that excluded the side
+    /// (`None`: i's region cut by q alone was empty).
+    Joint(Option<JointUse>),
+}
 
 pub(super) struct Run<'a, C: Criterion> {
     pub loc: &'a Localizer<C>,
     pub net: &'a Network,
     /// L = max D¹ − ε per node (per edge: the largest lower end; D_qi needs
     /// nothing else of the bi-boundary model).
-    max_d1: Vec<Option<f64>>,
+    pub(super) max_d1: Vec<Option<f64>>,
     eps: f64,
     tri: [NodeId; 3],
     pub nodes: Vec<NodeState>,
@@ -63,9 +78,9 @@ pub(super) struct Run<'a, C: Criterion> {
     /// visited at or after that clock.
     heap: BinaryHeap<(u32, Reverse<u64>, u32, NodeId)>,
     seq: u64,
-    stats: LocalizeStats,
+    pub(super) stats: LocalizeStats,
     // Scratch, reused across visits.
-    base: Vec<(NodeId, f64, u32)>,
+    pub(super) base: Vec<(NodeId, f64, u32)>,
     cands: Vec<Candidate>,
     pub anchors: Vec<(Point, f64)>,
     /// `mark[j] == stamp` iff j is a neighbour of the node being visited,
@@ -186,6 +201,10 @@ impl<'a, C: Criterion> Run<'a, C> {
         let found = match self.new_references(i, t, &mut cands) {
             Some(found) => Some(found),
             None => self.decide_ranked(i, &mut cands),
+        };
+        let found = match found {
+            None if self.loc.options.joint.enabled => self.decide_joint(i, t),
+            found => found,
         };
         self.cands = cands;
         if let Some(found) = found {
@@ -346,7 +365,7 @@ impl<'a, C: Criterion> Run<'a, C> {
 
     /// The configuration of `cand` for node `i`: readings ± ε, or, on a
     /// network whose edges carry their own bounds, each edge's interval.
-    fn config(&self, i: NodeId, cand: &Candidate) -> Result<LocalConfig, crate::ConfigError> {
+    pub(super) fn config(&self, i: NodeId, cand: &Candidate) -> Result<LocalConfig, crate::ConfigError> {
         if !self.net.has_edge_bounds() {
             return LocalConfig::new(
                 self.eps, cand.op, cand.oq, cand.pq, cand.oi, cand.pi, cand.third,
@@ -383,7 +402,7 @@ impl<'a, C: Criterion> Run<'a, C> {
             Ok(decision) => match decision.verdict {
                 Verdict::Same | Verdict::Opposite => match self.estimate(i, cand, decision.verdict)
                 {
-                    Some(z) => Some((*cand, cfg, decision, z)),
+                    Some(z) => Some((*cand, cfg, decision, z, Via::Single)),
                     None => {
                         self.stats.errors += 1;
                         None
@@ -421,7 +440,7 @@ impl<'a, C: Criterion> Run<'a, C> {
     /// The estimate of `i` from a decided reference: bilateration placed on
     /// the decided side, then (optionally) refined. `None` when it is not
     /// finite (absurdly large inputs); the reference is then not used.
-    fn estimate(&mut self, i: NodeId, cand: &Candidate, verdict: Verdict) -> Option<Point> {
+    pub(super) fn estimate(&mut self, i: NodeId, cand: &Candidate, verdict: Verdict) -> Option<Point> {
         let (oh, ph, qh) = (self.est(cand.o)?, self.est(cand.p)?, self.est(cand.q)?);
         let q_side = orient(oh, ph, qh).signum();
         let side = match verdict {
@@ -452,17 +471,24 @@ impl<'a, C: Criterion> Run<'a, C> {
         Some(z)
     }
 
-    fn accept(&mut self, i: NodeId, (cand, cfg, decision, z): Found) {
+    fn accept(&mut self, i: NodeId, (cand, cfg, decision, z, via): Found) {
         self.clock += 1;
         self.nodes[i].placed = Some((z, self.clock));
         self.provenance[i] = Some(Provenance {
             reference: [cand.o, cand.p, cand.q],
-            theorem: Theorem::of(&cfg),
+            theorem: match via {
+                Via::Joint(_) => Theorem::Three,
+                Via::Single => Theorem::of(&cfg),
+            },
             verdict: decision.verdict,
             same: decision.same,
             opposite: decision.opposite,
             config: cfg,
             step: self.clock,
+            joint: match via {
+                Via::Joint(used) => used,
+                Via::Single => None,
+            },
         });
         self.announce(i);
         self.placed += 1;

@@ -73,14 +73,21 @@ impl MethodKind {
     /// As [`MethodKind::build`], with `afala`'s estimation after the
     /// decisions set to `refinement` (the other methods ignore it).
     pub fn build_with(self, range: f64, refinement: Refinement) -> Box<dyn Method> {
+        self.build_options(
+            range,
+            LocalizerOptions {
+                refine: refinement != Refinement::None,
+                refinement,
+                ..LocalizerOptions::default()
+            },
+        )
+    }
+
+    /// As [`MethodKind::build`], with `afala` run with `options` (the
+    /// other methods ignore them).
+    pub fn build_options(self, range: f64, options: LocalizerOptions) -> Box<dyn Method> {
         match self {
-            MethodKind::Afala => Box::new(Afala {
-                options: LocalizerOptions {
-                    refine: refinement != Refinement::None,
-                    refinement,
-                    ..LocalizerOptions::default()
-                },
-            }),
+            MethodKind::Afala => Box::new(Afala { options }),
             MethodKind::AfalaGrid => Box::new(AfalaGrid),
             MethodKind::Tla => Box::new(Tla::new()),
             MethodKind::Sela => Box::new(Sela::new(range)),

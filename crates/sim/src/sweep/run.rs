@@ -59,6 +59,7 @@ pub fn run_task(
     let seed = instance_seed(base_seed, point.index as u64, k as u64);
     let mut inst = Instance::generate(&point.config, seed)?;
     inst.refinement = spec.refinement;
+    inst.joint = spec.joint;
     Ok(combos(spec, methods)
         .iter()
         .map(|&(t, m)| {

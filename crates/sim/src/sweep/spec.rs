@@ -83,6 +83,8 @@ pub struct SweepSpec {
     pub triangles: Vec<TriangleChoice>,
     /// `afala`'s estimation after the decisions.
     pub refinement: Refinement,
+    /// Whether `afala` runs the joint criterion ([`crate::Instance::joint`]).
+    pub joint: bool,
 }
 
 impl SweepSpec {
@@ -120,6 +122,7 @@ impl SweepSpec {
                     points,
                     triangles: vec![TriangleChoice::Random, TriangleChoice::Special],
                     refinement: Refinement::default(),
+                    joint: afala_core::localizer::JointOptions::default().enabled,
                 }
             }
             Figure::Fig6 => {
@@ -137,6 +140,7 @@ impl SweepSpec {
                     points,
                     triangles: special,
                     refinement: Refinement::default(),
+                    joint: afala_core::localizer::JointOptions::default().enabled,
                 }
             }
             Figure::Fig7 => {
@@ -152,6 +156,7 @@ impl SweepSpec {
                     points,
                     triangles: special,
                     refinement: Refinement::default(),
+                    joint: afala_core::localizer::JointOptions::default().enabled,
                 }
             }
             Figure::Fig8 => {
@@ -169,6 +174,7 @@ impl SweepSpec {
                     points,
                     triangles: special,
                     refinement: Refinement::default(),
+                    joint: afala_core::localizer::JointOptions::default().enabled,
                 }
             }
         }

@@ -1,0 +1,148 @@
+//! The localizer's hook for the joint criterion ([`Joint`]): where a
+//! visit's single checks decided nothing, the node's references whose
+//! neighbourhood changed since its last visit are tried with every
+//! localized w linked to o and p (docs/coverage.md "Joint criterion").
+
+use super::{Found, Run, Via};
+use crate::bi_boundary::range_lower;
+use crate::criterion::{Criterion, Exact, Joint, JointNeighbor};
+use crate::localizer::screen::{Candidate, norm};
+use crate::network::NodeId;
+use crate::point::orient;
+use crate::provenance::JointUse;
+use crate::{Decision, ThirdConstraint, Verdict};
+
+impl<C: Criterion> Run<'_, C> {
+    /// What is known of the pair a–b: the measurement (its own band), or
+    /// the bi-boundary bound D of the single check ([`range_lower`]);
+    /// `None` when neither constrains anything.
+    fn pair_constraint(&self, a: NodeId, b: NodeId) -> Option<ThirdConstraint> {
+        if let Some(m) = self.net.measurement(a, b) {
+            return Some(ThirdConstraint::Measured(m));
+        }
+        let ranges = (self.net.range(a), self.net.range(b));
+        match range_lower(ranges, (self.max_d1[a], self.max_d1[b])) {
+            Some(d) if d > 0.0 => Some(ThirdConstraint::RangeLower(d)),
+            _ => None,
+        }
+    }
+
+    /// Tries the joint criterion on `i`'s references (base pairs of its
+    /// localized neighbours, q a localized common neighbour of the base
+    /// clearly off line ô–p̂) where o, p, q or some w was localized after
+    /// clock `t`, within the node's joint budget; the first decision found.
+    pub(super) fn decide_joint(&mut self, i: NodeId, t: u32) -> Option<Found> {
+        let opts = self.loc.options;
+        let net = self.net;
+        let mut base: Vec<(NodeId, f64, u32)> = net
+            .neighbors(i)
+            .iter()
+            .filter_map(|&(j, d)| {
+                let step = self.nodes[j].step();
+                (step != 0).then_some((j, d, step))
+            })
+            .collect();
+        base.sort_unstable_by_key(|&(j, _, step)| (step, j));
+        base.truncate(opts.max_base_neighbors.max(2));
+        let joint = Joint::default();
+        let mut ws: Vec<(NodeId, JointNeighbor, u32)> = Vec::new();
+        for a in 0..base.len() {
+            for b in a + 1..base.len() {
+                let ((o, oi, step_o), (p, pi, step_p)) = (base[a], base[b]);
+                let Some((op, oh, ph)) = self.usable_base(o, p) else {
+                    continue;
+                };
+                let base_len = norm(ph[0] - oh[0], ph[1] - oh[1]);
+                let common: Vec<(NodeId, f64, f64)> = net
+                    .common_neighbors(o, p)
+                    .filter(|&(v, _, _)| v != i && self.nodes[v].step() != 0)
+                    .collect();
+                for &(q, oq, pq) in &common {
+                    let Some(qh) = self.est(q) else { continue };
+                    let oq_len = norm(qh[0] - oh[0], qh[1] - oh[1]);
+                    if !(orient(oh, ph, qh).abs() > 1e-9 * base_len * oq_len) {
+                        continue;
+                    }
+                    let Some(third) = self.pair_constraint(q, i) else {
+                        continue;
+                    };
+                    let newest = step_o.max(step_p).max(self.nodes[q].step());
+                    ws.clear();
+                    for &(w, _, _) in &common {
+                        if w == q {
+                            continue;
+                        }
+                        let (Some(qw), Some(wi)) = (self.pair_constraint(q, w), self.pair_constraint(w, i))
+                        else {
+                            continue;
+                        };
+                        let (Some(ow), Some(pw)) = (net.measurement(o, w), net.measurement(p, w)) else {
+                            continue;
+                        };
+                        ws.push((w, JointNeighbor { ow, pw, qw, wi }, self.nodes[w].step()));
+                    }
+                    if ws.is_empty() || (newest <= t && ws.iter().all(|&(_, _, s)| s <= t)) {
+                        continue;
+                    }
+                    // Neighbours linked to i first (a band constrains more
+                    // than a lower bound), then the most recently localized.
+                    ws.sort_by_key(|&(w, n, s)| {
+                        (!matches!(n.wi, ThirdConstraint::Measured(_)), std::cmp::Reverse(s), w)
+                    });
+                    ws.truncate(opts.joint.max_neighbors.max(1));
+                    if self.nodes[i].joint_checks as usize >= opts.joint.max_checks_per_node {
+                        return None;
+                    }
+                    self.nodes[i].joint_checks += 1;
+                    self.stats.joint_checks += 1;
+                    let cand = Candidate {
+                        score: 0.0,
+                        swapped: false,
+                        o,
+                        p,
+                        q,
+                        op,
+                        oq,
+                        pq,
+                        oi,
+                        pi,
+                        third: match third {
+                            ThirdConstraint::Measured(m) => ThirdConstraint::qi(m.estimate()),
+                            t => t,
+                        },
+                    };
+                    let Ok(cfg) = self.config(i, &cand) else {
+                        self.stats.errors += 1;
+                        continue;
+                    };
+                    let neighbors: Vec<JointNeighbor> = ws.iter().map(|&(_, n, _)| n).collect();
+                    let Ok(d) = joint.decide(&cfg, &neighbors) else {
+                        self.stats.errors += 1;
+                        continue;
+                    };
+                    if !matches!(d.verdict, Verdict::Same | Verdict::Opposite) {
+                        continue;
+                    }
+                    let Some(z) = self.estimate(i, &cand, d.verdict) else {
+                        self.stats.errors += 1;
+                        continue;
+                    };
+                    // The single check's bounds, for the provenance.
+                    let single = Exact::default().decide(&cfg).ok();
+                    let decision = Decision {
+                        verdict: d.verdict,
+                        same: single.and_then(|s| s.same),
+                        opposite: single.and_then(|s| s.opposite),
+                    };
+                    let used = d.by.map(|k| JointUse {
+                        node: ws[k].0,
+                        neighbor: ws[k].1,
+                    });
+                    self.stats.joint_decided += 1;
+                    return Some((cand, cfg, decision, z, Via::Joint(used)));
+                }
+            }
+        }
+        None
+    }
+}

@@ -1,0 +1,115 @@
+//! The joint criterion never excludes the true side: random true
+//! configurations (o, p, q, i and several w), every measurement within
+//! its own band (readings ± ε and asymmetric intervals), pairs beyond the
+//! range r given only the lower bound D ≤ their true distance.
+
+use afala_core::criterion::{Joint, JointNeighbor};
+use afala_core::{LocalConfig, Measurement, ThirdConstraint, Verdict};
+use proptest::prelude::*;
+
+fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
+    (a[0] - b[0]).hypot(a[1] - b[1])
+}
+
+/// One true configuration and its measurements.
+#[derive(Debug, Clone)]
+struct Case {
+    cfg: LocalConfig,
+    ws: Vec<JointNeighbor>,
+    /// i truly on q's side.
+    same: bool,
+}
+
+/// A measurement of the true distance `d`: a reading within ±ε (`u` in
+/// [−1, 1] places it), or an interval holding d with ends up to 2ε away.
+fn measure(d: f64, eps: f64, u: f64, v: f64, interval: bool) -> Measurement {
+    if interval {
+        Measurement::Interval([(d - eps * (1.0 + u)).max(0.0), d + eps * (1.0 + v)])
+    } else {
+        Measurement::Reading((d + eps * u).max(0.0))
+    }
+}
+
+fn case() -> impl Strategy<Value = Case> {
+    (
+        10.0f64..25.0,
+        0.01f64..2.5,
+        15.0f64..30.0,
+        prop::collection::vec((-10.0f64..30.0, -25.0f64..25.0), 3..8),
+        prop::collection::vec((-1.0f64..=1.0, -1.0f64..=1.0, any::<bool>()), 40),
+        0.0f64..0.9,
+    )
+        .prop_filter_map("a usable configuration", |(op, eps, r, pts, errs, shrink)| {
+            let (o, p) = ([0.0, 0.0], [op, 0.0]);
+            let (q, i) = (pts[0], pts[1]);
+            if q[1] < 1.0 || i[1].abs() < 0.5 {
+                return None;
+            }
+            let mut k = 0;
+            let mut m = |d: f64| {
+                let (u, v, iv) = errs[k % errs.len()];
+                k += 1;
+                measure(d, eps, u, v, iv)
+            };
+            // Linked within r, else the lower bound D = shrink · distance.
+            let mut pair = |a: [f64; 2], b: [f64; 2]| {
+                let d = dist(a, b);
+                if d <= r {
+                    ThirdConstraint::Measured(m(d))
+                } else {
+                    ThirdConstraint::RangeLower(d * (1.0 - shrink * 0.1))
+                }
+            };
+            let third = pair(q, i);
+            let ws: Vec<JointNeighbor> = pts[2..]
+                .iter()
+                .map(|&w| JointNeighbor {
+                    ow: m(dist(o, w)),
+                    pw: m(dist(p, w)),
+                    qw: pair(q, w),
+                    wi: pair(w, i),
+                })
+                .collect();
+            let cfg = LocalConfig::from_measurements(
+                Some(eps),
+                [m(op), m(dist(o, q)), m(dist(p, q)), m(dist(o, i)), m(dist(p, i))],
+                third,
+            )
+            .ok()?;
+            Some(Case {
+                cfg,
+                ws,
+                same: i[1] > 0.0,
+            })
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    #[test]
+    fn the_true_side_is_never_excluded(c in case()) {
+        let d = Joint::default().decide(&c.cfg, &c.ws).unwrap();
+        let wrong = if c.same { Verdict::Opposite } else { Verdict::Same };
+        prop_assert_ne!(d.verdict, wrong, "{:?}", c);
+        prop_assert_ne!(d.verdict, Verdict::Inconsistent, "{:?}", c);
+    }
+}
+
+/// The property above is not vacuous: on such configurations the joint
+/// test does decide sides.
+#[test]
+fn the_joint_test_decides_some() {
+    use proptest::strategy::ValueTree;
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    let strategy = case();
+    let mut decided = 0;
+    for _ in 0..200 {
+        let c = strategy.new_tree(&mut runner).unwrap().current();
+        let d = Joint::default().decide(&c.cfg, &c.ws).unwrap();
+        if d.verdict.is_decided() {
+            decided += 1;
+        }
+    }
+    assert!(decided > 20, "only {decided} of 200 decided");
+}

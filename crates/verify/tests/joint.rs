@@ -1,0 +1,116 @@
+//! The joint criterion on whole networks: with every measurement within
+//! its bound (readings ± ε, and the per-edge intervals of
+//! [`TrueNetwork::with_edge_bounds`]), `afala` with
+//! [`JointOptions::enabled`] flips no node, every recorded verdict is the
+//! truth, no decision is `Inconsistent`, and every joint decision
+//! (theorem 3) re-checks and reads only the network's measurements.
+//! Sparse networks (mean degree 5–9), where the single tests leave nodes
+//! ambiguous, so the joint test runs; the totals show it decided nodes.
+
+use afala_core::bi_boundary::BiBoundary;
+use afala_core::localizer::{JointOptions, Localizer, LocalizerOptions};
+use afala_core::methods::{InitialTriangle, TriangleChoice};
+use afala_core::network::Network;
+use afala_core::provenance::Theorem;
+use afala_verify::cases::cases;
+use afala_verify::flip::{flips, true_relation, wrong_verdicts};
+use afala_verify::netgen::{ErrorModel, NetParams, TrueNetwork};
+use proptest::prelude::*;
+
+fn params() -> impl Strategy<Value = NetParams> {
+    (
+        20usize..45,
+        15.0f64..30.0,
+        prop::bool::weighted(0.3),
+        5.0f64..9.0,
+        (-1.5f64..0.4).prop_map(|l| 10f64.powf(l)),
+        prop_oneof![
+            Just(ErrorModel::Uniform),
+            Just(ErrorModel::Pinned),
+            Just(ErrorModel::ClippedNormal),
+            Just(ErrorModel::Mixed),
+        ],
+        0usize..3,
+        any::<u64>(),
+    )
+        .prop_map(
+            |(nodes, radius, per_node_ranges, degree, eps, errors, collinear, seed)| NetParams {
+                nodes,
+                radius,
+                per_node_ranges,
+                degree,
+                eps,
+                errors,
+                collinear,
+                edge_of_range: 0,
+                seed,
+            },
+        )
+}
+
+/// Localizes `net` with joint on; the number of theorem-3 decisions.
+fn check(tn: &TrueNetwork, net: &Network) -> Result<usize, TestCaseError> {
+    let options = LocalizerOptions {
+        joint: JointOptions {
+            enabled: true,
+            ..JointOptions::default()
+        },
+        ..LocalizerOptions::default()
+    };
+    let initial = InitialTriangle::Choose {
+        choice: TriangleChoice::Special,
+        seed: tn.params.seed,
+        range: Some(tn.params.radius),
+    };
+    let Ok(loc) = Localizer::new(options).localize(net, initial) else {
+        return Ok(0);
+    };
+    let truth = &tn.positions;
+    let flipped = flips(truth, &loc.to_outcome());
+    prop_assert!(flipped.is_empty(), "flipped {flipped:?} in {:?}", tn.params);
+    let wrong = wrong_verdicts(truth, &loc);
+    prop_assert!(wrong.is_empty(), "wrong verdicts {wrong:?} in {:?}", tn.params);
+    prop_assert_eq!(loc.stats.inconsistent, 0, "{:?}", tn.params);
+    let bb = BiBoundary::new(net);
+    let mut joint = 0;
+    for i in 0..net.len() {
+        let Some(prov) = loc.provenance(i) else { continue };
+        prop_assert!(prov.matches_network(net, &bb, i), "{i}: {:?}", tn.params);
+        prop_assert!(prov.recheck().unwrap(), "{i} does not re-check: {:?}", tn.params);
+        if prov.theorem == Theorem::Three {
+            joint += 1;
+            prop_assert_eq!(
+                Some(prov.verdict),
+                true_relation(truth, prov.reference, i),
+                "{}",
+                i
+            );
+        }
+    }
+    Ok(joint)
+}
+
+#[test]
+fn joint_never_flips() {
+    let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig {
+        cases: cases(60),
+        ..ProptestConfig::default()
+    });
+    let joint = std::sync::atomic::AtomicUsize::new(0);
+    let result = runner.run(&params(), |p| {
+        let tn = p.generate().map_err(|e| TestCaseError::fail(e.to_string()))?;
+        let plain = check(&tn, &tn.network)?;
+        let bounded = tn
+            .with_edge_bounds(p.seed ^ 0x9e37, 0.25, 2.0 * p.eps)
+            .map_err(|e| TestCaseError::fail(e.to_string()))?;
+        let per_edge = check(&tn, &bounded)?;
+        joint.fetch_add(plain + per_edge, std::sync::atomic::Ordering::Relaxed);
+        Ok(())
+    });
+    let joint = joint.into_inner();
+    eprintln!("joint_never_flips: {joint} nodes decided by theorem 3");
+    if let Err(e) = result {
+        panic!("{e}");
+    }
+    assert!(joint > 0, "vacuous: the joint test decided nothing");
+}
