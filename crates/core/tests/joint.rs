@@ -40,6 +40,7 @@ fn case() -> impl Strategy<Value = Case> {
         0.0f64..0.9,
     )
         .prop_filter_map("a usable configuration", |(op, eps, r, pts, errs, shrink)| {
+            let pts: Vec<[f64; 2]> = pts.iter().map(|&(x, y)| [x, y]).collect();
             let (o, p) = ([0.0, 0.0], [op, 0.0]);
             let (q, i) = (pts[0], pts[1]);
             if q[1] < 1.0 || i[1].abs() < 0.5 {
@@ -52,7 +53,7 @@ fn case() -> impl Strategy<Value = Case> {
                 measure(d, eps, u, v, iv)
             };
             // Linked within r, else the lower bound D = shrink · distance.
-            let mut pair = |a: [f64; 2], b: [f64; 2]| {
+            let pair = |a: [f64; 2], b: [f64; 2], m: &mut dyn FnMut(f64) -> Measurement| {
                 let d = dist(a, b);
                 if d <= r {
                     ThirdConstraint::Measured(m(d))
@@ -60,14 +61,14 @@ fn case() -> impl Strategy<Value = Case> {
                     ThirdConstraint::RangeLower(d * (1.0 - shrink * 0.1))
                 }
             };
-            let third = pair(q, i);
+            let third = pair(q, i, &mut m);
             let ws: Vec<JointNeighbor> = pts[2..]
                 .iter()
                 .map(|&w| JointNeighbor {
                     ow: m(dist(o, w)),
                     pw: m(dist(p, w)),
-                    qw: pair(q, w),
-                    wi: pair(w, i),
+                    qw: pair(q, w, &mut m),
+                    wi: pair(w, i, &mut m),
                 })
                 .collect();
             let cfg = LocalConfig::from_measurements(

@@ -26,5 +26,6 @@ pub mod exact;
 /// The flip test lives in `afala-sim` (its metrics count flips with it).
 pub use afala_sim::flip;
 pub mod harness;
+pub mod joint_harness;
 pub mod netgen;
 pub mod witness;

@@ -43,3 +43,8 @@ fn region_bounds_corpus() {
 fn network_corpus() {
     run("network", harness::network);
 }
+
+#[test]
+fn joint_check_corpus() {
+    run("joint_check", afala_verify::joint_harness::joint_check);
+}

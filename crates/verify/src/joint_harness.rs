@@ -1,0 +1,75 @@
+//! The fuzz harness of the joint criterion (`fuzz/fuzz_targets/joint_check.rs`,
+//! and the committed corpus in `tests/fuzz_corpus.rs`): a true
+//! configuration of o, p, q, i and up to four w read from the bytes, each
+//! measured within its band (the error's share of ε from the bytes, pinned
+//! at ±ε included), pairs farther than the range r given only D ≤ their
+//! distance. [`Joint`] must not panic and must never exclude the true side
+//! nor call valid measurements inconsistent. Raw values (NaN, ∞, huge)
+//! reach the validation, which must reject them without panicking.
+
+use afala_core::criterion::{Joint, JointNeighbor};
+use afala_core::{LocalConfig, Measurement, ThirdConstraint, Verdict};
+
+use crate::harness::Floats;
+
+fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
+    (a[0] - b[0]).hypot(a[1] - b[1])
+}
+
+/// See the module docs.
+pub fn joint_check(data: &[u8]) {
+    let mut f = Floats::new(data);
+    // Values of the plausible kind are in [0, 64): map them to the frame.
+    let coord = |f: &mut Floats| f.next_f64() - 32.0;
+    let eps = f.next_f64() / 16.0;
+    let r = 5.0 + f.next_f64();
+    let op = f.next_f64();
+    let (o, p) = ([0.0, 0.0], [op, 0.0]);
+    let q = [coord(&mut f), coord(&mut f).abs()];
+    let i = [coord(&mut f), coord(&mut f)];
+    let count = (f.next_f64().abs() as usize) % 5;
+    let ws: Vec<[f64; 2]> = (0..count).map(|_| [coord(&mut f), coord(&mut f)]).collect();
+    let errs: Vec<f64> = (0..32).map(|_| f.next_f64() / 32.0 - 1.0).collect();
+    let mut k = 0;
+    let mut m = |d: f64| {
+        let e = errs.get(k).copied().unwrap_or(0.0).clamp(-1.0, 1.0);
+        k += 1;
+        Measurement::Reading((d + eps * e).max(0.0))
+    };
+    let pair = |a: [f64; 2], b: [f64; 2], m: &mut dyn FnMut(f64) -> Measurement| {
+        let d = dist(a, b);
+        if d <= r {
+            ThirdConstraint::Measured(m(d))
+        } else {
+            ThirdConstraint::RangeLower(d)
+        }
+    };
+    let third = pair(q, i, &mut m);
+    let neighbors: Vec<JointNeighbor> = ws
+        .iter()
+        .map(|&w| JointNeighbor {
+            ow: m(dist(o, w)),
+            pw: m(dist(p, w)),
+            qw: pair(q, w, &mut m),
+            wi: pair(w, i, &mut m),
+        })
+        .collect();
+    let Ok(cfg) = LocalConfig::from_measurements(
+        Some(eps),
+        [m(op), m(dist(o, q)), m(dist(p, q)), m(dist(o, i)), m(dist(p, i))],
+        third,
+    ) else {
+        return;
+    };
+    let Ok(d) = Joint::default().decide(&cfg, &neighbors) else {
+        return;
+    };
+    // Truth only where it defines a side clearly (a point on line o–p or
+    // o = p has both sides) and the values are of plausible size.
+    let plausible = eps.is_finite() && op > 2.0 * eps && q[1] > 1e-6 && i[1].abs() > 1e-6;
+    if plausible {
+        let wrong = if i[1] > 0.0 { Verdict::Opposite } else { Verdict::Same };
+        assert_ne!(d.verdict, wrong, "{cfg:?} {neighbors:?}");
+        assert_ne!(d.verdict, Verdict::Inconsistent, "{cfg:?} {neighbors:?}");
+    }
+}
