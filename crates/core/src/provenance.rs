@@ -244,7 +244,10 @@ mod tests {
     fn theorem_serializes_as_a_number() {
         assert_eq!(serde_json::to_string(&Theorem::Two).unwrap(), "2");
         assert_eq!(serde_json::from_str::<Theorem>("1").unwrap(), Theorem::One);
-        assert_eq!(serde_json::from_str::<Theorem>("3").unwrap(), Theorem::Three);
+        assert_eq!(
+            serde_json::from_str::<Theorem>("3").unwrap(),
+            Theorem::Three
+        );
         assert!(serde_json::from_str::<Theorem>("4").is_err());
         let cfg = LocalConfig::new(
             0.1,

@@ -39,50 +39,59 @@ fn case() -> impl Strategy<Value = Case> {
         prop::collection::vec((-1.0f64..=1.0, -1.0f64..=1.0, any::<bool>()), 40),
         0.0f64..0.9,
     )
-        .prop_filter_map("a usable configuration", |(op, eps, r, pts, errs, shrink)| {
-            let pts: Vec<[f64; 2]> = pts.iter().map(|&(x, y)| [x, y]).collect();
-            let (o, p) = ([0.0, 0.0], [op, 0.0]);
-            let (q, i) = (pts[0], pts[1]);
-            if q[1] < 1.0 || i[1].abs() < 0.5 {
-                return None;
-            }
-            let mut k = 0;
-            let mut m = |d: f64| {
-                let (u, v, iv) = errs[k % errs.len()];
-                k += 1;
-                measure(d, eps, u, v, iv)
-            };
-            // Linked within r, else the lower bound D = shrink · distance.
-            let pair = |a: [f64; 2], b: [f64; 2], m: &mut dyn FnMut(f64) -> Measurement| {
-                let d = dist(a, b);
-                if d <= r {
-                    ThirdConstraint::Measured(m(d))
-                } else {
-                    ThirdConstraint::RangeLower(d * (1.0 - shrink * 0.1))
+        .prop_filter_map(
+            "a usable configuration",
+            |(op, eps, r, pts, errs, shrink)| {
+                let pts: Vec<[f64; 2]> = pts.iter().map(|&(x, y)| [x, y]).collect();
+                let (o, p) = ([0.0, 0.0], [op, 0.0]);
+                let (q, i) = (pts[0], pts[1]);
+                if q[1] < 1.0 || i[1].abs() < 0.5 {
+                    return None;
                 }
-            };
-            let third = pair(q, i, &mut m);
-            let ws: Vec<JointNeighbor> = pts[2..]
-                .iter()
-                .map(|&w| JointNeighbor {
-                    ow: m(dist(o, w)),
-                    pw: m(dist(p, w)),
-                    qw: pair(q, w, &mut m),
-                    wi: pair(w, i, &mut m),
+                let mut k = 0;
+                let mut m = |d: f64| {
+                    let (u, v, iv) = errs[k % errs.len()];
+                    k += 1;
+                    measure(d, eps, u, v, iv)
+                };
+                // Linked within r, else the lower bound D = shrink · distance.
+                let pair = |a: [f64; 2], b: [f64; 2], m: &mut dyn FnMut(f64) -> Measurement| {
+                    let d = dist(a, b);
+                    if d <= r {
+                        ThirdConstraint::Measured(m(d))
+                    } else {
+                        ThirdConstraint::RangeLower(d * (1.0 - shrink * 0.1))
+                    }
+                };
+                let third = pair(q, i, &mut m);
+                let ws: Vec<JointNeighbor> = pts[2..]
+                    .iter()
+                    .map(|&w| JointNeighbor {
+                        ow: m(dist(o, w)),
+                        pw: m(dist(p, w)),
+                        qw: pair(q, w, &mut m),
+                        wi: pair(w, i, &mut m),
+                    })
+                    .collect();
+                let cfg = LocalConfig::from_measurements(
+                    Some(eps),
+                    [
+                        m(op),
+                        m(dist(o, q)),
+                        m(dist(p, q)),
+                        m(dist(o, i)),
+                        m(dist(p, i)),
+                    ],
+                    third,
+                )
+                .ok()?;
+                Some(Case {
+                    cfg,
+                    ws,
+                    same: i[1] > 0.0,
                 })
-                .collect();
-            let cfg = LocalConfig::from_measurements(
-                Some(eps),
-                [m(op), m(dist(o, q)), m(dist(p, q)), m(dist(o, i)), m(dist(p, i))],
-                third,
-            )
-            .ok()?;
-            Some(Case {
-                cfg,
-                ws,
-                same: i[1] > 0.0,
-            })
-        })
+            },
+        )
 }
 
 proptest! {

@@ -130,7 +130,10 @@ mod tests {
                 // A point of the hull plus a vector of length ≤ b.
                 let (s, t) = (next(), next());
                 let v = [hull[0], hull[hull.len() / 2]];
-                let base = [v[0][0] + s * (v[1][0] - v[0][0]), v[0][1] + s * (v[1][1] - v[0][1])];
+                let base = [
+                    v[0][0] + s * (v[1][0] - v[0][0]),
+                    v[0][1] + s * (v[1][1] - v[0][1]),
+                ];
                 let (rho, th) = (b * next().sqrt(), 2.0 * PI * t);
                 let z = [base[0] + rho * th.cos(), base[1] + rho * th.sin()];
                 assert_ne!(winding(&poly, z), 0, "{z:?} outside");

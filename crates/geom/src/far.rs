@@ -22,12 +22,7 @@ const MAX_RAYS: usize = 1024;
 /// strictly inside every open disk of radius a. The hull of such points
 /// lies in the convex intersection. `None` when c itself is not inside
 /// (the intersection is then thin or empty).
-pub(crate) fn near_all_inner(
-    hull: &[[f64; 2]],
-    a: f64,
-    m: f64,
-    tau: f64,
-) -> Option<Vec<[f64; 2]>> {
+pub(crate) fn near_all_inner(hull: &[[f64; 2]], a: f64, m: f64, tau: f64) -> Option<Vec<[f64; 2]>> {
     let r = a - m;
     if hull.is_empty() || !(r > 0.0) || !r.is_finite() {
         return None;
@@ -89,7 +84,10 @@ mod tests {
             found += 1;
             let (lo, hi) = crate::planar::bbox(&poly);
             for _ in 0..400 {
-                let z = [lo[0] + (hi[0] - lo[0]) * next(), lo[1] + (hi[1] - lo[1]) * next()];
+                let z = [
+                    lo[0] + (hi[0] - lo[0]) * next(),
+                    lo[1] + (hi[1] - lo[1]) * next(),
+                ];
                 if inside_convex(&poly, z) {
                     for v in &hull {
                         assert!((z[0] - v[0]).hypot(z[1] - v[1]) < a, "{z:?} vs {v:?}");

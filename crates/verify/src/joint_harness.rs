@@ -56,7 +56,13 @@ pub fn joint_check(data: &[u8]) {
         .collect();
     let Ok(cfg) = LocalConfig::from_measurements(
         Some(eps),
-        [m(op), m(dist(o, q)), m(dist(p, q)), m(dist(o, i)), m(dist(p, i))],
+        [
+            m(op),
+            m(dist(o, q)),
+            m(dist(p, q)),
+            m(dist(o, i)),
+            m(dist(p, i)),
+        ],
         third,
     ) else {
         return;
@@ -68,7 +74,11 @@ pub fn joint_check(data: &[u8]) {
     // o = p has both sides) and the values are of plausible size.
     let plausible = eps.is_finite() && op > 2.0 * eps && q[1] > 1e-6 && i[1].abs() > 1e-6;
     if plausible {
-        let wrong = if i[1] > 0.0 { Verdict::Opposite } else { Verdict::Same };
+        let wrong = if i[1] > 0.0 {
+            Verdict::Opposite
+        } else {
+            Verdict::Same
+        };
         assert_ne!(d.verdict, wrong, "{cfg:?} {neighbors:?}");
         assert_ne!(d.verdict, Verdict::Inconsistent, "{cfg:?} {neighbors:?}");
     }

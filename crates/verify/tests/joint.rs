@@ -69,14 +69,24 @@ fn check(tn: &TrueNetwork, net: &Network) -> Result<usize, TestCaseError> {
     let flipped = flips(truth, &loc.to_outcome());
     prop_assert!(flipped.is_empty(), "flipped {flipped:?} in {:?}", tn.params);
     let wrong = wrong_verdicts(truth, &loc);
-    prop_assert!(wrong.is_empty(), "wrong verdicts {wrong:?} in {:?}", tn.params);
+    prop_assert!(
+        wrong.is_empty(),
+        "wrong verdicts {wrong:?} in {:?}",
+        tn.params
+    );
     prop_assert_eq!(loc.stats.inconsistent, 0, "{:?}", tn.params);
     let bb = BiBoundary::new(net);
     let mut joint = 0;
     for i in 0..net.len() {
-        let Some(prov) = loc.provenance(i) else { continue };
+        let Some(prov) = loc.provenance(i) else {
+            continue;
+        };
         prop_assert!(prov.matches_network(net, &bb, i), "{i}: {:?}", tn.params);
-        prop_assert!(prov.recheck().unwrap(), "{i} does not re-check: {:?}", tn.params);
+        prop_assert!(
+            prov.recheck().unwrap(),
+            "{i} does not re-check: {:?}",
+            tn.params
+        );
         if prov.theorem == Theorem::Three {
             joint += 1;
             prop_assert_eq!(
@@ -98,7 +108,9 @@ fn joint_never_flips() {
     });
     let joint = std::sync::atomic::AtomicUsize::new(0);
     let result = runner.run(&params(), |p| {
-        let tn = p.generate().map_err(|e| TestCaseError::fail(e.to_string()))?;
+        let tn = p
+            .generate()
+            .map_err(|e| TestCaseError::fail(e.to_string()))?;
         let plain = check(&tn, &tn.network)?;
         let bounded = tn
             .with_edge_bounds(p.seed ^ 0x9e37, 0.25, 2.0 * p.eps)

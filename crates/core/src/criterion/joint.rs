@@ -137,7 +137,8 @@ impl Joint {
             width = width.max(cfg.band(w.pw)?.half_width());
         }
         let qi = reach(cfg, cfg.third)?;
-        let cut = |r: &Region, from: &Region, c: Reach| r.within_reach(from, c, self.tolerance, width);
+        let cut =
+            |r: &Region, from: &Region, c: Reach| r.within_reach(from, c, self.tolerance, width);
         let sides = [cut(&ri, &rq, qi), cut(&ri.mirrored(), &rq, qi)];
         let mut by: [Option<usize>; 2] = [None, None];
         let s = cfg.band(cfg.op)?;

@@ -12,7 +12,7 @@ use crate::network::{Network, NodeId};
 use crate::point::{Point, orient};
 use crate::provenance::{JointUse, Provenance, Theorem};
 use crate::solve::global::solve_global;
-use crate::{Decision, LocalConfig, ThirdConstraint, Verdict};
+use crate::{Decision, LocalConfig, Measurement, ThirdConstraint, Verdict};
 
 /// What the run knows of one node.
 #[derive(Debug, Clone, Copy, Default)]
@@ -335,10 +335,17 @@ impl<'a, C: Criterion> Run<'a, C> {
     }
 
     /// d̂_op and the estimates ô, p̂ when (o, p) can be a base: measured,
-    /// d̂_op > ε, both placed and apart.
+    /// with a positive lower end (d̂_op > ε for a reading), both placed and
+    /// apart.
     pub(super) fn usable_base(&self, o: NodeId, p: NodeId) -> Option<(f64, Point, Point)> {
         let op = self.net.distance(o, p)?;
-        if !(op > self.eps) {
+        // o and p must be apart by every distance the measurement allows
+        // (a configuration whose d_op may be 0 fixes no frame).
+        let apart = match self.net.measurement(o, p)? {
+            Measurement::Reading(d) => d > self.eps,
+            Measurement::Interval([lo, _]) => lo > 0.0,
+        };
+        if !apart {
             return None;
         }
         let (oh, ph) = (self.est(o)?, self.est(p)?);
@@ -365,7 +372,11 @@ impl<'a, C: Criterion> Run<'a, C> {
 
     /// The configuration of `cand` for node `i`: readings ± ε, or, on a
     /// network whose edges carry their own bounds, each edge's interval.
-    pub(super) fn config(&self, i: NodeId, cand: &Candidate) -> Result<LocalConfig, crate::ConfigError> {
+    pub(super) fn config(
+        &self,
+        i: NodeId,
+        cand: &Candidate,
+    ) -> Result<LocalConfig, crate::ConfigError> {
         if !self.net.has_edge_bounds() {
             return LocalConfig::new(
                 self.eps, cand.op, cand.oq, cand.pq, cand.oi, cand.pi, cand.third,
@@ -440,7 +451,12 @@ impl<'a, C: Criterion> Run<'a, C> {
     /// The estimate of `i` from a decided reference: bilateration placed on
     /// the decided side, then (optionally) refined. `None` when it is not
     /// finite (absurdly large inputs); the reference is then not used.
-    pub(super) fn estimate(&mut self, i: NodeId, cand: &Candidate, verdict: Verdict) -> Option<Point> {
+    pub(super) fn estimate(
+        &mut self,
+        i: NodeId,
+        cand: &Candidate,
+        verdict: Verdict,
+    ) -> Option<Point> {
         let (oh, ph, qh) = (self.est(cand.o)?, self.est(cand.p)?, self.est(cand.q)?);
         let q_side = orient(oh, ph, qh).signum();
         let side = match verdict {

@@ -109,14 +109,20 @@ mod tests {
                 let lo = (d - width * next()).max(0.0);
                 let band = Band::between(lo, d + width * next()).unwrap();
                 let cut = ra.within_reach(&rb, Reach::Band(band), tol, a.width());
-                assert!(cut.contains(*x), "{a:?} / {b:?}: {x:?} at {d} from {y:?} lost");
+                assert!(
+                    cut.contains(*x),
+                    "{a:?} / {b:?}: {x:?} at {d} from {y:?} lost"
+                );
                 let far = ys.iter().map(|y| dist(*x, *y)).fold(0.0, f64::max);
                 let at_least = far * (1.0 - 0.05 * next());
                 let cut = ra.within_reach(&rb, Reach::AtLeast(at_least), tol, a.width());
                 assert!(cut.contains(*x), "{a:?} / {b:?}: {x:?} ≥ {at_least} lost");
                 // A band clear of every sampled distance removes x when the
                 // band is far from all of b.
-                let near = ys.iter().map(|y| dist(*x, *y)).fold(f64::INFINITY, f64::min);
+                let near = ys
+                    .iter()
+                    .map(|y| dist(*x, *y))
+                    .fold(f64::INFINITY, f64::min);
                 let tight = Band::around(0.5 * near, 0.01 * near).unwrap();
                 if ra
                     .within_reach(&rb, Reach::Band(tight), tol, a.width())

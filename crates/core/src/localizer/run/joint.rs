@@ -72,11 +72,13 @@ impl<C: Criterion> Run<'_, C> {
                         if w == q {
                             continue;
                         }
-                        let (Some(qw), Some(wi)) = (self.pair_constraint(q, w), self.pair_constraint(w, i))
+                        let (Some(qw), Some(wi)) =
+                            (self.pair_constraint(q, w), self.pair_constraint(w, i))
                         else {
                             continue;
                         };
-                        let (Some(ow), Some(pw)) = (net.measurement(o, w), net.measurement(p, w)) else {
+                        let (Some(ow), Some(pw)) = (net.measurement(o, w), net.measurement(p, w))
+                        else {
                             continue;
                         };
                         ws.push((w, JointNeighbor { ow, pw, qw, wi }, self.nodes[w].step()));
@@ -87,7 +89,11 @@ impl<C: Criterion> Run<'_, C> {
                     // Neighbours linked to i first (a band constrains more
                     // than a lower bound), then the most recently localized.
                     ws.sort_by_key(|&(w, n, s)| {
-                        (!matches!(n.wi, ThirdConstraint::Measured(_)), std::cmp::Reverse(s), w)
+                        (
+                            !matches!(n.wi, ThirdConstraint::Measured(_)),
+                            std::cmp::Reverse(s),
+                            w,
+                        )
                     });
                     ws.truncate(opts.joint.max_neighbors.max(1));
                     if self.nodes[i].joint_checks as usize >= opts.joint.max_checks_per_node {
