@@ -217,7 +217,7 @@ pub(crate) fn boundary_minus_convex(
     outer: &[[f64; 2]],
     holes: &[Vec<[f64; 2]>],
 ) -> Vec<[[f64; 2]; 2]> {
-    let hole_boxes: Vec<Aabb> = holes.iter().map(|h| bbox(h)).collect();
+    let hole_boxes: Vec<Aabb> = holes.iter().map(bbox).collect();
     // The pieces of segment p–q outside every hole but `skip`.
     let outside_all = |p: [f64; 2], q: [f64; 2], skip: usize, out: &mut Vec<[[f64; 2]; 2]>| {
         let mut pieces = vec![[p, q]];

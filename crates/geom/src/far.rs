@@ -24,7 +24,7 @@ const MAX_RAYS: usize = 1024;
 /// (the intersection is then thin or empty).
 pub(crate) fn near_all_inner(hull: &[[f64; 2]], a: f64, m: f64, tau: f64) -> Option<Vec<[f64; 2]>> {
     let r = a - m;
-    if hull.is_empty() || !(r > 0.0) || !r.is_finite() {
+    if hull.is_empty() || r.is_nan() || r <= 0.0 || !r.is_finite() {
         return None;
     }
     let (lo, hi) = crate::planar::bbox(hull);
