@@ -104,6 +104,7 @@ fn check(tn: &TrueNetwork, net: &Network) -> Result<usize, TestCaseError> {
 fn joint_never_flips() {
     let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig {
         cases: cases(60),
+        failure_persistence: None,
         ..ProptestConfig::default()
     });
     let joint = std::sync::atomic::AtomicUsize::new(0);
