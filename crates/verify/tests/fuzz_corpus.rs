@@ -75,3 +75,8 @@ fn interval_seeds_reach_the_localizer() {
         assert!(placed > 3, "{seed}: only {placed} nodes placed");
     }
 }
+
+#[test]
+fn joint_check_corpus() {
+    run("joint_check", afala_verify::joint_harness::joint_check);
+}
