@@ -248,6 +248,7 @@ impl Instance {
             heights,
             crlb_max_nodes: DEFAULT_CRLB_MAX_NODES,
             refinement: Refinement::default(),
+            joint: JointOptions::default().enabled,
         })
     }
 

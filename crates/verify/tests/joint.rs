@@ -1,5 +1,6 @@
 //! The joint criterion on whole networks: with every measurement within
-//! its bound (readings ± ε, and the per-edge intervals of
+//! its bound (readings ± ε, the affine model with NLOS links, UAVs at
+//! different heights, and the per-edge intervals of
 //! [`TrueNetwork::with_edge_bounds`]), `afala` with
 //! [`JointOptions::enabled`] flips no node, every recorded verdict is the
 //! truth, no decision is `Inconsistent`, and every joint decision
@@ -14,7 +15,7 @@ use afala_core::network::Network;
 use afala_core::provenance::Theorem;
 use afala_verify::cases::cases;
 use afala_verify::flip::{flips, true_relation, wrong_verdicts};
-use afala_verify::netgen::{ErrorModel, NetParams, TrueNetwork};
+use afala_verify::netgen::{ErrorModel, Heights, NetParams, TrueNetwork};
 use proptest::prelude::*;
 
 fn params() -> impl Strategy<Value = NetParams> {
@@ -29,21 +30,36 @@ fn params() -> impl Strategy<Value = NetParams> {
             Just(ErrorModel::Pinned),
             Just(ErrorModel::ClippedNormal),
             Just(ErrorModel::Mixed),
+            (0.0f64..=1.0, 0.0f64..0.05, 0.0f64..=0.5, any::<bool>()).prop_map(
+                |(a_share, b, nlos, pinned)| ErrorModel::Affine {
+                    a_share,
+                    b,
+                    nlos,
+                    pinned
+                }
+            ),
         ],
         0usize..3,
+        prop_oneof![
+            3 => Just(Heights::Planar),
+            1 => (0.0f64..20.0, 0.0f64..0.5).prop_map(|(spread, eps)| Heights::Spread { spread, eps }),
+        ],
         any::<u64>(),
     )
         .prop_map(
-            |(nodes, radius, per_node_ranges, degree, eps, errors, collinear, seed)| NetParams {
-                nodes,
-                radius,
-                per_node_ranges,
-                degree,
-                eps,
-                errors,
-                collinear,
-                edge_of_range: 0,
-                seed,
+            |(nodes, radius, per_node_ranges, degree, eps, errors, collinear, heights, seed)| {
+                NetParams {
+                    nodes,
+                    radius,
+                    per_node_ranges,
+                    degree,
+                    eps,
+                    errors,
+                    collinear,
+                    edge_of_range: 0,
+                    heights,
+                    seed,
+                }
             },
         )
 }
