@@ -32,7 +32,15 @@ pub fn joint_check(data: &[u8]) {
     let errs: Vec<f64> = (0..32).map(|_| f.next_f64() / 32.0 - 1.0).collect();
     let mut k = 0;
     let mut m = |d: f64| {
-        let e = errs.get(k).copied().unwrap_or(0.0).clamp(-1.0, 1.0);
+        // A non-finite error share (raw bytes) counts as 0: the reading
+        // must stay within its band of the truth, or the truth is no
+        // longer a witness (fuzz finding 8: NaN made a reading 0).
+        let e = errs.get(k).copied().unwrap_or(0.0);
+        let e = if e.is_finite() {
+            e.clamp(-1.0, 1.0)
+        } else {
+            0.0
+        };
         k += 1;
         Measurement::Reading((d + eps * e).max(0.0))
     };

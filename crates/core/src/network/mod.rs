@@ -6,7 +6,9 @@ mod spec;
 mod tests;
 
 pub use error::NetworkError;
-pub use spec::{BoundFormError, Edge, EdgeBound, EdgeSpec, ErrorBound, NetworkSpec, NodeId};
+pub use spec::{
+    BoundFormError, Edge, EdgeBound, EdgeSpec, ErrorBound, NetworkSpec, NodeId, SpecBoundError,
+};
 
 use crate::Measurement;
 use crate::altitude::{NodeAltitude, horizontal_estimate, horizontal_floor, horizontal_interval};

@@ -199,7 +199,26 @@ impl From<Edge> for EdgeSpec {
 }
 
 /// The serialized form of a network (see README: input format).
+///
+/// Unknown fields are rejected, and so is an error bound given twice or
+/// half-given, so a misspelt key (`"altitude"`, `"range"`) is an error
+/// rather than silently ignored:
+///
+/// ```
+/// use afala_core::network::{ErrorBound, NetworkSpec};
+/// let ok = r#"{"nodes":2,"eps":0.1,"edges":[{"a":0,"b":1,"distance":5.0}]}"#;
+/// let spec: NetworkSpec = serde_json::from_str(ok)?;
+/// assert_eq!(spec.bound, ErrorBound::Eps { eps: 0.1 });
+/// assert_eq!(serde_json::to_string(&spec)?, ok);
+/// let motion: NetworkSpec = serde_json::from_str(&ok.replace(r#""eps":0.1"#, r#""e_max":0.1,"d_max":0.2"#))?;
+/// assert_eq!(motion.bound, ErrorBound::Motion { e_max: 0.1, d_max: 0.2 });
+/// assert!(serde_json::from_str::<NetworkSpec>(&ok.replace("edges", "egdes")).is_err());
+/// assert!(serde_json::from_str::<NetworkSpec>(&ok.replace(r#""eps":0.1"#, r#""eps":0.1,"altitude":[]"#)).is_err());
+/// assert!(serde_json::from_str::<NetworkSpec>(&ok.replace(r#""eps":0.1"#, r#""eps":0.1,"d_max":0.2"#)).is_err());
+/// # Ok::<(), serde_json::Error>(())
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "SpecWire")]
 pub struct NetworkSpec {
     /// Number of nodes; ids are `0..nodes`.
     pub nodes: usize,
@@ -225,4 +244,48 @@ pub struct NetworkSpec {
     /// ([`crate::altitude`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub altitudes: Option<Vec<crate::altitude::Altitude>>,
+}
+
+/// What [`NetworkSpec`] reads: the same fields with the bound's spelt out,
+/// so that unknown fields can be refused (serde cannot refuse them next to
+/// a flattened field).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SpecWire {
+    nodes: usize,
+    eps: Option<f64>,
+    e_max: Option<f64>,
+    d_max: Option<f64>,
+    edges: Vec<EdgeSpec>,
+    #[serde(default)]
+    ranges: Option<Vec<f64>>,
+    #[serde(default)]
+    error_model: Option<crate::error_model::ErrorModel>,
+    #[serde(default)]
+    altitudes: Option<Vec<crate::altitude::Altitude>>,
+}
+
+/// The network's error bound given twice, or half of it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+#[error("give the error bound as \"eps\", or as \"e_max\" with \"d_max\" (not both)")]
+pub struct SpecBoundError;
+
+impl TryFrom<SpecWire> for NetworkSpec {
+    type Error = SpecBoundError;
+
+    fn try_from(w: SpecWire) -> Result<Self, SpecBoundError> {
+        let bound = match (w.eps, w.e_max, w.d_max) {
+            (Some(eps), None, None) => ErrorBound::Eps { eps },
+            (None, Some(e_max), Some(d_max)) => ErrorBound::Motion { e_max, d_max },
+            _ => return Err(SpecBoundError),
+        };
+        Ok(Self {
+            nodes: w.nodes,
+            bound,
+            edges: w.edges,
+            ranges: w.ranges,
+            error_model: w.error_model,
+            altitudes: w.altitudes,
+        })
+    }
 }

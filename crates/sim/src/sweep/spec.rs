@@ -83,7 +83,7 @@ pub struct SweepSpec {
     pub triangles: Vec<TriangleChoice>,
     /// `afala`'s estimation after the decisions.
     pub refinement: Refinement,
-    /// Whether `afala` runs the joint criterion ([`crate::Instance::joint`]).
+    /// Whether `afala` runs the joint criterion ([`crate::instance::Instance::joint`]).
     pub joint: bool,
 }
 
