@@ -219,6 +219,17 @@ pub enum ConfigError {
         /// Name of the offending field.
         field: &'static str,
     },
+    /// A measurement of one of the joint test's neighbours w is invalid
+    /// ([`crate::criterion::Joint`]).
+    #[error("joint neighbour {index}: {field} {error}")]
+    Neighbor {
+        /// The neighbour's index in the list given.
+        index: usize,
+        /// Its field: `ow`, `pw`, `qw` or `wi`.
+        field: &'static str,
+        /// What is wrong with it.
+        error: MeasurementError,
+    },
     /// The geometry rejected a derived value (not expected after
     /// validation; reported rather than panicking).
     #[error("geometry: {0}")]

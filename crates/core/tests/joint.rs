@@ -123,3 +123,87 @@ fn the_joint_test_decides_some() {
     }
     assert!(decided > 20, "only {decided} of 200 decided");
 }
+
+/// A neighbour's invalid value is an error naming it, never a verdict: a
+/// NaN D once emptied its cut and excluded a side (fuzz finding 9).
+#[test]
+fn a_neighbours_bad_value_is_an_error_naming_it() {
+    let cfg = LocalConfig::new(
+        0.1,
+        20.0,
+        15.6,
+        15.6,
+        15.2,
+        8.5,
+        ThirdConstraint::RangeLower(4.0),
+    )
+    .unwrap();
+    let good = JointNeighbor {
+        ow: 9.8.into(),
+        pw: 18.4.into(),
+        qw: ThirdConstraint::qi(6.7),
+        wi: ThirdConstraint::qi(10.4),
+    };
+    assert!(Joint::default().decide(&cfg, &[good]).is_ok());
+    let bad = [
+        (
+            JointNeighbor {
+                wi: ThirdConstraint::RangeLower(f64::NAN),
+                ..good
+            },
+            "wi",
+        ),
+        (
+            JointNeighbor {
+                qw: ThirdConstraint::qi(f64::INFINITY),
+                ..good
+            },
+            "qw",
+        ),
+        (
+            JointNeighbor {
+                ow: Measurement::Interval([3.0, 2.0]),
+                ..good
+            },
+            "ow",
+        ),
+        (
+            JointNeighbor {
+                pw: (-1.0).into(),
+                ..good
+            },
+            "pw",
+        ),
+    ];
+    for (w, name) in bad {
+        match Joint::default().decide(&cfg, &[good, w]) {
+            Err(afala_core::ConfigError::Neighbor {
+                index: 1, field, ..
+            }) => {
+                assert_eq!(field, name)
+            }
+            other => panic!("{name}: {other:?}"),
+        }
+    }
+    let no_eps = LocalConfig::from_measurements(
+        None,
+        [
+            [19.9, 20.1],
+            [15.5, 15.7],
+            [15.5, 15.7],
+            [15.1, 15.3],
+            [8.4, 8.6],
+        ]
+        .map(Measurement::Interval),
+        ThirdConstraint::RangeLower(4.0),
+    )
+    .unwrap();
+    let msg = Joint::default()
+        .decide(&no_eps, &[good])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        msg.contains("joint neighbour 0") && msg.contains("eps"),
+        "{msg}"
+    );
+}

@@ -80,7 +80,9 @@ pub fn joint_check(data: &[u8]) {
     };
     // Truth only where it defines a side clearly (a point on line o–p or
     // o = p has both sides) and the values are of plausible size.
-    let plausible = eps.is_finite() && op > 2.0 * eps && q[1] > 1e-6 && i[1].abs() > 1e-6;
+    let finite_ws = ws.iter().flatten().all(|v| v.is_finite());
+    let plausible =
+        eps.is_finite() && finite_ws && op > 2.0 * eps && q[1] > 1e-6 && i[1].abs() > 1e-6;
     if plausible {
         let wrong = if i[1] > 0.0 {
             Verdict::Opposite

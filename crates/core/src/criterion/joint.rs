@@ -15,7 +15,7 @@ use afala_geom::{DistanceBounds, Reach, Region, Tolerance};
 use serde::{Deserialize, Serialize};
 
 use super::Exact;
-use crate::{ConfigError, LocalConfig, Measurement, ThirdConstraint, Verdict};
+use crate::{ConfigError, LocalConfig, Measurement, MeasurementError, ThirdConstraint, Verdict};
 
 /// What is known of one localized node w linked to o and p: its measured
 /// distances to o and p, and to q and to i (each measured, or the
@@ -41,6 +41,33 @@ pub struct JointNeighbor {
     pub qw: ThirdConstraint,
     /// w to i: measured, or `RangeLower(D_wi)`.
     pub wi: ThirdConstraint,
+}
+
+impl JointNeighbor {
+    /// Checks every field as [`LocalConfig::validate`] checks its own: a
+    /// finite, non-negative value, an ordered interval, a reading only with
+    /// `eps`. A NaN D would otherwise make its cut empty and look like a
+    /// certified exclusion.
+    fn validate(&self, index: usize, eps: Option<f64>) -> Result<(), ConfigError> {
+        let third = |c: ThirdConstraint| match c {
+            ThirdConstraint::Measured(m) => m.band(eps).map(|_| ()),
+            ThirdConstraint::RangeLower(d) => Measurement::Reading(d).validate(),
+        };
+        let fields: [(&'static str, Result<(), MeasurementError>); 4] = [
+            ("ow", self.ow.band(eps).map(|_| ())),
+            ("pw", self.pw.band(eps).map(|_| ())),
+            ("qw", third(self.qw)),
+            ("wi", third(self.wi)),
+        ];
+        for (field, r) in fields {
+            r.map_err(|error| ConfigError::Neighbor {
+                index,
+                field,
+                error,
+            })?;
+        }
+        Ok(())
+    }
 }
 
 /// A joint decision: the verdict, and which neighbour excluded the side
@@ -114,6 +141,9 @@ impl Joint {
         ws: &[JointNeighbor],
     ) -> Result<JointDecision, ConfigError> {
         cfg.validate()?;
+        for (index, w) in ws.iter().enumerate() {
+            w.validate(index, cfg.eps)?;
+        }
         let exact = Exact::with_tolerance(self.tolerance);
         let (rq, ri) = exact.regions(cfg)?;
         let ambiguous = JointDecision {
