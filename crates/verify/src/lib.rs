@@ -12,6 +12,8 @@
 //!   verdict.
 //! * [`netgen`]: bounded-error networks with their truth (pinned errors,
 //!   near-collinear nodes, nodes at the edge of range, motion).
+//! * [`judge`]: one localization of a true network judged against the
+//!   promise (flips, verdicts, provenance), shared by the network suites.
 //! * [`flip`]: the flip test of docs/design.md §1 with exact orientation signs.
 //! * [`counterexample`]: configurations where the paper's sampled criterion
 //!   (`Grid`) decides a side that a witness refutes.
@@ -27,5 +29,6 @@ pub mod exact;
 pub use afala_sim::flip;
 pub mod harness;
 pub mod joint_harness;
+pub mod judge;
 pub mod netgen;
 pub mod witness;

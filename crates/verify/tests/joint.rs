@@ -8,13 +8,11 @@
 //! Sparse networks (mean degree 5–9), where the single tests leave nodes
 //! ambiguous, so the joint test runs; the totals show it decided nodes.
 
-use afala_core::bi_boundary::BiBoundary;
 use afala_core::localizer::{JointOptions, Localizer, LocalizerOptions};
 use afala_core::methods::{InitialTriangle, TriangleChoice};
 use afala_core::network::Network;
-use afala_core::provenance::Theorem;
 use afala_verify::cases::cases;
-use afala_verify::flip::{flips, true_relation, wrong_verdicts};
+use afala_verify::judge::judge;
 use afala_verify::netgen::{ErrorModel, Heights, NetParams, TrueNetwork};
 use proptest::prelude::*;
 
@@ -81,39 +79,9 @@ fn check(tn: &TrueNetwork, net: &Network) -> Result<usize, TestCaseError> {
     let Ok(loc) = Localizer::new(options).localize(net, initial) else {
         return Ok(0);
     };
-    let truth = &tn.positions;
-    let flipped = flips(truth, &loc.to_outcome());
-    prop_assert!(flipped.is_empty(), "flipped {flipped:?} in {:?}", tn.params);
-    let wrong = wrong_verdicts(truth, &loc);
-    prop_assert!(
-        wrong.is_empty(),
-        "wrong verdicts {wrong:?} in {:?}",
-        tn.params
-    );
-    prop_assert_eq!(loc.stats.inconsistent, 0, "{:?}", tn.params);
-    let bb = BiBoundary::new(net);
-    let mut joint = 0;
-    for i in 0..net.len() {
-        let Some(prov) = loc.provenance(i) else {
-            continue;
-        };
-        prop_assert!(prov.matches_network(net, &bb, i), "{i}: {:?}", tn.params);
-        prop_assert!(
-            prov.recheck().unwrap(),
-            "{i} does not re-check: {:?}",
-            tn.params
-        );
-        if prov.theorem == Theorem::Three {
-            joint += 1;
-            prop_assert_eq!(
-                Some(prov.verdict),
-                true_relation(truth, prov.reference, i),
-                "{}",
-                i
-            );
-        }
-    }
-    Ok(joint)
+    let by = judge(&tn.positions, net, &loc, true)
+        .map_err(|e| TestCaseError::fail(format!("{e} in {:?}", tn.params)))?;
+    Ok(by.three)
 }
 
 #[test]

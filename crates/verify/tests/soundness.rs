@@ -19,15 +19,14 @@
 mod common;
 
 use afala_core::Verdict;
-use afala_core::bi_boundary::BiBoundary;
 use afala_core::criterion::{Criterion, Exact};
 use afala_core::localizer::Localizer;
 use afala_core::methods::afala::Afala;
 use afala_core::methods::{InitialTriangle, Method, TriangleChoice};
-use afala_core::provenance::Theorem;
 use afala_sim::instance::{Instance, InstanceConfig};
 use afala_verify::cases::{cases, cases_div};
-use afala_verify::flip::{flips, true_relation, wrong_verdicts};
+use afala_verify::flip::{flips, true_relation};
+use afala_verify::judge::judge;
 use afala_verify::netgen::{ErrorModel, Heights, NetParams, TrueNetwork};
 use common::truth_case;
 use proptest::prelude::*;
@@ -143,49 +142,15 @@ fn check_network(
     let Ok(loc) = Localizer::default().localize(net, initial) else {
         return Ok(None);
     };
+    let by = judge(&tn.positions, net, &loc, false)
+        .map_err(|e| TestCaseError::fail(format!("{e} in {:?}", tn.params)))?;
     let outcome = loc.to_outcome();
-    let truth = &tn.positions;
-    let flipped = flips(truth, &outcome);
-    prop_assert!(
-        flipped.is_empty(),
-        "flipped nodes {flipped:?} in {:?}",
-        tn.params
-    );
-    let wrong = wrong_verdicts(truth, &loc);
-    prop_assert!(
-        wrong.is_empty(),
-        "wrong verdicts (node, said, truth) {wrong:?} in {:?}",
-        tn.params
-    );
-    prop_assert_eq!(
-        loc.stats.inconsistent,
-        0,
-        "an Inconsistent decision on valid measurements: {:?}",
-        tn.params
-    );
-    prop_assert_eq!(loc.stats.errors, 0);
-    // Decisions read measured distances only: every recorded configuration
-    // is the network's, with the right theorem.
-    let bb = BiBoundary::new(net);
-    let (mut t1, mut t2) = (0, 0);
-    for i in 0..net.len() {
-        if let Some(prov) = loc.provenance(i) {
-            prop_assert!(
-                prov.matches_network(net, &bb, i),
-                "provenance of {i} does not match the network"
-            );
-            match prov.theorem {
-                Theorem::One => t1 += 1,
-                Theorem::Two | Theorem::Three => t2 += 1,
-            }
-        }
-    }
     // The method wrapper gives the same outcome.
     let via_method = Afala::default()
         .localize(net, initial)
         .map_err(|e| TestCaseError::fail(e.to_string()))?;
     prop_assert_eq!(&via_method, &outcome);
-    Ok(Some((outcome.localized(), t1, t2)))
+    Ok(Some((outcome.localized(), by.one, by.two + by.three)))
 }
 
 /// Totals over one run of [`afala_never_flips`], printed at its end (run
