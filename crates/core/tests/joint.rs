@@ -5,11 +5,8 @@
 
 use afala_core::criterion::{Joint, JointNeighbor};
 use afala_core::{LocalConfig, Measurement, ThirdConstraint, Verdict};
+use afala_verify::joint_harness::TrueJoint;
 use proptest::prelude::*;
-
-fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
-    (a[0] - b[0]).hypot(a[1] - b[1])
-}
 
 /// One true configuration and its measurements.
 #[derive(Debug, Clone)]
@@ -43,7 +40,6 @@ fn case() -> impl Strategy<Value = Case> {
             "a usable configuration",
             |(op, eps, r, pts, errs, shrink)| {
                 let pts: Vec<[f64; 2]> = pts.iter().map(|&(x, y)| [x, y]).collect();
-                let (o, p) = ([0.0, 0.0], [op, 0.0]);
                 let (q, i) = (pts[0], pts[1]);
                 if q[1] < 1.0 || i[1].abs() < 0.5 {
                     return None;
@@ -55,36 +51,15 @@ fn case() -> impl Strategy<Value = Case> {
                     measure(d, eps, u, v, iv)
                 };
                 // Linked within r, else the lower bound D = shrink · distance.
-                let pair = |a: [f64; 2], b: [f64; 2], m: &mut dyn FnMut(f64) -> Measurement| {
-                    let d = dist(a, b);
-                    if d <= r {
-                        ThirdConstraint::Measured(m(d))
-                    } else {
-                        ThirdConstraint::RangeLower(d * (1.0 - shrink * 0.1))
-                    }
+                let truth = TrueJoint {
+                    op,
+                    q,
+                    i,
+                    ws: &pts[2..],
+                    r,
                 };
-                let third = pair(q, i, &mut m);
-                let ws: Vec<JointNeighbor> = pts[2..]
-                    .iter()
-                    .map(|&w| JointNeighbor {
-                        ow: m(dist(o, w)),
-                        pw: m(dist(p, w)),
-                        qw: pair(q, w, &mut m),
-                        wi: pair(w, i, &mut m),
-                    })
-                    .collect();
-                let cfg = LocalConfig::from_measurements(
-                    Some(eps),
-                    [
-                        m(op),
-                        m(dist(o, q)),
-                        m(dist(p, q)),
-                        m(dist(o, i)),
-                        m(dist(p, i)),
-                    ],
-                    third,
-                )
-                .ok()?;
+                let (cfg, ws) = truth.measure(Some(eps), &mut m, &|d| d * (1.0 - shrink * 0.1));
+                let cfg = cfg.ok()?;
                 Some(Case {
                     cfg,
                     ws,

@@ -8,12 +8,73 @@
 //! reach the validation, which must reject them without panicking.
 
 use afala_core::criterion::{Joint, JointNeighbor};
-use afala_core::{LocalConfig, Measurement, ThirdConstraint, Verdict};
+use afala_core::{ConfigError, LocalConfig, Measurement, ThirdConstraint, Verdict};
 
 use crate::harness::Floats;
 
 fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     (a[0] - b[0]).hypot(a[1] - b[1])
+}
+
+/// A true joint problem in the frame of (o, p): o = (0, 0), p = (`op`, 0),
+/// q, i and the localized `ws`, with the range `r`.
+pub struct TrueJoint<'a> {
+    /// The true d_op.
+    pub op: f64,
+    /// q's true position.
+    pub q: [f64; 2],
+    /// i's true position.
+    pub i: [f64; 2],
+    /// The true positions of the w.
+    pub ws: &'a [[f64; 2]],
+    /// Pairs within `r` are measured, farther ones given only D.
+    pub r: f64,
+}
+
+impl TrueJoint<'_> {
+    /// Its configuration and neighbours: every distance the truth's, told
+    /// through `m` (pairs o–w and p–w always, q–i, q–w and w–i within `r`),
+    /// a farther pair as `RangeLower(lower(d))`. `m` is called in a fixed
+    /// order (q–i; per w: o, p, q, i; then op, oq, pq, oi, pi), so a caller
+    /// drawing errors from a sequence is reproducible.
+    pub fn measure(
+        &self,
+        eps: Option<f64>,
+        m: &mut dyn FnMut(f64) -> Measurement,
+        lower: &dyn Fn(f64) -> f64,
+    ) -> (Result<LocalConfig, ConfigError>, Vec<JointNeighbor>) {
+        let (o, p, q, i) = ([0.0, 0.0], [self.op, 0.0], self.q, self.i);
+        let pair = |a: [f64; 2], b: [f64; 2], m: &mut dyn FnMut(f64) -> Measurement| {
+            let d = dist(a, b);
+            if d <= self.r {
+                ThirdConstraint::Measured(m(d))
+            } else {
+                ThirdConstraint::RangeLower(lower(d))
+            }
+        };
+        let third = pair(q, i, m);
+        let neighbors: Vec<JointNeighbor> = self
+            .ws
+            .iter()
+            .map(|&w| JointNeighbor {
+                ow: m(dist(o, w)),
+                pw: m(dist(p, w)),
+                qw: pair(q, w, m),
+                wi: pair(w, i, m),
+            })
+            .collect();
+        let fields = [
+            m(self.op),
+            m(dist(o, q)),
+            m(dist(p, q)),
+            m(dist(o, i)),
+            m(dist(p, i)),
+        ];
+        (
+            LocalConfig::from_measurements(eps, fields, third),
+            neighbors,
+        )
+    }
 }
 
 /// See the module docs.
@@ -24,7 +85,6 @@ pub fn joint_check(data: &[u8]) {
     let eps = f.next_f64() / 16.0;
     let r = 5.0 + f.next_f64();
     let op = f.next_f64();
-    let (o, p) = ([0.0, 0.0], [op, 0.0]);
     let q = [coord(&mut f), coord(&mut f).abs()];
     let i = [coord(&mut f), coord(&mut f)];
     let count = (f.next_f64().abs() as usize) % 5;
@@ -44,35 +104,15 @@ pub fn joint_check(data: &[u8]) {
         k += 1;
         Measurement::Reading((d + eps * e).max(0.0))
     };
-    let pair = |a: [f64; 2], b: [f64; 2], m: &mut dyn FnMut(f64) -> Measurement| {
-        let d = dist(a, b);
-        if d <= r {
-            ThirdConstraint::Measured(m(d))
-        } else {
-            ThirdConstraint::RangeLower(d)
-        }
+    let truth = TrueJoint {
+        op,
+        q,
+        i,
+        ws: &ws,
+        r,
     };
-    let third = pair(q, i, &mut m);
-    let neighbors: Vec<JointNeighbor> = ws
-        .iter()
-        .map(|&w| JointNeighbor {
-            ow: m(dist(o, w)),
-            pw: m(dist(p, w)),
-            qw: pair(q, w, &mut m),
-            wi: pair(w, i, &mut m),
-        })
-        .collect();
-    let Ok(cfg) = LocalConfig::from_measurements(
-        Some(eps),
-        [
-            m(op),
-            m(dist(o, q)),
-            m(dist(p, q)),
-            m(dist(o, i)),
-            m(dist(p, i)),
-        ],
-        third,
-    ) else {
+    let (cfg, neighbors) = truth.measure(Some(eps), &mut m, &|d| d);
+    let Ok(cfg) = cfg else {
         return;
     };
     let Ok(d) = Joint::default().decide(&cfg, &neighbors) else {
