@@ -182,3 +182,26 @@ fn a_neighbours_bad_value_is_an_error_naming_it() {
         "{msg}"
     );
 }
+
+/// Fuzz finding 10: q and i measured alike (q = i) with ε = 6·10⁻⁵, so
+/// R_i is cut by R_q within 10⁻⁴. The dilation polygon built from the meets
+/// of nearly parallel support lines had an edge a few ulps long pointing
+/// anywhere, which cut R_i away: Inconsistent on valid measurements.
+#[test]
+fn a_region_within_a_tiny_reach_of_itself_is_kept() {
+    use Measurement::Reading;
+    let cfg = LocalConfig::from_measurements(
+        Some(6.103515625e-5),
+        [
+            Reading(17.99993896484375),
+            Reading(45.253391892850786),
+            Reading(34.92715125207545),
+            Reading(45.253391892850786),
+            Reading(34.92715125207545),
+        ],
+        ThirdConstraint::qi(3.997050225734711e-5),
+    )
+    .unwrap();
+    let d = Joint::default().decide(&cfg, &[]).unwrap();
+    assert_eq!(d.verdict, Verdict::Same);
+}

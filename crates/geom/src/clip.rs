@@ -52,22 +52,50 @@ pub(crate) fn clip_convex_to_box(poly: &[[f64; 2]], min: [f64; 2], max: [f64; 2]
 /// intersection, and the extra edges only add boundary points that are
 /// limits of it (harmless for maxima; never larger than the truth for minima).
 pub(crate) fn clip_to_convex(subject: &[[f64; 2]], clip: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    clip_by(
+        subject,
+        (0..clip.len()).filter_map(|k| {
+            let a = clip[k];
+            let b = clip[(k + 1) % clip.len()];
+            let e = [b[0] - a[0], b[1] - a[1]];
+            (e != [0.0, 0.0])
+                .then_some(move |p: &[f64; 2]| e[0] * (p[1] - a[1]) - e[1] * (p[0] - a[0]))
+        }),
+    )
+}
+
+/// A closed half-plane `{x : u·x ≤ h}` as `(u, h)`.
+pub(crate) type HalfPlane = ([f64; 2], f64);
+
+/// `subject` ∩ every half-plane of `planes` (Sutherland–Hodgman, as
+/// [`clip_to_convex`]). Clipping by the half-planes themselves, rather than
+/// by the edges of a polygon built from their meets, keeps each cut exactly
+/// where its plane is: the edge between two meets a few ulps apart can
+/// point anywhere (fuzz finding 10).
+pub(crate) fn clip_to_halfplanes(subject: &[[f64; 2]], planes: &[HalfPlane]) -> Vec<[f64; 2]> {
+    clip_by(
+        subject,
+        planes
+            .iter()
+            .map(|&(u, h)| move |p: &[f64; 2]| h - (u[0] * p[0] + u[1] * p[1])),
+    )
+}
+
+/// `subject` cut by each `side` in turn, keeping the points where it is
+/// ≥ 0 (each side affine, so the crossing is found by interpolation).
+fn clip_by<F: Fn(&[f64; 2]) -> f64>(
+    subject: &[[f64; 2]],
+    sides_of: impl IntoIterator<Item = F>,
+) -> Vec<[f64; 2]> {
     let mut cur: Vec<[f64; 2]> = subject.to_vec();
     let mut next = Vec::with_capacity(subject.len() + 8);
     let (lo, hi) = bbox(subject);
     let corners = [lo, [hi[0], lo[1]], hi, [lo[0], hi[1]]];
     let mut sides = Vec::with_capacity(subject.len() + 8);
-    for k in 0..clip.len() {
+    for side in sides_of {
         if cur.is_empty() {
             break;
         }
-        let a = clip[k];
-        let b = clip[(k + 1) % clip.len()];
-        let e = [b[0] - a[0], b[1] - a[1]];
-        if e == [0.0, 0.0] {
-            continue;
-        }
-        let side = |p: &[f64; 2]| e[0] * (p[1] - a[1]) - e[1] * (p[0] - a[0]);
         // Most capsule edges are far from the subject: skip those whose
         // half-plane holds the subject's bounding box (four points) or
         // every current vertex (then it holds the subject).
@@ -75,7 +103,7 @@ pub(crate) fn clip_to_convex(subject: &[[f64; 2]], clip: &[[f64; 2]]) -> Vec<[f6
             continue;
         }
         sides.clear();
-        sides.extend(cur.iter().map(side));
+        sides.extend(cur.iter().map(&side));
         if sides.iter().all(|&v| v >= 0.0) {
             continue;
         }

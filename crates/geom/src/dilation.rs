@@ -1,11 +1,12 @@
-//! The outer Minkowski dilation of a convex polygon by a disk: a convex
-//! polygon containing `conv(hull) ⊕ disk(b)` grown by a margin, the part
+//! The outer Minkowski dilation of a convex polygon by a disk: half-planes
+//! whose intersection contains `conv(hull) ⊕ disk(b)` grown by a margin, the part
 //! of [`Region::within_reach`](crate::Region::within_reach) that bounds
 //! how far a point can be from a region (docs/geometry.md §9).
 
 use std::f64::consts::PI;
 
 use crate::arc::circumscribed_step;
+use crate::clip::HalfPlane;
 
 /// At most this many support directions (the polygon is sound at any
 /// count; the cap only bounds the work on degenerate tolerances).
@@ -15,26 +16,27 @@ const MAX_DIRECTIONS: usize = 1024;
 const U: f64 = f64::EPSILON;
 
 /// Edge normals closer than this (radians) to a direction already taken
-/// are dropped: the meet of two nearly parallel lines is ill-conditioned.
+/// are dropped (a duplicate adds nothing).
 const NORMAL_GAP: f64 = 1e-6;
 
-/// A convex, counter-clockwise polygon containing
-/// `conv(hull) ⊕ disk(b + m)`: the intersection of the support half-planes
-/// `{x : u·x ≤ max_v u·v + b + m + e}` over N equally spaced directions
-/// u and the hull's edge normals, with N chosen so that the polygon strays
-/// at most `tau` beyond the rounded corners (`(b + m)(1/cos(π/N) − 1) ≤
-/// τ`). `e` covers the rounding of the vertices (each the meet of two
-/// neighbouring support lines at least γ apart, γ the least gap between
-/// the directions: an error below `16 U (|h| + scale) / sin γ`). Every
-/// half-plane holds the dilation exactly, so their intersection does, at
-/// any N. `None` when `hull` is empty.
+/// Support half-planes whose intersection contains `conv(hull) ⊕ disk(b +
+/// m)`: `{x : u·x ≤ max_v u·v + b + m + e}` over N equally spaced
+/// directions u and the hull's edge normals, with N chosen so that their
+/// intersection strays at most `tau` beyond the rounded corners (`(b +
+/// m)(1/cos(π/N) − 1) ≤ τ`). Each half-plane holds the dilation by itself,
+/// so their intersection does at any N and whatever the directions'
+/// accuracy; `e` covers the rounding of the offsets and of the clip's own
+/// side tests (docs/geometry.md §9). No vertex is computed: the meets of
+/// nearly parallel support lines are ill-conditioned, and a polygon built
+/// from them could cut off part of the dilation (fuzz finding 10). `None`
+/// when `hull` is empty.
 pub(crate) fn dilation_outer(
     hull: &[[f64; 2]],
     b: f64,
     m: f64,
     tau: f64,
     scale: f64,
-) -> Option<Vec<[f64; 2]>> {
+) -> Option<Vec<HalfPlane>> {
     if hull.is_empty() || !b.is_finite() {
         return None;
     }
@@ -71,37 +73,24 @@ pub(crate) fn dilation_outer(
             kept.push(t);
         }
     }
-    kept.sort_unstable_by(f64::total_cmp);
-    let n = kept.len();
     let dirs: Vec<[f64; 2]> = kept.iter().map(|t| [t.cos(), t.sin()]).collect();
-    let mut h: Vec<f64> = dirs
+    let support: Vec<f64> = dirs
         .iter()
         .map(|u| {
             hull.iter()
                 .map(|v| u[0] * v[0] + u[1] * v[1])
                 .fold(f64::NEG_INFINITY, f64::max)
-                + r
         })
         .collect();
-    let h_max = h.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-    let min_gap = (0..n)
-        .map(|k| (kept[(k + 1) % n] - kept[k]).rem_euclid(2.0 * PI))
-        .fold(delta, f64::min);
-    let e = 16.0 * U * (h_max + scale) / min_gap.sin() + 1e-12 * scale;
-    for v in &mut h {
-        *v += e;
-    }
+    let h_max = support.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    // |u| = 1 ± 2U, so a point v + z of the dilation has u·(v + z) ≤
+    // u·v + r(1 + 2U); each dot product (here and in the clip's side test
+    // at a point of size ≤ scale) is off by at most 2U of its terms' size.
+    let e = 8.0 * U * (h_max + scale + r) + 1e-12 * scale;
     Some(
-        (0..n)
-            .map(|k| {
-                let j = (k + 1) % n;
-                let (u, w) = (dirs[k], dirs[j]);
-                let det = u[0] * w[1] - u[1] * w[0];
-                [
-                    (h[k] * w[1] - h[j] * u[1]) / det,
-                    (u[0] * h[j] - w[0] * h[k]) / det,
-                ]
-            })
+        dirs.into_iter()
+            .zip(support)
+            .map(|(u, h)| (u, h + r + e))
             .collect(),
     )
 }
@@ -110,8 +99,12 @@ pub(crate) fn dilation_outer(
 mod tests {
     use super::*;
     use crate::bounds::point_segment_distance;
-    use crate::clip::winding;
+    use crate::clip::clip_to_halfplanes;
     use crate::testing::uniform;
+
+    fn holds(planes: &[HalfPlane], z: [f64; 2]) -> bool {
+        planes.iter().all(|&(u, h)| u[0] * z[0] + u[1] * z[1] <= h)
+    }
 
     #[test]
     fn holds_every_point_within_b_of_the_hull_and_little_more() {
@@ -125,7 +118,10 @@ mod tests {
             );
             let b = 0.5 + 20.0 * next();
             let tau = 0.01;
-            let poly = dilation_outer(&hull, b, 0.0, tau, 40.0).unwrap();
+            let planes = dilation_outer(&hull, b, 0.0, tau, 40.0).unwrap();
+            let big = 1e3;
+            let square = [[-big, -big], [big, -big], [big, big], [-big, big]];
+            let poly = clip_to_halfplanes(&square, &planes);
             for _ in 0..400 {
                 // A point of the hull plus a vector of length ≤ b.
                 let (s, t) = (next(), next());
@@ -136,7 +132,7 @@ mod tests {
                 ];
                 let (rho, th) = (b * next().sqrt(), 2.0 * PI * t);
                 let z = [base[0] + rho * th.cos(), base[1] + rho * th.sin()];
-                assert_ne!(winding(&poly, z), 0, "{z:?} outside");
+                assert!(holds(&planes, z), "{z:?} outside");
             }
             // The vertices stray at most about τ beyond distance b (up to 2τ).
             for p in &poly {

@@ -2,7 +2,7 @@
 //! [`Region::within_reach`].
 
 use super::{Construction, Region, Shape};
-use crate::clip::clip_to_convex;
+use crate::clip::clip_to_halfplanes;
 use crate::dilation::dilation_outer;
 use crate::far::near_all_inner;
 use crate::margin::inflation;
@@ -15,8 +15,8 @@ impl Region {
     /// ≥ D}` for [`Reach::AtLeast`] (docs/geometry.md §9).
     ///
     /// Such an x lies within `b = band.outer()` of from's hull (so inside
-    /// an outer polygon of `hull ⊕ disk(b)`, which clips self's outer
-    /// polygon) and is not closer than `a = reach.inner()` to every hull
+    /// the support half-planes of `hull ⊕ disk(b)`, which clip self's
+    /// outer polygon) and is not closer than `a = reach.inner()` to every hull
     /// vertex (so outside an inner polygon of `⋂_v D°(v, a)`, removed like
     /// the lens). Arcs are polygonized to the sagitta of `tolerance` at
     /// error scale `width`. Empty when either region is.
@@ -61,7 +61,7 @@ impl Region {
             .outer()
             .and_then(|b| dilation_outer(from.hull(), b, m, tau, scale))
         {
-            Some(dilation) => clip_to_convex(&outer, &dilation),
+            Some(dilation) => clip_to_halfplanes(&outer, &dilation),
             None => outer,
         };
         if outer.len() < 3 {
