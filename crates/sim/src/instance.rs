@@ -145,14 +145,7 @@ impl Instance {
         if !config.ranging.is_paper() || config.tell_ranges {
             return Self::generate_ranging(config, seed);
         }
-        let measurement = MeasurementModel::with_clip(config.delta, config.e_max())?;
-        let motion = MotionModel::new(config.d_max)?;
-        let scenario = Scenario::generate(
-            config.nodes,
-            config.side,
-            &config.ranges,
-            &mut stream(seed, 0),
-        )?;
+        let (measurement, motion, scenario) = Self::models_and_scenario(config, seed)?;
         let (mut err_rng, mut mot_rng) = (stream(seed, 1), stream(seed, 2));
         let edges: Vec<Edge> = scenario
             .links()
@@ -171,16 +164,45 @@ impl Instance {
             d_max: config.d_max,
         };
         let network = Network::with_bound(config.nodes, bound, &edges)?;
-        Ok(Self {
+        Ok(Self::assemble(config, seed, scenario, network, None))
+    }
+
+    /// What both generators check and draw first, from stream 0: the
+    /// measurement and motion models (each parameter checked by name) and
+    /// the placed nodes.
+    fn models_and_scenario(
+        config: &InstanceConfig,
+        seed: u64,
+    ) -> Result<(MeasurementModel, MotionModel, Scenario), SimError> {
+        let measurement = MeasurementModel::with_clip(config.delta, config.e_max())?;
+        let motion = MotionModel::new(config.d_max)?;
+        let scenario = Scenario::generate(
+            config.nodes,
+            config.side,
+            &config.ranges,
+            &mut stream(seed, 0),
+        )?;
+        Ok((measurement, motion, scenario))
+    }
+
+    /// The instance of a generated network, with the default options.
+    fn assemble(
+        config: &InstanceConfig,
+        seed: u64,
+        scenario: Scenario,
+        network: Network,
+        heights: Option<Vec<f64>>,
+    ) -> Self {
+        Self {
             config: config.clone(),
             seed,
             scenario,
             network,
-            heights: None,
+            heights,
             crlb_max_nodes: DEFAULT_CRLB_MAX_NODES,
             refinement: Refinement::default(),
             joint: JointOptions::default().enabled,
-        })
+        }
     }
 
     /// [`Instance::generate`] with a [`Ranging`] model or told ranges: the
@@ -189,15 +211,8 @@ impl Instance {
     fn generate_ranging(config: &InstanceConfig, seed: u64) -> Result<Self, SimError> {
         let ranging = config.ranging;
         ranging.validate()?;
-        // Checks δ and e_max by name.
-        MeasurementModel::with_clip(config.delta, config.e_max())?;
-        let motion = MotionModel::new(config.d_max)?;
-        let scenario = Scenario::generate(
-            config.nodes,
-            config.side,
-            &config.ranges,
-            &mut stream(seed, 0),
-        )?;
+        // The measurement model only checks δ and e_max: `ranging` reads.
+        let (_, motion, scenario) = Self::models_and_scenario(config, seed)?;
         let (mut err_rng, mut mot_rng) = (stream(seed, 1), stream(seed, 2));
         let mut nlos_rng = stream(seed, 3);
         let (heights, altitudes) = match ranging.altitude {
@@ -240,16 +255,7 @@ impl Instance {
             altitudes,
         };
         let network = Network::from_spec(&spec)?;
-        Ok(Self {
-            config: config.clone(),
-            seed,
-            scenario,
-            network,
-            heights,
-            crlb_max_nodes: DEFAULT_CRLB_MAX_NODES,
-            refinement: Refinement::default(),
-            joint: JointOptions::default().enabled,
-        })
+        Ok(Self::assemble(config, seed, scenario, network, heights))
     }
 
     /// The error variance of each link, in [`Network::edges`] order, or why
