@@ -32,7 +32,7 @@ use afala_core::network::NodeId;
 use afala_sim::methods::MethodKind;
 use afala_sim::metrics::flipped_nodes;
 use afala_sim::plot::{NetworkPicture, network_figure};
-use afala_sim::ranging::{AltitudeSpread, LosLaw, Ranging};
+use afala_sim::ranging::{AltitudeSpread, LosLaw, LosLawParseError, Ranging};
 use afala_sim::scenario::DEFAULT_SIDE;
 use afala_sim::simulate::SimulateParams;
 
@@ -112,19 +112,9 @@ pub struct Args {
     pub altitude_eps: Option<f64>,
 }
 
-/// `constant` or `affine:A,B`.
+/// `constant` or `affine:A,B` ([`LosLaw`]'s `FromStr`, shared with Python).
 fn parse_law(s: &str) -> Result<LosLaw, String> {
-    if s == "constant" {
-        return Ok(LosLaw::Constant);
-    }
-    let usage = || format!("{s:?}: expected `constant` or `affine:A,B` (e.g. affine:0.1,0.01)");
-    let rest = s.strip_prefix("affine:").ok_or_else(usage)?;
-    let (a, b) = rest.split_once(',').ok_or_else(usage)?;
-    let num = |t: &str| t.trim().parse::<f64>().map_err(|_| usage());
-    Ok(LosLaw::Affine {
-        a: num(a)?,
-        b: num(b)?,
-    })
+    s.parse().map_err(|e: LosLawParseError| e.to_string())
 }
 
 /// Runs `afala simulate`.
@@ -146,10 +136,8 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
             law: args.error_model,
             nlos_fraction: args.nlos_fraction,
             nlos_bias: args.nlos_bias,
-            altitude: args.altitude_spread.map(|spread| AltitudeSpread {
-                spread,
-                eps: args.altitude_eps.unwrap_or(0.0),
-            }),
+            altitude: AltitudeSpread::from_options(args.altitude_spread, args.altitude_eps)
+                .map_err(|e| e.to_string())?,
         },
     };
     let sim = params.run().map_err(|e| e.to_string())?;

@@ -71,6 +71,32 @@ pub fn floats(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
     Ok(a.as_array().to_vec())
 }
 
+/// An m × 2 float array (any real dtype), as rows.
+pub fn float_pairs(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<[f64; 2]>> {
+    let arr = obj
+        .py()
+        .import("numpy")?
+        .call_method1("asarray", (obj, "float64"))
+        .map_err(|e| value_error(format!("{name} must be an array of numbers: {e}")))?;
+    if arr.getattr("size")?.extract::<usize>()? == 0 {
+        return Ok(Vec::new());
+    }
+    let a: PyReadonlyArray2<f64> = arr.extract().map_err(|_| {
+        value_error(format!(
+            "{name} must be an m × 2 array of numbers, got shape {}",
+            arr.getattr("shape").map_or("?".into(), |s| s.to_string())
+        ))
+    })?;
+    let a = a.as_array();
+    if a.ncols() != 2 {
+        return Err(value_error(format!(
+            "{name} must be an m × 2 array of numbers, got {} columns",
+            a.ncols()
+        )));
+    }
+    Ok(a.rows().into_iter().map(|r| [r[0], r[1]]).collect())
+}
+
 /// n × 2 positions, NaN where a node has none.
 pub fn points<'py>(py: Python<'py>, pts: &[Option<Point>]) -> Bound<'py, PyArray2<f64>> {
     let mut a = Array2::from_elem((pts.len(), 2), f64::NAN);
@@ -103,4 +129,20 @@ pub fn vector<'py>(py: Python<'py>, v: Vec<f64>) -> Bound<'py, PyArray1<f64>> {
 pub fn json_value<'py>(py: Python<'py>, v: &impl serde::Serialize) -> PyResult<Bound<'py, PyAny>> {
     let text = serde_json::to_string(v).map_err(value_error)?;
     py.import("json")?.call_method1("loads", (text,))
+}
+
+/// A value of a library wire type from its JSON form: a JSON string, or
+/// the Python object `json.loads` would make of it (turned to text by
+/// Python's `json.dumps`, so a dict reads exactly as the CLI reads a file).
+pub fn from_json<T: serde::de::DeserializeOwned>(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<T> {
+    let text: String = if obj.is_instance_of::<pyo3::types::PyString>() {
+        obj.extract()?
+    } else {
+        obj.py()
+            .import("json")?
+            .call_method1("dumps", (obj,))
+            .map_err(|e| value_error(format!("{what}: not JSON-serializable: {e}")))?
+            .extract()?
+    };
+    serde_json::from_str(&text).map_err(|e| value_error(format!("not a {what} JSON: {e}")))
 }

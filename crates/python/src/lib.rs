@@ -20,6 +20,7 @@ mod arrays;
 mod check;
 mod errors;
 mod localize;
+mod options;
 mod simulate;
 mod sweep;
 

@@ -5,15 +5,16 @@
 use numpy::PyArray2;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyString};
+use pyo3::types::{PyDict, PyString};
 
-use afala_core::localizer::{Localizer, LocalizerOptions, NodeStatus, Refinement};
+use afala_core::localizer::{JointOptions, Localizer, LocalizerOptions, NodeStatus, Refinement};
 use afala_core::methods::{InitialTriangle, TriangleChoice};
-use afala_core::network::{Edge, ErrorBound, Network, NetworkSpec};
+use afala_core::network::{Edge, EdgeBound, EdgeSpec, ErrorBound, Network, NetworkSpec};
 use afala_core::report::{LocalizeReport, ReportSettings, TriangleRule};
 
-use crate::arrays::{floats, id_pairs, json_value, points};
-use crate::errors::{not_yet, value_error};
+use crate::arrays::{float_pairs, floats, from_json, id_pairs, json_value, points};
+use crate::errors::value_error;
+use crate::options::refine_mode;
 
 /// The result of [`localize`]: estimates, per-node status, provenance and
 /// the full report.
@@ -138,64 +139,55 @@ fn initial_triangle(
     Ok((InitialTriangle::Given([o, p, q]), TriangleRule::Given))
 }
 
-/// The refine argument, as the CLI's `--refine`: "global" (the default, also
-/// True), "local", or "none" (also False).
-fn refine_mode(refine: &Bound<'_, PyAny>) -> PyResult<Refinement> {
-    if let Ok(b) = refine.cast::<PyBool>() {
-        return Ok(if b.is_true() {
-            Refinement::Global
-        } else {
-            Refinement::None
-        });
-    }
-    match refine.extract::<String>().ok().as_deref() {
-        Some("global") => Ok(Refinement::Global),
-        Some("local") => Ok(Refinement::Local),
-        Some("none") => Ok(Refinement::None),
-        _ => Err(value_error(format!(
-            "refine {}: expected \"global\", \"local\", \"none\", True or False",
-            refine.repr()?
-        ))),
-    }
-}
-
 /// Localizes a measured network.
 ///
-/// `edges` is an m × 2 integer array of node ids (0..n), `distances` the m
-/// measured distances, each within ±eps of the truth. Every pair within
-/// range must be measured: Theorem 1 reads a missing edge as "out of
-/// range". Give `eps`, or `e_max` and `d_max` (eps = e_max + d_max).
+/// The network is given either as arrays, `localize(n, edges, distances,
+/// eps)`, or as one dict (or JSON string) in the input form of `afala
+/// localize`, `localize(network)`: `{"nodes", "eps" (or "e_max" and
+/// "d_max"), "edges": [{"a", "b", "distance"}, …]}`, each edge optionally
+/// with its own bound (`"eps"`, `"below"` with `"above"`, or
+/// `"interval": [lo, hi]`), and optionally `"ranges"`, `"error_model"`
+/// and `"altitudes"` (`[{"h", "eps"}, …]`: the distances are then 3-D
+/// readings and the nodes are localized in the horizontal plane).
+/// `Simulation.network` is such a dict. Unknown keys are refused.
+///
+/// Arrays: `edges` is an m × 2 integer array of node ids (0..n),
+/// `distances` the m measured distances, each within ±eps of the truth.
+/// Every pair within range must be measured: Theorem 1 reads a missing
+/// edge as "out of range". Give `eps`, or `e_max` and `d_max` (eps =
+/// e_max + d_max). `bounds`: an m × 2 array of each edge's own interval
+/// [lo, hi] of true distances (its `"interval"`), instead of ±eps.
+/// `ranges`: the communication range of each node, when known (n values;
+/// neighbours iff d ≤ min(r_i, r_j), and Theorem 1 then uses
+/// min(r_q, r_i)), as the `"ranges"` field of the CLI's input.
 ///
 /// `triangle` is "special" (acute, edges > 4/5 of `range`, by default the
 /// largest distance), "random" (drawn with `seed`) or (o, p, q).
 /// `refine`: "global" (default; also True), "local" or "none" (also False),
-/// as the CLI's `--refine`.
-///
-/// `ranges`: the communication range of each node, when known (n values;
-/// neighbours iff d ≤ min(r_i, r_j), and Theorem 1 then uses min(r_q, r_i)),
-/// as the `"ranges"` field of the CLI's input.
-///
-/// Not in the library yet, accepted and refused with NotImplementedError:
-/// `bounds` (per-edge error intervals, issue 14), `refine="global"`
-/// (issue 10).
+/// as the CLI's `--refine`. `joint`: run the joint criterion where the
+/// single checks leave a node ambiguous, as the CLI's `--joint`.
 ///
 /// `input` is recorded as `params.input` (the CLI records its `--input`
-/// path there). Raises ValueError naming the offending edge or node.
+/// path there; default "<numpy>", or "<network>" for a dict). Raises
+/// ValueError naming the offending edge, node or key.
 ///
 /// >>> import afala
 /// >>> sim = afala.simulate(nodes=60, radius=30, delta=0.2, seed=3)
 /// >>> res = afala.localize(sim.nodes, sim.edges, sim.distances, eps=sim.eps)
 /// >>> res.estimates.shape
 /// (60, 2)
+/// >>> afala.localize(sim.network).localized == res.localized
+/// True
 #[pyfunction]
-#[pyo3(signature = (n, edges, distances, eps=None, *, e_max=None, d_max=None, bounds=None,
-                    ranges=None, triangle=None, seed=0, range=None, refine=None, input="<numpy>"))]
+#[pyo3(signature = (n, edges=None, distances=None, eps=None, *, e_max=None, d_max=None,
+                    bounds=None, ranges=None, triangle=None, seed=0, range=None, refine=None,
+                    joint=false, input=None))]
 #[allow(clippy::too_many_arguments)] // mirrors the Python keyword arguments
 pub fn localize(
     py: Python<'_>,
-    n: usize,
-    edges: &Bound<'_, PyAny>,
-    distances: &Bound<'_, PyAny>,
+    n: &Bound<'_, PyAny>,
+    edges: Option<&Bound<'_, PyAny>>,
+    distances: Option<&Bound<'_, PyAny>>,
     eps: Option<f64>,
     e_max: Option<f64>,
     d_max: Option<f64>,
@@ -205,49 +197,44 @@ pub fn localize(
     seed: u64,
     range: Option<f64>,
     refine: Option<&Bound<'_, PyAny>>,
-    input: &str,
+    joint: bool,
+    input: Option<String>,
 ) -> PyResult<Localization> {
-    if bounds.is_some_and(|b| !b.is_none()) {
-        return Err(not_yet("bounds (per-edge error intervals)", "issue 14"));
-    }
-    let bound = match (eps, e_max, d_max) {
-        (Some(eps), None, None) => ErrorBound::Eps { eps },
-        (None, Some(e_max), d_max) => ErrorBound::Motion {
+    let given = |o: Option<&Bound<'_, PyAny>>| o.is_some_and(|o| !o.is_none());
+    let network = n.is_instance_of::<PyDict>() || n.is_instance_of::<PyString>();
+    let (spec, default_input) = if !network {
+        let (Some(edges), Some(distances)) = (edges, distances) else {
+            return Err(value_error(
+                "give the network as n, edges, distances (and eps), or as one network dict",
+            ));
+        };
+        let arrays = Arrays {
+            n: n.extract()?,
+            edges,
+            distances,
+            eps,
             e_max,
-            d_max: d_max.unwrap_or(0.0),
-        },
-        (None, None, _) => return Err(value_error("give eps, or e_max (and d_max)")),
-        _ => return Err(value_error("give eps or e_max/d_max, not both")),
+            d_max,
+            bounds: bounds.filter(|b| !b.is_none()),
+            ranges: ranges.filter(|r| !r.is_none()),
+        };
+        (arrays.spec()?, "<numpy>")
+    } else {
+        let extra = given(edges)
+            || given(distances)
+            || eps.is_some()
+            || e_max.is_some()
+            || d_max.is_some()
+            || given(bounds)
+            || given(ranges);
+        if extra {
+            return Err(value_error(
+                "a network dict carries its edges, bounds and ranges: give it alone",
+            ));
+        }
+        (from_json::<NetworkSpec>(n, "network")?, "<network>")
     };
-    let pairs = id_pairs(edges, "edges")?;
-    let dist = floats(distances, "distances")?;
-    if pairs.len() != dist.len() {
-        return Err(value_error(format!(
-            "edges has {} rows but distances has {} values",
-            pairs.len(),
-            dist.len()
-        )));
-    }
-    let ranges = match ranges {
-        Some(r) if !r.is_none() => Some(floats(r, "ranges")?),
-        _ => None,
-    };
-    let spec = NetworkSpec {
-        nodes: n,
-        bound,
-        ranges,
-        error_model: None,
-        altitudes: None,
-        edges: pairs
-            .iter()
-            .zip(&dist)
-            .map(|(&[a, b], &distance)| Edge { a, b, distance }.into())
-            .collect(),
-    };
-    let refine = match refine {
-        Some(r) => refine_mode(r)?,
-        None => Refinement::default(),
-    };
+    let refine = refine_mode(refine)?;
     let (initial, rule) = match triangle {
         Some(t) => initial_triangle(t, seed, range)?,
         None => (
@@ -260,7 +247,7 @@ pub fn localize(
         ),
     };
     let settings = ReportSettings {
-        input: input.to_string(),
+        input: input.unwrap_or_else(|| default_input.to_string()),
         triangle: rule,
         range,
         seed,
@@ -269,6 +256,10 @@ pub fn localize(
     let options = LocalizerOptions {
         refine: refine != Refinement::None,
         refinement: refine,
+        joint: JointOptions {
+            enabled: joint,
+            ..JointOptions::default()
+        },
         ..LocalizerOptions::default()
     };
     let report = py.detach(|| {
@@ -288,4 +279,75 @@ pub fn localize(
         })
         .collect();
     Ok(Localization { report, status })
+}
+
+/// The array form of a network, before it becomes the library's
+/// [`NetworkSpec`] (which checks everything else, by item).
+struct Arrays<'a, 'py> {
+    n: usize,
+    edges: &'a Bound<'py, PyAny>,
+    distances: &'a Bound<'py, PyAny>,
+    eps: Option<f64>,
+    e_max: Option<f64>,
+    d_max: Option<f64>,
+    bounds: Option<&'a Bound<'py, PyAny>>,
+    ranges: Option<&'a Bound<'py, PyAny>>,
+}
+
+impl Arrays<'_, '_> {
+    fn spec(&self) -> PyResult<NetworkSpec> {
+        let bound = match (self.eps, self.e_max, self.d_max) {
+            (Some(eps), None, None) => ErrorBound::Eps { eps },
+            (None, Some(e_max), d_max) => ErrorBound::Motion {
+                e_max,
+                d_max: d_max.unwrap_or(0.0),
+            },
+            (None, None, _) => return Err(value_error("give eps, or e_max (and d_max)")),
+            _ => return Err(value_error("give eps or e_max/d_max, not both")),
+        };
+        let pairs = id_pairs(self.edges, "edges")?;
+        let dist = floats(self.distances, "distances")?;
+        if pairs.len() != dist.len() {
+            return Err(value_error(format!(
+                "edges has {} rows but distances has {} values",
+                pairs.len(),
+                dist.len()
+            )));
+        }
+        let bounds = match self.bounds {
+            Some(b) => {
+                let b = float_pairs(b, "bounds")?;
+                if b.len() != pairs.len() {
+                    return Err(value_error(format!(
+                        "edges has {} rows but bounds has {}",
+                        pairs.len(),
+                        b.len()
+                    )));
+                }
+                Some(b)
+            }
+            None => None,
+        };
+        let ranges = self.ranges.map(|r| floats(r, "ranges")).transpose()?;
+        let edges = pairs
+            .iter()
+            .zip(&dist)
+            .enumerate()
+            .map(|(k, (&[a, b], &distance))| {
+                let edge = Edge { a, b, distance };
+                match &bounds {
+                    Some(iv) => EdgeSpec::with_bound(edge, EdgeBound::Interval(iv[k])),
+                    None => edge.into(),
+                }
+            })
+            .collect();
+        Ok(NetworkSpec {
+            nodes: self.n,
+            bound,
+            ranges,
+            error_model: None,
+            altitudes: None,
+            edges,
+        })
+    }
 }

@@ -5,12 +5,16 @@ use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 
 use afala_core::methods::TriangleChoice;
+use afala_core::network::NetworkSpec;
+use afala_sim::instance::DEFAULT_CRLB_MAX_NODES;
 use afala_sim::methods::MethodKind;
+use afala_sim::ranging::{AltitudeSpread, LosLaw, Ranging};
 use afala_sim::scenario::DEFAULT_SIDE;
 use afala_sim::simulate::{SimulateParams, SimulateReport};
 
 use crate::arrays::{json_value, pairs, points, vector};
 use crate::errors::value_error;
+use crate::options::refine_mode;
 
 /// A simulated network (truth and measurements) and one method's result.
 #[pyclass(frozen, module = "afala")]
@@ -20,6 +24,8 @@ pub struct Simulation {
     distances: Vec<f64>,
     eps: f64,
     summary: String,
+    /// What the method was told, in the `afala localize` input form.
+    spec: NetworkSpec,
 }
 
 #[pymethods]
@@ -43,16 +49,51 @@ impl Simulation {
         pairs(py, &self.edges)
     }
 
-    /// The m measured distances (within ±eps of the truth).
+    /// The m measured distances (within ±eps of the truth under the
+    /// paper's model; with an error model, NLOS links or altitudes each
+    /// has its own interval, in `network`). With altitudes, the horizontal
+    /// network the method localizes: its links' horizontal estimates.
     #[getter]
     fn distances<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         vector(py, self.distances.clone())
     }
 
-    /// The error bound told to the methods (e_max + d_max).
+    /// The network-wide error bound told to the methods (e_max + d_max).
     #[getter]
     fn eps(&self) -> f64 {
         self.eps
+    }
+
+    /// The measured network as the method was told it, as a dict in the
+    /// input form of `afala localize` (`"edges"` with each edge's own
+    /// `"interval"` under an error model, `"ranges"`, `"altitudes"` with
+    /// the 3-D readings): `afala.localize(sim.network)` localizes it.
+    #[getter]
+    fn network<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        json_value(py, &self.spec)
+    }
+
+    /// The n per-node communication ranges, drawn in [radius_min, radius]
+    /// and told to the method; None without `radius_min`.
+    #[getter]
+    fn ranges<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        self.spec.ranges.clone().map(|r| vector(py, r))
+    }
+
+    /// The n true heights (each node's `"height"` in `to_dict()`); None
+    /// without `altitude_spread`.
+    #[getter]
+    fn heights<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        let h: Option<Vec<f64>> = self.report.nodes.iter().map(|n| n.height).collect();
+        h.map(|h| vector(py, h))
+    }
+
+    /// The altitudes told to the method, one `{"h", "eps"}` per node (the
+    /// barometer reading and its bound, as `network["altitudes"]`); None
+    /// without `altitude_spread`.
+    #[getter]
+    fn altitudes<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        json_value(py, &self.spec.altitudes)
     }
 
     /// n × 2 estimates mapped into the truth frame (NaN where unlocalized).
@@ -79,7 +120,10 @@ impl Simulation {
         (o, p, q)
     }
 
-    /// Metrics (localized, fraction, mean_error, flips, gross).
+    /// Metrics, as `to_dict()["metrics"]`: localized, fraction,
+    /// mean_error, flips, gross, the fit after aligning all localized
+    /// nodes, crlb and, when it is None, crlb_absent (e.g.
+    /// "biased_errors" with NLOS links, "altitudes" at different heights).
     #[getter]
     fn metrics<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         json_value(py, &self.report.metrics)
@@ -113,16 +157,34 @@ impl Simulation {
 /// within `radius`; distances |d + m + e| with e ~ N(0, delta²) clipped to
 /// ±epsilon (default delta) and m ~ U[−dmax, dmax]; localized by `method`
 /// ("afala", "afala-grid", "tla", "sela", "robust-quad") from the
-/// `triangle` rule ("special" or "random"). The same seed gives the same
+/// `triangle` rule ("special" or "random"), `refine` as the CLI's
+/// `--refine` ("global", "local", "none"). The same seed gives the same
 /// network, triangle and result as `afala simulate --seed`.
+///
+/// Realistic ranging, as the CLI's options of the same names (the
+/// simulator draws from the model it tells the method):
+/// `error_model` "constant" (|e| ≤ epsilon) or "affine:A,B"
+/// (|e| ≤ A + B·d); `nlos_fraction` of the links read long by up to
+/// `nlos_bias`; `radius_min` draws per-node ranges in [radius_min,
+/// radius]; `altitude_spread` H puts the nodes at heights in [0, H]
+/// (3-D readings, horizontal localization) with barometer bound
+/// `altitude_eps`. Out-of-range values raise ValueError naming the
+/// parameter.
 ///
 /// >>> import afala
 /// >>> sim = afala.simulate(nodes=60, radius=30, delta=0.2, seed=3)
 /// >>> sim.metrics["flips"]
 /// 0
+/// >>> uwb = afala.simulate(nodes=80, radius=30, delta=0.1, seed=1,
+/// ...     error_model="affine:0.1,0.01", nlos_fraction=0.1, nlos_bias=1.0)
+/// >>> uwb.metrics["flips"], uwb.metrics["crlb_absent"]
+/// (0, 'biased_errors')
 #[pyfunction]
 #[pyo3(signature = (nodes, radius, delta, *, epsilon=None, dmax=0.0, triangle="special",
-                    method="afala", seed=0, side=DEFAULT_SIDE))]
+                    method="afala", seed=0, side=DEFAULT_SIDE, refine=None,
+                    crlb_max_nodes=DEFAULT_CRLB_MAX_NODES, radius_min=None,
+                    error_model="constant", nlos_fraction=0.0, nlos_bias=0.0,
+                    altitude_spread=None, altitude_eps=None))]
 #[allow(clippy::too_many_arguments)] // mirrors `afala simulate`'s options
 pub fn simulate(
     py: Python<'_>,
@@ -135,6 +197,14 @@ pub fn simulate(
     method: &str,
     seed: u64,
     side: f64,
+    refine: Option<&Bound<'_, PyAny>>,
+    crlb_max_nodes: usize,
+    radius_min: Option<f64>,
+    error_model: &str,
+    nlos_fraction: f64,
+    nlos_bias: f64,
+    altitude_spread: Option<f64>,
+    altitude_eps: Option<f64>,
 ) -> PyResult<Simulation> {
     let triangle = match triangle {
         "special" => TriangleChoice::Special,
@@ -146,6 +216,7 @@ pub fn simulate(
         }
     };
     let method: MethodKind = method.parse().map_err(value_error)?;
+    let law: LosLaw = error_model.parse().map_err(value_error)?;
     let params = SimulateParams {
         nodes,
         radius,
@@ -156,7 +227,16 @@ pub fn simulate(
         method,
         seed,
         side,
-        ..SimulateParams::new(nodes, radius, delta)
+        refine: refine_mode(refine)?,
+        crlb_max_nodes,
+        radius_min,
+        ranging: Ranging {
+            law,
+            nlos_fraction,
+            nlos_bias,
+            altitude: AltitudeSpread::from_options(altitude_spread, altitude_eps)
+                .map_err(value_error)?,
+        },
     };
     let sim = py.detach(|| params.run()).map_err(value_error)?;
     let net = &sim.instance.network;
@@ -167,5 +247,6 @@ pub fn simulate(
         distances,
         eps: net.eps(),
         summary: sim.summary(),
+        spec: net.to_spec(),
     })
 }

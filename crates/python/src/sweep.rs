@@ -12,13 +12,14 @@ use afala_sim::methods::MethodKind;
 use afala_sim::sweep::{self, Figure, Partial, Shard, SweepSpec};
 
 use crate::errors::value_error;
+use crate::options::refine_mode;
 
 /// Runs shard `shard` (from 0) of `count` of the paper's figure `figure`
 /// (5–8) and writes its partial file into `out`
 /// (`fig{N}.shard-K-of-N.json`); returns the file's path. Arguments as
 /// `afala sweep --figure N --shard K/N` (`methods`: names, default all;
-/// `threads`: worker threads, default all cores). The GIL is released
-/// while it runs.
+/// `threads`: worker threads, default all cores; `refine` as `--refine`;
+/// `joint` as `--joint`). The GIL is released while it runs.
 ///
 /// >>> import afala, tempfile
 /// >>> d = tempfile.mkdtemp()
@@ -26,7 +27,7 @@ use crate::errors::value_error;
 /// >>> afala.sweep_merge(parts, out=d).endswith("fig7.csv")
 /// True
 #[pyfunction]
-#[pyo3(signature = (figure, shard, count, *, instances=100, seed=1, methods=None, out=PathBuf::from("."), threads=None))]
+#[pyo3(signature = (figure, shard, count, *, instances=100, seed=1, methods=None, out=PathBuf::from("."), threads=None, refine=None, joint=false))]
 #[allow(clippy::too_many_arguments)] // mirrors `afala sweep`'s options
 pub fn sweep_shard(
     py: Python<'_>,
@@ -38,6 +39,8 @@ pub fn sweep_shard(
     methods: Option<Vec<String>>,
     out: PathBuf,
     threads: Option<usize>,
+    refine: Option<&Bound<'_, PyAny>>,
+    joint: bool,
 ) -> PyResult<String> {
     let figure = Figure::from_number(figure)
         .ok_or_else(|| value_error(format!("figure {figure}: must be 5, 6, 7 or 8")))?;
@@ -50,7 +53,9 @@ pub fn sweep_shard(
             .collect::<Result<_, _>>()
             .map_err(value_error)?,
     };
-    let spec = SweepSpec::paper(figure);
+    let mut spec = SweepSpec::paper(figure);
+    spec.refinement = refine_mode(refine)?;
+    spec.joint = joint;
     py.detach(|| {
         std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
         let go = || sweep::run_shard(&spec, &methods, instances, seed, shard, &|| {});

@@ -67,6 +67,45 @@ pub enum LosLaw {
     },
 }
 
+/// A line-of-sight law that is not `constant` or `affine:A,B`.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{given:?}: expected `constant` or `affine:A,B` (e.g. affine:0.1,0.01)")]
+pub struct LosLawParseError {
+    /// The text as given.
+    pub given: String,
+}
+
+/// The text form of `afala simulate --error-model` and of Python's
+/// `afala.simulate(error_model=…)`: `constant` or `affine:A,B`. Only the
+/// form is checked here; the values are checked by [`Ranging::validate`].
+///
+/// ```
+/// use afala_sim::ranging::LosLaw;
+/// assert_eq!("constant".parse(), Ok(LosLaw::Constant));
+/// assert_eq!("affine:0.1, 0.01".parse(), Ok(LosLaw::Affine { a: 0.1, b: 0.01 }));
+/// let err = "affine:0.1".parse::<LosLaw>().unwrap_err();
+/// assert_eq!(err.to_string(), r#""affine:0.1": expected `constant` or `affine:A,B` (e.g. affine:0.1,0.01)"#);
+/// ```
+impl std::str::FromStr for LosLaw {
+    type Err = LosLawParseError;
+
+    fn from_str(s: &str) -> Result<Self, LosLawParseError> {
+        if s == "constant" {
+            return Ok(LosLaw::Constant);
+        }
+        let usage = || LosLawParseError {
+            given: s.to_string(),
+        };
+        let rest = s.strip_prefix("affine:").ok_or_else(usage)?;
+        let (a, b) = rest.split_once(',').ok_or_else(usage)?;
+        let num = |t: &str| t.trim().parse::<f64>().map_err(|_| usage());
+        Ok(LosLaw::Affine {
+            a: num(a)?,
+            b: num(b)?,
+        })
+    }
+}
+
 /// Heights of the nodes (2.5-D).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct AltitudeSpread {
@@ -74,6 +113,34 @@ pub struct AltitudeSpread {
     pub spread: f64,
     /// Barometer error bound: readings within ± `eps` of the truth.
     pub eps: f64,
+}
+
+impl AltitudeSpread {
+    /// The heights of `afala simulate --altitude-spread H --altitude-eps E`
+    /// (and Python's `altitude_spread`, `altitude_eps`): none without a
+    /// spread, the barometer bound 0 when not given.
+    ///
+    /// # Errors
+    /// [`SimError::BadParameter`] for a bound without a spread.
+    ///
+    /// ```
+    /// use afala_sim::ranging::AltitudeSpread;
+    /// assert_eq!(AltitudeSpread::from_options(Some(10.0), None)?,
+    ///     Some(AltitudeSpread { spread: 10.0, eps: 0.0 }));
+    /// assert_eq!(AltitudeSpread::from_options(None, None)?, None);
+    /// assert!(AltitudeSpread::from_options(None, Some(0.3)).is_err());
+    /// # Ok::<(), afala_sim::SimError>(())
+    /// ```
+    pub fn from_options(spread: Option<f64>, eps: Option<f64>) -> Result<Option<Self>, SimError> {
+        match (spread, eps) {
+            (Some(spread), eps) => Ok(Some(Self {
+                spread,
+                eps: eps.unwrap_or(0.0),
+            })),
+            (None, None) => Ok(None),
+            (None, Some(eps)) => Err(bad("altitude-eps", eps, "needs altitude-spread")),
+        }
+    }
 }
 
 /// The ranging model of an instance beyond the paper's (see the module
