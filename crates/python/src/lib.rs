@@ -8,8 +8,7 @@
 //! writes ([`afala_core::report`], [`afala_sim::simulate`]).
 //!
 //! Errors: invalid input raises `ValueError` with the library's message
-//! (which names the offending edge, node or parameter); an option the
-//! library does not support yet raises `NotImplementedError` naming it.
+//! (which names the offending edge, node, key or parameter).
 // pyo3's macros keep their FFI glue's unsafe code out of this crate's
 // own lint scope, so the crate itself can forbid it.
 #![forbid(unsafe_code)]

@@ -40,6 +40,19 @@ def run_cli(afala_bin):
 
 
 @pytest.fixture()
+def cli_error(afala_bin):
+    """Runs `afala ARGS` that must fail with a usage/input error (status 2)
+    and returns its message (stderr without the `afala: ` prefix)."""
+
+    def run(*args: str) -> str:
+        out = subprocess.run([afala_bin, *args], capture_output=True)
+        assert out.returncode == 2, out.stdout.decode()
+        return out.stderr.decode().strip().removeprefix("afala: ")
+
+    return run
+
+
+@pytest.fixture()
 def write_network():
     """Writes a network in the `afala localize` input format (Python's float
     repr round-trips, so the CLI reads exactly the arrays' values)."""

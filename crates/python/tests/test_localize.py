@@ -131,16 +131,174 @@ def test_bad_options_raise():
         afala.localize(n, edges, dist, eps=eps, triangle=(0, 1, 99))
 
 
-@pytest.mark.parametrize(
-    "kwargs,needle",
-    [
-        ({"bounds": np.zeros((3, 2))}, "bounds"),
-    ],
-)
-def test_options_the_library_lacks_raise_not_implemented(kwargs, needle):
+def example_spec():
+    return json.loads(EXAMPLE.read_text())
+
+
+def with_edge_bounds(spec):
+    """The example with every form of an edge's own bound: an interval, a
+    skewed (NLOS-like) bound, its own eps, and the network's eps."""
+    spec = json.loads(json.dumps(spec))
+    for k, e in enumerate(spec["edges"]):
+        d = e["distance"]
+        if k % 4 == 0:
+            e["interval"] = [d - 0.15, d + 0.25]
+        elif k % 4 == 1:
+            e["below"], e["above"] = 0.3, 0.1
+        elif k % 4 == 2:
+            e["eps"] = 0.1
+    return spec
+
+
+def localize_file(run_cli, tmp_path, spec, *flags):
+    path = tmp_path / "net.json"
+    path.write_text(json.dumps(spec))
+    return str(path), json.loads(run_cli("localize", "--input", str(path), *flags))
+
+
+def test_network_dict_equals_arrays_and_cli(run_cli, tmp_path):
+    spec = example_spec()
+    path, out = localize_file(run_cli, tmp_path, spec)
+    res = afala.localize(spec, input=path)
+    assert res.to_dict() == out
     n, edges, dist, eps = load_example()
-    with pytest.raises(NotImplementedError, match=needle):
-        afala.localize(n, edges, dist, eps=eps, **kwargs)
+    assert res.to_json() == afala.localize(n, edges, dist, eps=eps, input=path).to_json()
+    # A JSON string is read as the file is.
+    assert afala.localize(json.dumps(spec), input=path).to_json() == res.to_json()
+    assert afala.localize(spec).to_dict()["params"]["input"] == "<network>"
+
+
+@pytest.mark.parametrize("flags,kwargs", [([], {}), (["--joint"], {"joint": True}),
+                                          (["--refine", "local", "--seed", "3"], {"refine": "local", "seed": 3})])
+def test_per_edge_bounds_equal_cli_json(run_cli, tmp_path, flags, kwargs):
+    spec = with_edge_bounds(example_spec())
+    path, out = localize_file(run_cli, tmp_path, spec, *flags)
+    res = afala.localize(spec, input=path, **kwargs)
+    assert res.to_dict() == out
+    assert res.localized > 3
+
+
+def test_bounds_array_is_the_edges_interval(run_cli, tmp_path):
+    n, edges, dist, eps = load_example()
+    bounds = np.column_stack([dist - 0.1, dist + 0.3])
+    spec = example_spec()
+    for e, (lo, hi) in zip(spec["edges"], bounds.tolist()):
+        e["interval"] = [lo, hi]
+    path, out = localize_file(run_cli, tmp_path, spec)
+    res = afala.localize(n, edges, dist, eps=eps, bounds=bounds, input=path)
+    assert res.to_dict() == out
+    # [d − ε, d + ε] answers exactly as d with eps ε, decision by decision.
+    sym = afala.localize(n, edges, dist, eps=eps, bounds=np.column_stack([dist - eps, dist + eps]))
+    plain = afala.localize(n, edges, dist, eps=eps)
+    assert [p and p["verdict"] for p in sym.provenance] == [p and p["verdict"] for p in plain.provenance]
+    assert sym.status == plain.status
+    with pytest.raises(ValueError, match="bounds has 3"):
+        afala.localize(n, edges, dist, eps=eps, bounds=bounds[:3])
+    with pytest.raises(ValueError, match="m × 2"):
+        afala.localize(n, edges, dist, eps=eps, bounds=bounds[:, :1].ravel())
+
+
+def truth_flips(sim, res):
+    """Nodes accepted on the wrong side of their reference line in the truth."""
+    t = sim.truth
+    bad = []
+    for i, prov in enumerate(res.provenance):
+        if prov is None:
+            continue
+        o, p, q = prov["reference"]
+        same = np.sign(orient(t[o], t[p], t[q])) == np.sign(orient(t[o], t[p], t[i]))
+        if same != (prov["verdict"] == "same"):
+            bad.append(i)
+    return bad
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_ranges_and_altitudes_network_equals_cli_and_never_flips(run_cli, tmp_path, seed):
+    sim = afala.simulate(
+        nodes=100, radius=30, delta=0.1, seed=seed, radius_min=22.0,
+        altitude_spread=10.0, altitude_eps=0.3, error_model="affine:0.1,0.01",
+    )
+    spec = sim.network
+    assert len(spec["ranges"]) == len(spec["altitudes"]) == 100 and "error_model" in spec
+    o, p, q = sim.initial
+    path, out = localize_file(run_cli, tmp_path, spec, "--given", f"{o},{p},{q}")
+    res = afala.localize(spec, triangle=(o, p, q), input=path)
+    assert res.to_dict() == out
+    assert res.localized > 3
+    assert truth_flips(sim, res) == []
+    # The same network the simulator localized: same decisions.
+    assert [r for r in res.to_dict()["nodes"]] and res.initial == sim.initial
+
+
+def test_altitudes_and_ranges_by_hand(run_cli, tmp_path):
+    """A small 3-D network written by hand: altitudes change the horizontal
+    distances, and the answer is the CLI's."""
+    spec = with_edge_bounds(example_spec())
+    spec["ranges"] = [30.0] * spec["nodes"]
+    spec["altitudes"] = [{"h": 2.0 * (k % 3), "eps": 0.1} for k in range(spec["nodes"])]
+    path, out = localize_file(run_cli, tmp_path, spec)
+    res = afala.localize(spec, input=path)
+    assert res.to_dict() == out
+    flat = afala.localize(with_edge_bounds(example_spec()))
+    assert not np.allclose(np.nan_to_num(res.estimates), np.nan_to_num(flat.estimates))
+
+
+def bad(mutate):
+    spec = with_edge_bounds(example_spec())
+    mutate(spec)
+    return spec
+
+
+def set_interval(k, iv):
+    def go(spec):
+        for key in ("interval", "eps", "below", "above"):
+            spec["edges"][k].pop(key, None)
+        spec["edges"][k]["interval"] = iv
+    return go
+
+
+BAD_SPECS = [
+    (set_interval(5, [12.0, 11.0]), r"^edge 5 \(0, 7\)"),
+    (set_interval(6, [float("nan"), 11.0]), r"^edge 6 "),
+    (lambda s: s["edges"][1].update(below=-0.2), r"^edge 1 \(0, 2\)"),
+    (lambda s: s["edges"][2].update(interval=[1.0, 2.0]), r"^edge 2 .*at most one bound"),
+    (lambda s: s["edges"][1].pop("above"), r"^edge 1 .*at most one bound"),
+    (lambda s: s.update(altitudes=[{"h": 0.0, "eps": 0.1}] * 13 + [{"h": 0.0, "eps": -0.1}]),
+     r"^node 13: altitude eps"),
+    (lambda s: s.update(altitudes=[{"h": 0.0, "eps": 0.1}] * 13), "altitudes has 13 entries"),
+    (lambda s: s.update(altitudes=[{"h": 0.0, "eps": 0.1}] * 13 + [{"h": 40.0, "eps": 0.1}]),
+     r"^edge \d+-13: .*inconsistent"),
+    (lambda s: s.update(altitude=[]), "unknown field `altitude`"),
+    (lambda s: s["edges"][3].update(intervall=[1, 2]), "unknown field `intervall`"),
+    (lambda s: s.update(ranges=[30.0] * 13 + [-1.0]), r"^node 13: range"),
+    (lambda s: s.update(d_max=0.1), "not both"),
+]
+
+
+@pytest.mark.parametrize("mutate,needle", BAD_SPECS)
+def test_bad_network_dicts_raise_value_error_naming_the_item(cli_error, tmp_path, mutate, needle):
+    spec = bad(mutate)
+    with pytest.raises(ValueError, match=needle) as err:
+        afala.localize(spec)
+    # The CLI refuses the same file with the same message (after the path).
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(spec))
+    assert str(err.value).removeprefix("not a network JSON: ") in cli_error("localize", "--input", str(path))
+
+
+def test_network_dict_comes_alone():
+    spec = example_spec()
+    n, edges, dist, eps = load_example()
+    with pytest.raises(ValueError, match="alone"):
+        afala.localize(spec, edges, dist)
+    with pytest.raises(ValueError, match="alone"):
+        afala.localize(spec, eps=0.2)
+    with pytest.raises(ValueError, match="n, edges, distances"):
+        afala.localize(n)
+    with pytest.raises(ValueError, match="not a network JSON"):
+        afala.localize("{not json")
+    with pytest.raises(ValueError, match="not JSON-serializable"):
+        afala.localize({"nodes": 3, "eps": 0.1, "edges": [{"a": 0, "b": 1, "distance": object()}]})
 
 
 def orient(a, b, c) -> float:

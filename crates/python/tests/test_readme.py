@@ -15,3 +15,15 @@ def test_readme_python_example_runs(capsys):
     exec(compile(code, str(README), "exec"), {})
     out = capsys.readouterr().out
     assert "verdict" in out and out.startswith("100 ")
+
+
+PACKAGE_README = pathlib.Path(__file__).resolve().parents[1] / "README.md"
+
+
+def test_package_readme_examples_run(capsys):
+    blocks = re.findall(r"```python\n(.*?)```", PACKAGE_README.read_text(), re.S)
+    assert len(blocks) >= 2
+    scope: dict = {}
+    for code in blocks:
+        exec(compile(code, str(PACKAGE_README), "exec"), scope)
+    assert "0 biased_errors" in capsys.readouterr().out

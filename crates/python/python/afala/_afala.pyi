@@ -1,7 +1,7 @@
 """Type stubs of the extension module afala._afala (see the docstrings)."""
 
 from os import PathLike
-from typing import Any, Dict, List, Literal, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, List, Literal, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -11,6 +11,13 @@ __version__: str
 Triangle = Union[Literal["special", "random"], Tuple[int, int, int]]
 Refine = Union[bool, Literal["local", "none", "global"]]
 Verdict = Literal["same", "opposite", "ambiguous", "inconsistent"]
+# The input form of ``afala localize`` (NetworkSpec): "nodes", "eps" or
+# "e_max"/"d_max", "edges" (each {"a", "b", "distance"} with optionally its
+# own "eps", "below"/"above" or "interval"), "ranges", "error_model",
+# "altitudes" ([{"h", "eps"}, ...]). A dict, or its JSON text.
+Network = Union[Dict[str, Any], str]
+# ``afala simulate --error-model``: "constant" or "affine:A,B".
+ErrorModel = str
 
 class Localization:
     """The result of :func:`localize`."""
@@ -40,6 +47,7 @@ class Localization:
     def to_json(self) -> str:
         """The JSON ``afala localize`` writes, without the final newline."""
 
+@overload
 def localize(
     n: int,
     edges: npt.ArrayLike,
@@ -54,14 +62,44 @@ def localize(
     seed: int = 0,
     range: Optional[float] = None,
     refine: Optional[Refine] = None,
-    input: str = "<numpy>",
+    joint: bool = False,
+    input: Optional[str] = None,
+) -> Localization: ...
+@overload
+def localize(
+    n: Network,
+    *,
+    triangle: Optional[Triangle] = None,
+    seed: int = 0,
+    range: Optional[float] = None,
+    refine: Optional[Refine] = None,
+    joint: bool = False,
+    input: Optional[str] = None,
+) -> Localization: ...
+def localize(
+    n: Union[int, Network],
+    edges: Optional[npt.ArrayLike] = None,
+    distances: Optional[npt.ArrayLike] = None,
+    eps: Optional[float] = None,
+    *,
+    e_max: Optional[float] = None,
+    d_max: Optional[float] = None,
+    bounds: Optional[npt.ArrayLike] = None,
+    ranges: Optional[npt.ArrayLike] = None,
+    triangle: Optional[Triangle] = None,
+    seed: int = 0,
+    range: Optional[float] = None,
+    refine: Optional[Refine] = None,
+    joint: bool = False,
+    input: Optional[str] = None,
 ) -> Localization:
-    """Localize a measured network (edges m × 2 ids, distances m floats).
+    """Localize a measured network: arrays (edges m × 2 ids, distances m
+    floats, eps) or one network dict in the ``afala localize`` input form.
 
+    ``bounds``: each edge's own interval [lo, hi] (m × 2), instead of ±eps.
     ``ranges``: per-node communication ranges (n values), when known.
     ``refine``: "global" (default; True), "local" or "none" (False), as the
-    CLI's ``--refine``. ``bounds`` raises NotImplementedError until the
-    library supports per-edge intervals.
+    CLI's ``--refine``; ``joint`` as its ``--joint``.
     """
 
 def check(
@@ -108,6 +146,18 @@ class Simulation:
     @property
     def eps(self) -> float: ...
     @property
+    def network(self) -> Dict[str, Any]:
+        """What the method was told, in the ``afala localize`` input form."""
+    @property
+    def ranges(self) -> Optional[npt.NDArray[np.float64]]:
+        """Per-node ranges drawn with ``radius_min``, else None."""
+    @property
+    def heights(self) -> Optional[npt.NDArray[np.float64]]:
+        """True heights with ``altitude_spread``, else None."""
+    @property
+    def altitudes(self) -> Optional[List[Dict[str, float]]]:
+        """Told altitudes ``{"h", "eps"}`` with ``altitude_spread``, else None."""
+    @property
     def estimates(self) -> npt.NDArray[np.float64]: ...
     @property
     def references(self) -> List[Optional[Tuple[int, int, int]]]: ...
@@ -132,8 +182,18 @@ def simulate(
     method: Literal["afala", "afala-grid", "tla", "sela", "robust-quad"] = "afala",
     seed: int = 0,
     side: float = 100.0,
+    refine: Optional[Refine] = None,
+    crlb_max_nodes: int = 3000,
+    radius_min: Optional[float] = None,
+    error_model: ErrorModel = "constant",
+    nlos_fraction: float = 0.0,
+    nlos_bias: float = 0.0,
+    altitude_spread: Optional[float] = None,
+    altitude_eps: Optional[float] = None,
 ) -> Simulation:
-    """One random network, as ``afala simulate`` (same seed, same network)."""
+    """One random network, as ``afala simulate`` (same seed, same network;
+    the keywords are its options, ``--error-model`` "constant" or
+    "affine:A,B", ``--nlos-fraction``, ``--radius-min``, ...)."""
 
 def sweep_shard(
     figure: int,
@@ -145,6 +205,8 @@ def sweep_shard(
     methods: Optional[Sequence[str]] = None,
     out: Union[str, PathLike[str]] = ".",
     threads: Optional[int] = None,
+    refine: Optional[Refine] = None,
+    joint: bool = False,
 ) -> str:
     """Run shard ``shard`` of ``count`` of a figure; returns the partial file's path."""
 
