@@ -259,7 +259,7 @@ def set_interval(k, iv):
 
 BAD_SPECS = [
     (set_interval(5, [12.0, 11.0]), r"^edge 5 \(0, 7\)"),
-    (set_interval(6, [float("nan"), 11.0]), r"^edge 6 "),
+    (set_interval(6, [-1.0, 11.0]), r"^edge 6 \(0, 9\)"),
     (lambda s: s["edges"][1].update(below=-0.2), r"^edge 1 \(0, 2\)"),
     (lambda s: s["edges"][2].update(interval=[1.0, 2.0]), r"^edge 2 .*at most one bound"),
     (lambda s: s["edges"][1].pop("above"), r"^edge 1 .*at most one bound"),

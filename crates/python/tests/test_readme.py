@@ -26,4 +26,4 @@ def test_package_readme_examples_run(capsys):
     scope: dict = {}
     for code in blocks:
         exec(compile(code, str(PACKAGE_README), "exec"), scope)
-    assert "0 biased_errors" in capsys.readouterr().out
+    assert "0 altitudes" in capsys.readouterr().out

@@ -219,7 +219,7 @@ def test_uwb_example_runs_and_never_flips(capsys):
     spec.loader.exec_module(uwb)
     out = uwb.run(1)
     sim, res = out["sim"], out["res"]
-    assert sim.metrics["flips"] == 0 and sim.metrics["crlb_absent"] == "biased_errors"
+    assert sim.metrics["flips"] == 0 and sim.metrics["crlb_absent"] == "altitudes"
     # Localizing the told network again gives the simulator's decisions.
     assert res.localized == sim.metrics["localized"]
     assert "flips 0" in capsys.readouterr().out

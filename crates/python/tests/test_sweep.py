@@ -89,3 +89,39 @@ def test_dask_driver_on_a_local_cluster(tmp_path, single):
         f"fig7.shard-{k}-of-4.json" for k in range(4)
     ]
     assert_same_outputs(tmp_path, single)
+
+
+@pytest.mark.parametrize("kwargs,flags", [({"joint": True}, ["--joint"]), ({"refine": "local"}, ["--refine", "local"])])
+def test_shard_options_equal_the_cli_shard(tmp_path, afala_bin, kwargs, flags):
+    """`joint` and `refine` are the CLI's `--joint` and `--refine`: the same
+    partial file, timing aside."""
+    import json
+    import subprocess
+
+    args = {"instances": 1, "seed": 5, "methods": ["afala"]}
+    part = afala.sweep_shard(7, 0, 2, out=tmp_path / "py", **args, **kwargs)
+    subprocess.run(
+        [afala_bin, "sweep", "--figure", "7", "--instances", "1", "--seed", "5", "--methods", "afala",
+         "--shard", "0/2", "--out", str(tmp_path / "cli"), *flags],
+        check=True,
+        capture_output=True,
+    )
+    cli = tmp_path / "cli" / pathlib.Path(part).name
+
+    def strip_seconds(obj):
+        if isinstance(obj, dict):
+            return {k: strip_seconds(v) for k, v in obj.items() if "seconds" not in k}
+        if isinstance(obj, list):
+            return [strip_seconds(v) for v in obj]
+        return obj
+
+    assert strip_seconds(json.loads(pathlib.Path(part).read_text())) == strip_seconds(
+        json.loads(cli.read_text())
+    )
+    # The partial records the option (so shards run with and without it
+    # cannot be merged).
+    spec = json.loads(pathlib.Path(part).read_text())["spec"]
+    want = {"joint": True} if "joint" in kwargs else {"refinement": "local"}
+    assert {k: spec[k] for k in want} == want
+    with pytest.raises(ValueError, match="refine"):
+        afala.sweep_shard(7, 0, 2, out=tmp_path, refine="later", **args)
