@@ -134,7 +134,10 @@ pub fn json_value<'py>(py: Python<'py>, v: &impl serde::Serialize) -> PyResult<B
 /// A value of a library wire type from its JSON form: a JSON string, or
 /// the Python object `json.loads` would make of it (turned to text by
 /// Python's `json.dumps`, so a dict reads exactly as the CLI reads a file).
-pub fn from_json<T: serde::de::DeserializeOwned>(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<T> {
+pub fn from_json<T: serde::de::DeserializeOwned>(
+    obj: &Bound<'_, PyAny>,
+    what: &str,
+) -> PyResult<T> {
     let text: String = if obj.is_instance_of::<pyo3::types::PyString>() {
         obj.extract()?
     } else {
