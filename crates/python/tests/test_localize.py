@@ -235,7 +235,7 @@ def test_altitudes_and_ranges_by_hand(run_cli, tmp_path):
     distances, and the answer is the CLI's."""
     spec = with_edge_bounds(example_spec())
     spec["ranges"] = [30.0] * spec["nodes"]
-    spec["altitudes"] = [{"h": 2.0 * (k % 3), "eps": 0.1} for k in range(spec["nodes"])]
+    spec["altitudes"] = [{"h": 0.5 * (k % 3), "eps": 0.1} for k in range(spec["nodes"])]
     path, out = localize_file(run_cli, tmp_path, spec)
     res = afala.localize(spec, input=path)
     assert res.to_dict() == out

@@ -174,10 +174,10 @@ BAD_RANGING = [
     ({"error_model": "affine:0.1,1.5"}, ["--error-model", "affine:0.1,1.5"]),
     ({"error_model": "affine:-0.1,0.01"}, ["--error-model", "affine:-0.1,0.01"]),
     ({"nlos_fraction": 1.5}, ["--nlos-fraction", "1.5"]),
-    ({"nlos_bias": -1.0}, ["--nlos-bias", "-1"]),
+    ({"nlos_bias": -1.0}, ["--nlos-bias=-1"]),
     ({"radius_min": 40.0}, ["--radius-min", "40"]),
-    ({"altitude_spread": -1.0}, ["--altitude-spread", "-1"]),
-    ({"altitude_spread": 5.0, "altitude_eps": -0.1}, ["--altitude-spread", "5", "--altitude-eps", "-0.1"]),
+    ({"altitude_spread": -1.0}, ["--altitude-spread=-1"]),
+    ({"altitude_spread": 5.0, "altitude_eps": -0.1}, ["--altitude-spread", "5", "--altitude-eps=-0.1"]),
 ]
 
 
