@@ -3,7 +3,8 @@
 //! UAVs spread over 10 m of height read by barometers within ±0.3 m, and
 //! per-node ranges of 30–40 m, 150 UAVs over 200 m × 200 m. Prints the localized fraction, the RMS error
 //! after the rigid fit, the Cramér–Rao bound when it is defined (here it
-//! is not: the NLOS errors are biased) and the flips (always 0), and draws
+//! is not: the horizontal errors share each node's altitude error, and the
+//! NLOS errors are biased; the altitudes are the reason reported) and the flips (always 0), and draws
 //! the network.
 //!
 //! ```text
