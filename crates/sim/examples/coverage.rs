@@ -15,8 +15,12 @@
 //! enumeration order, `early_score = −∞`); `slice-N` (S bisected up to N
 //! times, [`Exact::sliced`]); `fine` (no coarse first pass); `tol-N`
 //! (tolerance ε/N); `noaudit` (without the audit, for timing;
-//! every other variant runs it, [`LocalizerOptions::audit`]). For example
-//! `default slice-3+budget-1024`. Results: docs/coverage.md.
+//! every other variant runs it, [`LocalizerOptions::audit`]); `joint`
+//! (the joint criterion on, [`LocalizerOptions::joint`]), `jbudget-N` (N joint checks
+//! per node), `jw-N` (N joint neighbours per reference). For example
+//! `default slice-3+budget-1024 joint+noaudit`. `AFALA_PANELS=20,30`
+//! restricts the run to the panels r = 20 and r = 30. Results:
+//! docs/coverage.md.
 
 use std::time::Instant;
 
@@ -52,6 +56,9 @@ fn variant(name: &str) -> (Exact, LocalizerOptions) {
             "slice" => e = e.sliced(count() as u32),
             "fine" => e.coarse = None,
             "tol" => e.tolerance = Tolerance::RelativeToEps(1.0 / count() as f64),
+            "joint" => o.joint.enabled = true,
+            "jbudget" => o.joint.max_checks_per_node = count(),
+            "jw" => o.joint.max_neighbors = count(),
             _ => panic!("unknown variant part {part}"),
         }
     }
@@ -65,6 +72,7 @@ struct Sums {
     nodes: usize,
     flips: usize,
     checks: u64,
+    joint_checks: u64,
     skipped: u64,
     over_budget: u64,
     /// Unlocalized for too few localized neighbours, and ambiguous or
@@ -85,7 +93,11 @@ fn main() {
         vec!["default"]
     };
     let variants: Vec<_> = names.iter().map(|n| variant(n)).collect();
-    let spec = SweepSpec::paper(Figure::Fig6);
+    let mut spec = SweepSpec::paper(Figure::Fig6);
+    if let Ok(panels) = std::env::var("AFALA_PANELS") {
+        let keep: Vec<String> = panels.split(',').map(|r| format!("r = {}", r.trim())).collect();
+        spec.points.retain(|p| keep.contains(&p.panel));
+    }
     let start = Instant::now();
     let rows: Vec<Vec<Sums>> = on_threads(Some(threads), || {
         spec.points
@@ -117,6 +129,7 @@ fn main() {
                                     nodes: res.estimates.len(),
                                     flips: flips(&inst.scenario.positions, &res.to_outcome()).len(),
                                     checks: res.stats.checks,
+                                    joint_checks: res.stats.joint_checks,
                                     skipped: res.stats.skipped_decidable.unwrap_or(0),
                                     over_budget: res.stats.over_budget,
                                     too_few,
@@ -140,19 +153,20 @@ fn main() {
         start.elapsed().as_secs_f64()
     );
     println!(
-        "| panel | δ | variant | localized | flips | checks/net | skipped decidable | over budget | ms/net |"
+        "| panel | δ | variant | localized | flips | checks/net | joint/net | skipped decidable | over budget | too few / ambiguous | ms/net |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
     for (point, sums) in spec.points.iter().zip(&rows) {
         for (name, s) in names.iter().zip(sums) {
             let runs = s.runs.max(1) as f64;
             println!(
-                "| {} | {} | {name} | {:.4} | {} | {:.1} | {} | {} | {} / {} | {:.2} |",
+                "| {} | {} | {name} | {:.4} | {} | {:.1} | {:.1} | {} | {} | {} / {} | {:.2} |",
                 point.panel,
                 point.x,
                 s.localized as f64 / s.nodes.max(1) as f64,
                 s.flips,
                 s.checks as f64 / runs,
+                s.joint_checks as f64 / runs,
                 s.skipped,
                 s.over_budget,
                 s.too_few,
@@ -169,6 +183,7 @@ fn add(a: Sums, b: Sums) -> Sums {
         nodes: a.nodes + b.nodes,
         flips: a.flips + b.flips,
         checks: a.checks + b.checks,
+        joint_checks: a.joint_checks + b.joint_checks,
         skipped: a.skipped + b.skipped,
         over_budget: a.over_budget + b.over_budget,
         too_few: a.too_few + b.too_few,
