@@ -3,7 +3,7 @@
 //! its own band (readings ± ε and asymmetric intervals), pairs beyond the
 //! range r given only the lower bound D ≤ their true distance.
 
-use afala_core::criterion::{Joint, JointNeighbor};
+use afala_core::criterion::{Joint, JointCache, JointNeighbor};
 use afala_core::{LocalConfig, Measurement, ThirdConstraint, Verdict};
 use proptest::prelude::*;
 
@@ -104,6 +104,47 @@ proptest! {
         prop_assert_ne!(d.verdict, wrong, "{:?}", c);
         prop_assert_ne!(d.verdict, Verdict::Inconsistent, "{:?}", c);
     }
+}
+
+/// The cache changes nothing: decisions through one [`JointCache`] shared
+/// by many checks (each set reused by another node, a later visit, the
+/// neighbours in another order) equal the uncached ones, field for field.
+#[test]
+fn the_cache_gives_the_uncached_decisions() {
+    use proptest::strategy::ValueTree;
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    let strategy = case();
+    let joint = Joint::default();
+    // Small, so that it also starts over while in use.
+    let mut cache = JointCache::new(64);
+    let (mut checks, mut decided) = (0, 0);
+    for _ in 0..150 {
+        let c = strategy.new_tree(&mut runner).unwrap().current();
+        // Another node i against the same reference and neighbours (its
+        // measurements to o and p exchanged), and the neighbours reversed.
+        let other = LocalConfig {
+            oi: c.cfg.pi,
+            pi: c.cfg.oi,
+            ..c.cfg
+        };
+        let reversed: Vec<JointNeighbor> = c.ws.iter().rev().copied().collect();
+        for (cfg, ws) in [
+            (c.cfg, &c.ws),
+            (other, &c.ws),
+            (c.cfg, &reversed),
+            (c.cfg, &c.ws),
+        ] {
+            let Ok(plain) = joint.decide(&cfg, ws) else {
+                continue;
+            };
+            let cached = joint.decide_cached(&cfg, ws, &mut cache).unwrap();
+            assert_eq!(plain, cached, "{cfg:?} {ws:?}");
+            checks += 1;
+            decided += usize::from(plain.verdict.is_decided());
+        }
+    }
+    assert!(cache.hits() > 300, "only {} hits", cache.hits());
+    assert!(checks > 400 && decided > 40, "{checks} checks, {decided} decided");
 }
 
 /// The property above is not vacuous: on such configurations the joint

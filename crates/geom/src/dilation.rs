@@ -18,6 +18,25 @@ const U: f64 = f64::EPSILON;
 /// are dropped: the meet of two nearly parallel lines is ill-conditioned.
 const NORMAL_GAP: f64 = 1e-6;
 
+/// Whether angle `t` is within `gap` of one of `sorted` (ascending), both
+/// sides of the wrap at 2π counted: exactly what testing every angle
+/// would say. Rounded subtraction is monotone, so `(t − l) mod 2π` is
+/// least at the nearest angle below t or the largest one, and greatest at
+/// the nearest above or the smallest: only those four can be nearest.
+fn near_sorted(sorted: &[f64], t: f64, gap: f64) -> bool {
+    let Some(last) = sorted.len().checked_sub(1) else {
+        return false;
+    };
+    let above = sorted.partition_point(|&l| l <= t);
+    [above.wrapping_sub(1), above, 0, last]
+        .into_iter()
+        .filter(|&j| j <= last)
+        .any(|j| {
+            let d = (t - sorted[j]).rem_euclid(2.0 * PI);
+            d < gap || 2.0 * PI - d < gap
+        })
+}
+
 /// A convex, counter-clockwise polygon containing
 /// `conv(hull) ⊕ disk(b + m)`: the intersection of the support half-planes
 /// `{x : u·x ≤ max_v u·v + b + m + e}` over N equally spaced directions
@@ -45,32 +64,32 @@ pub(crate) fn dilation_outer(
     let delta = 2.0 * PI / n as f64;
     // The normals of the hull's edges (both signs: an extra half-plane is
     // always sound), which make the flat sides exact, and the equally
-    // spaced directions not within δ/8 of a normal.
-    let near = |kept: &[f64], t: f64, gap: f64| {
-        kept.iter().any(|&l| {
-            let d = (t - l).rem_euclid(2.0 * PI);
-            d < gap || 2.0 * PI - d < gap
-        })
-    };
-    let mut kept: Vec<f64> = Vec::with_capacity(n + 2 * hull.len());
+    // spaced directions not within δ/8 of a normal. Both lists are kept
+    // sorted, so that "near an angle taken" looks at four angles, not all.
+    let mut normals: Vec<f64> = Vec::with_capacity(2 * hull.len());
     for k in 0..hull.len() {
         let (a, b) = (hull[k], hull[(k + 1) % hull.len()]);
         if a != b {
             let t = (b[1] - a[1]).atan2(b[0] - a[0]);
             for normal in [t - 0.5 * PI, t + 0.5 * PI] {
                 let normal = normal.rem_euclid(2.0 * PI);
-                if !near(&kept, normal, NORMAL_GAP) {
-                    kept.push(normal);
+                if !near_sorted(&normals, normal, NORMAL_GAP) {
+                    let at = normals.partition_point(|&l| l <= normal);
+                    normals.insert(at, normal);
                 }
             }
         }
     }
+    let mut spaced: Vec<f64> = Vec::with_capacity(n);
     for k in 0..n {
         let t = delta * k as f64;
-        if !near(&kept, t, delta / 8.0) {
-            kept.push(t);
+        if !near_sorted(&normals, t, delta / 8.0) && !near_sorted(&spaced, t, delta / 8.0) {
+            // Increasing in k: `spaced` stays sorted.
+            spaced.push(t);
         }
     }
+    let mut kept = normals;
+    kept.extend(spaced);
     kept.sort_unstable_by(f64::total_cmp);
     let n = kept.len();
     let dirs: Vec<[f64; 2]> = kept.iter().map(|t| [t.cos(), t.sin()]).collect();
@@ -109,6 +128,41 @@ pub(crate) fn dilation_outer(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The four-angle test says what a scan of every angle says, near the
+    /// wrap and on exact ties too.
+    #[test]
+    fn near_sorted_agrees_with_a_scan() {
+        let mut next = uniform(11);
+        for round in 0..300 {
+            let count = round % 12;
+            let mut angles: Vec<f64> = (0..count)
+                .map(|k| match k % 4 {
+                    0 => 2.0 * PI * next(),
+                    1 => 2.0 * PI * (1.0 - 1e-9 * next()),
+                    2 => 1e-9 * next(),
+                    _ => 2.0 * PI,
+                })
+                .collect();
+            angles.sort_unstable_by(f64::total_cmp);
+            for _ in 0..50 {
+                let t = match round % 3 {
+                    0 => 2.0 * PI * next(),
+                    1 => 1e-7 * next(),
+                    _ => 2.0 * PI - 1e-7 * next(),
+                };
+                let gap = [1e-6, 1e-8, 0.1][round % 3];
+                let scan = angles.iter().any(|&l| {
+                    let d = (t - l).rem_euclid(2.0 * PI);
+                    d < gap || 2.0 * PI - d < gap
+                });
+                assert_eq!(near_sorted(&angles, t, gap), scan, "{t} {gap} {angles:?}");
+                for &l in &angles {
+                    assert!(near_sorted(&angles, l, gap));
+                }
+            }
+        }
+    }
     use crate::bounds::point_segment_distance;
     use crate::clip::winding;
     use crate::testing::uniform;

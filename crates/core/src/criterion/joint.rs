@@ -11,10 +11,13 @@
 //! approximation and every cut keeps all feasible points, so the true side
 //! is never excluded while every measurement is within its band.
 
+use std::sync::Arc;
+
 use afala_geom::{DistanceBounds, Reach, Region, Tolerance};
 use serde::{Deserialize, Serialize};
 
-use super::Exact;
+use super::joint_cache::{HalvesKey, SidesKey, reach_bits, tolerance_bits};
+use super::{Exact, JointCache, RegionCache};
 use crate::{ConfigError, LocalConfig, Measurement, MeasurementError, ThirdConstraint, Verdict};
 
 /// What is known of one localized node w linked to o and p: its measured
@@ -106,6 +109,13 @@ pub struct JointDecision {
 pub struct Joint {
     /// Polygonization tolerance of every region and cut.
     pub tolerance: Tolerance,
+    /// Cut i's regions also by every w whose side q decides (one cut half
+    /// empty), before testing the others (docs/geometry.md §9).
+    pub chain: bool,
+    /// A coarser tolerance tried first, or `None`: the fine one runs only
+    /// when the coarse test is ambiguous with a side near exclusion (as
+    /// [`Exact::coarse`]; sound at any tolerance).
+    pub coarse: Option<Tolerance>,
 }
 
 impl Default for Joint {
@@ -113,6 +123,8 @@ impl Default for Joint {
     fn default() -> Self {
         Self {
             tolerance: Tolerance::default(),
+            chain: false,
+            coarse: None,
         }
     }
 }
@@ -125,9 +137,22 @@ fn reach(cfg: &LocalConfig, c: ThirdConstraint) -> Result<Reach, ConfigError> {
     })
 }
 
+/// The half-width of a constraint's band (0 for a lower bound).
+fn reach_width(r: Reach) -> f64 {
+    match r {
+        Reach::Band(b) => b.half_width(),
+        Reach::AtLeast(_) => 0.0,
+    }
+}
+
 /// True when no distance in `bounds` satisfies `reach` (`None`: empty).
 fn excludes(bounds: Option<DistanceBounds>, reach: Reach) -> bool {
     bounds.is_none_or(|b| !reach.meets(b.min, b.max))
+}
+
+/// True when bounds `slack` tighter on both ends would exclude `reach`.
+fn near_excluding(bounds: Option<DistanceBounds>, reach: Reach, slack: f64) -> bool {
+    bounds.is_none_or(|b| !reach.meets(b.min + slack, b.max - slack))
 }
 
 impl Joint {
@@ -140,52 +165,171 @@ impl Joint {
         cfg: &LocalConfig,
         ws: &[JointNeighbor],
     ) -> Result<JointDecision, ConfigError> {
+        self.decide_with(cfg, ws, None)
+    }
+
+    /// As [`Joint::decide`], taking R_q, i's cut regions and every w's cut
+    /// halves from `cache` when it holds them and leaving there what it
+    /// builds ([`JointCache`]): the same decision, bit for bit.
+    ///
+    /// # Errors
+    /// See [`Joint::decide`].
+    pub fn decide_cached(
+        &self,
+        cfg: &LocalConfig,
+        ws: &[JointNeighbor],
+        cache: &mut JointCache,
+    ) -> Result<JointDecision, ConfigError> {
+        self.decide_with(cfg, ws, Some(cache))
+    }
+
+    fn decide_with(
+        &self,
+        cfg: &LocalConfig,
+        ws: &[JointNeighbor],
+        mut cache: Option<&mut JointCache>,
+    ) -> Result<JointDecision, ConfigError> {
         cfg.validate()?;
         for (index, w) in ws.iter().enumerate() {
             w.validate(index, cfg.eps)?;
         }
-        let exact = Exact::with_tolerance(self.tolerance);
-        let (rq, ri) = exact.regions(cfg)?;
-        let ambiguous = JointDecision {
-            verdict: Verdict::Ambiguous,
-            by: None,
+        if let Some(coarse) = self.coarse {
+            let (first, near) = self.decide_at(cfg, ws, coarse, cache.as_deref_mut())?;
+            if first.verdict != Verdict::Ambiguous || !near {
+                return Ok(first);
+            }
+        }
+        Ok(self.decide_at(cfg, ws, self.tolerance, cache)?.0)
+    }
+
+    /// The test at one tolerance, and whether an ambiguous side came near
+    /// exclusion (within `4τ + 0.05 ε` of it, as [`Exact`]'s coarse pass
+    /// asks: a finer tolerance may exclude it).
+    fn decide_at(
+        &self,
+        cfg: &LocalConfig,
+        ws: &[JointNeighbor],
+        tolerance: Tolerance,
+        mut cache: Option<&mut JointCache>,
+    ) -> Result<(JointDecision, bool), ConfigError> {
+        let exact = Exact::with_tolerance(tolerance);
+        let s = cfg.band(cfg.op)?;
+        let q_bands = [s, cfg.band(cfg.oq)?, cfg.band(cfg.pq)?];
+        let q_key = RegionCache::key(q_bands, [s.inner(), s.outer()], tolerance);
+        let build_rq = || exact.region_on(cfg, cfg.oq, cfg.pq, s);
+        let owned_rq;
+        let rq = match cache.as_deref_mut() {
+            Some(c) => c.rq.get_or_build(q_key, build_rq)?.clone(),
+            None => {
+                owned_rq = build_rq()?;
+                owned_rq
+            }
         };
         if rq.is_empty() {
-            return Ok(JointDecision {
-                verdict: Verdict::Inconsistent,
-                by: None,
-            });
+            let verdict = Verdict::Inconsistent;
+            return Ok((JointDecision { verdict, by: None }, false));
         }
-        let mut width = cfg.resolution()?;
-        for w in ws {
-            for c in [w.qw, w.wi] {
-                if let Reach::Band(b) = reach(cfg, c)? {
-                    width = width.max(b.half_width());
-                }
-            }
-            width = width.max(cfg.band(w.ow)?.half_width());
-            width = width.max(cfg.band(w.pw)?.half_width());
-        }
-        let qi = reach(cfg, cfg.third)?;
         let cut =
-            |r: &Region, from: &Region, c: Reach| r.within_reach(from, c, self.tolerance, width);
-        let sides = [cut(&ri, &rq, qi), cut(&ri.mirrored(), &rq, qi)];
+            |r: &Region, from: &Region, c: Reach, width: f64| r.within_reach(from, c, tolerance, width);
+        // Each set is polygonized at the widest band of the measurements
+        // it is built from (any width gives an outer approximation; this
+        // one makes the set a function of those measurements alone, so it
+        // can be cached and re-checked with fewer neighbours).
+        let q_width = q_bands.iter().fold(0.0f64, |a, b| a.max(b.half_width()));
+        let qi = reach(cfg, cfg.third)?;
+        let build_sides = || -> Result<[Region; 2], ConfigError> {
+            let width = cfg.resolution()?;
+            let ri = exact.region_on(cfg, cfg.oi, cfg.pi, s)?;
+            Ok(ri.within_reach_and_mirrored(&rq, qi, tolerance, width))
+        };
+        let sides = match cache.as_deref_mut() {
+            Some(c) => {
+                let mut key: SidesKey = [0; 21];
+                for (k, m) in [cfg.op, cfg.oq, cfg.pq, cfg.oi, cfg.pi].into_iter().enumerate() {
+                    key[3 * k..3 * k + 3].copy_from_slice(&cfg.band(m)?.to_bits());
+                }
+                key[15..19].copy_from_slice(&reach_bits(qi));
+                key[19..21].copy_from_slice(&tolerance_bits(tolerance));
+                c.sides(key, build_sides)?
+            }
+            None => Arc::new(build_sides()?),
+        };
         let mut by: [Option<usize>; 2] = [None, None];
-        let s = cfg.band(cfg.op)?;
+        // With `chain`: i's regions cut by the w placed on one side.
+        let mut chained: Option<[Region; 2]> = None;
+        let mut tested: Vec<(usize, Arc<[Region; 2]>, Reach)> = Vec::new();
+        let i_width = cfg.resolution()?;
+        let slack = 4.0 * tolerance.sagitta(i_width, cfg.scale()) + 0.05 * i_width;
+        let mut near = false;
         for (k, w) in ws.iter().enumerate() {
             if by.iter().all(Option::is_some) {
                 break;
             }
+            let (ow, pw) = (cfg.band(w.ow)?, cfg.band(w.pw)?);
             let (qw, wi) = (reach(cfg, w.qw)?, reach(cfg, w.wi)?);
-            let upper = exact.region_on(cfg, w.ow, w.pw, s)?;
-            let halves = [cut(&upper, &rq, qw), cut(&upper.mirrored(), &rq, qw)];
-            for (side, r) in sides.iter().enumerate() {
-                if by[side].is_none()
-                    && halves
-                        .iter()
-                        .all(|h| excludes(DistanceBounds::between(r, h), wi))
-                {
+            let w_width = q_width
+                .max(ow.half_width())
+                .max(pw.half_width())
+                .max(reach_width(qw));
+            let build_halves = || -> Result<[Region; 2], ConfigError> {
+                let upper = exact.region_on(cfg, w.ow, w.pw, s)?;
+                Ok(upper.within_reach_and_mirrored(&rq, qw, tolerance, w_width))
+            };
+            let halves = match cache.as_deref_mut() {
+                Some(c) => {
+                    let mut key: HalvesKey = [0; 23];
+                    key[..13].copy_from_slice(&q_key);
+                    key[13..16].copy_from_slice(&ow.to_bits());
+                    key[16..19].copy_from_slice(&pw.to_bits());
+                    key[19..23].copy_from_slice(&reach_bits(qw));
+                    c.halves(key, build_halves)?
+                }
+                None => Arc::new(build_halves()?),
+            };
+            let one_side = match (halves[0].is_empty(), halves[1].is_empty()) {
+                (false, true) => Some(0),
+                (true, false) => Some(1),
+                _ => None,
+            };
+            if let (true, Some(t)) = (self.chain, one_side) {
+                let width = i_width.max(w_width).max(reach_width(wi));
+                let current = chained.get_or_insert_with(|| [sides[0].clone(), sides[1].clone()]);
+                for (side, r) in current.iter_mut().enumerate() {
+                    if by[side].is_none() {
+                        *r = cut(r, &halves[t], wi, width);
+                        if r.is_empty() {
+                            by[side] = Some(k);
+                        }
+                    }
+                }
+            }
+            let now = chained.as_ref().unwrap_or(&*sides);
+            for (side, r) in now.iter().enumerate() {
+                if by[side].is_some() {
+                    continue;
+                }
+                let bounds = halves.each_ref().map(|h| DistanceBounds::between(r, h));
+                if bounds.iter().all(|b| excludes(*b, wi)) {
                     by[side] = Some(k);
+                } else if bounds.iter().all(|b| near_excluding(*b, wi, slack)) {
+                    near = true;
+                }
+            }
+            tested.push((k, halves, wi));
+        }
+        // The w tested before the last chained cut, again on the cut sets.
+        if let Some(now) = &chained {
+            for (k, halves, wi) in &tested {
+                for (side, r) in now.iter().enumerate() {
+                    if by[side].is_some() {
+                        continue;
+                    }
+                    let bounds = halves.each_ref().map(|h| DistanceBounds::between(r, h));
+                    if bounds.iter().all(|b| excludes(*b, *wi)) {
+                        by[side] = Some(*k);
+                    } else if bounds.iter().all(|b| near_excluding(*b, *wi, slack)) {
+                        near = true;
+                    }
                 }
             }
         }
@@ -193,11 +337,11 @@ impl Joint {
         // have missed it only through its looser bounds).
         let excluded = [0, 1].map(|side| sides[side].is_empty() || by[side].is_some());
         let verdict = Verdict::from_exclusions(excluded[0], excluded[1]);
-        Ok(match verdict {
-            Verdict::Same => JointDecision { verdict, by: by[1] },
-            Verdict::Opposite => JointDecision { verdict, by: by[0] },
-            Verdict::Inconsistent => JointDecision { verdict, by: None },
-            Verdict::Ambiguous => ambiguous,
-        })
+        let by = match verdict {
+            Verdict::Same => by[1],
+            Verdict::Opposite => by[0],
+            Verdict::Inconsistent | Verdict::Ambiguous => None,
+        };
+        Ok((JointDecision { verdict, by }, near))
     }
 }

@@ -5,12 +5,14 @@ mod cache;
 mod exact;
 mod grid;
 mod joint;
+mod joint_cache;
 mod slicing;
 
 pub use cache::{CheckCache, RegionCache};
 pub use exact::Exact;
 pub use grid::Grid;
 pub use joint::{Joint, JointDecision, JointNeighbor};
+pub use joint_cache::JointCache;
 
 use crate::{ConfigError, Decision, LocalConfig};
 

@@ -6,7 +6,7 @@ use std::collections::BinaryHeap;
 use super::screen::{Base, Candidate, Screen, norm, screen};
 use super::{Localization, LocalizeStats, Localizer, NodeStatus, Refinement, UnlocalizedReason};
 use crate::bi_boundary::range_lower;
-use crate::criterion::{CheckCache, Criterion};
+use crate::criterion::{CheckCache, Criterion, JointCache};
 use crate::estimate::{local_coordinates, place, refine};
 use crate::network::{Network, NodeId};
 use crate::point::{Point, orient};
@@ -91,6 +91,10 @@ pub(super) struct Run<'a, C: Criterion> {
     /// R_q of recent references (many nodes are checked against the same
     /// one in quick succession).
     cache: C::Cache,
+    /// The joint criterion's sets that do not depend on the node decided
+    /// (w's cut halves per (o, p, q, w), i's cut regions per
+    /// configuration), built once per localization.
+    joint_cache: JointCache,
     /// Placed nodes, and the count at which the next incremental global
     /// re-solve runs ([`Refinement::Global`]).
     placed: usize,
@@ -127,6 +131,7 @@ impl<'a, C: Criterion> Run<'a, C> {
             mark_d: vec![0.0; n],
             stamp: 0,
             cache: C::Cache::default(),
+            joint_cache: JointCache::default(),
             incremental: loc.options.refinement == Refinement::Global,
             placed: 3,
             next_resolve: 8,

@@ -43,37 +43,103 @@ impl Region {
         tolerance: Tolerance,
         width: f64,
     ) -> Region {
-        let (Some((lo, hi)), Some((flo, fhi))) = (self.bbox, from.bbox) else {
-            return Region::empty();
+        match Cut::new(self, from, reach, tolerance, width) {
+            Some(cut) => cut.apply(self),
+            None => Region::empty(),
+        }
+    }
+
+    /// `[self.within_reach(…), self.mirrored().within_reach(…)]`, bit for
+    /// bit, with the dilation and the removed set built once: the mirror
+    /// image has the same extent and scale, so both cuts use the same
+    /// polygons (the halves of a region on both sides of line o–p).
+    ///
+    /// ```
+    /// use afala_geom::{Band, Reach, Region, Ring, Side, SweptRing, Tolerance};
+    /// let eps = 0.5;
+    /// let tol = Tolerance::default();
+    /// let s = SweptRing::new(20.0 - eps, 20.0 + eps, 16.0, eps)?;
+    /// let w = Region::new(&Ring::new([0.0, 0.0], 12.0, eps)?, &s, Side::Upper, tol)?;
+    /// let q = Region::new(&Ring::new([0.0, 0.0], 16.0, eps)?,
+    ///     &SweptRing::new(20.0 - eps, 20.0 + eps, 12.0, eps)?, Side::Upper, tol)?;
+    /// let reach = Reach::Band(Band::around(5.6, eps)?);
+    /// let [up, down] = w.within_reach_and_mirrored(&q, reach, tol, eps);
+    /// assert_eq!(up.hull(), w.within_reach(&q, reach, tol, eps).hull());
+    /// // q is above: w's lower half is 19.2 from it, too far for 5.6.
+    /// assert!(!up.is_empty() && down.is_empty());
+    /// # Ok::<(), afala_geom::GeomError>(())
+    /// ```
+    pub fn within_reach_and_mirrored(
+        &self,
+        from: &Region,
+        reach: Reach,
+        tolerance: Tolerance,
+        width: f64,
+    ) -> [Region; 2] {
+        match Cut::new(self, from, reach, tolerance, width) {
+            Some(cut) => [cut.apply(self), cut.apply(&self.mirrored())],
+            None => [Region::empty(), Region::empty()],
+        }
+    }
+}
+
+/// What a cut removes from a region: outside `dilation` (when the reach
+/// is bounded) and inside `near` (when not empty), built from `from` and
+/// the extent of the region cut (its margin and tolerance).
+struct Cut {
+    dilation: Option<Vec<[f64; 2]>>,
+    near: Option<Vec<[f64; 2]>>,
+    scale: f64,
+}
+
+impl Cut {
+    /// `None` when either region is empty (so is the cut).
+    fn new(
+        region: &Region,
+        from: &Region,
+        reach: Reach,
+        tolerance: Tolerance,
+        width: f64,
+    ) -> Option<Self> {
+        let (Some((lo, hi)), Some((flo, fhi))) = (region.bbox, from.bbox) else {
+            return None;
         };
-        let scale = self.scale.max(from.scale).max(f64::MIN_POSITIVE);
+        let scale = region.scale.max(from.scale).max(f64::MIN_POSITIVE);
         let tau = tolerance.sagitta(width, scale);
         let half = [lo[0], lo[1], hi[0], hi[1], flo[0], flo[1], fhi[0], fhi[1]]
             .iter()
             .fold(0.0f64, |a, v| a.max(v.abs()));
         let m = inflation(half, scale);
-        let (outer, mut holes) = match &self.shape {
+        Some(Self {
+            dilation: reach
+                .outer()
+                .and_then(|b| dilation_outer(from.hull(), b, m, tau, scale)),
+            near: near_all_inner(from.hull(), reach.inner(), m, tau),
+            scale,
+        })
+    }
+
+    /// `region` cut (a region of the extent the cut was built for).
+    fn apply(&self, region: &Region) -> Region {
+        let (outer, mut holes) = match &region.shape {
             Shape::Empty => return Region::empty(),
             Shape::Polygon(v) => (v.clone(), Vec::new()),
             Shape::Minus(outer, holes) => (outer.clone(), holes.clone()),
         };
-        let outer = match reach
-            .outer()
-            .and_then(|b| dilation_outer(from.hull(), b, m, tau, scale))
-        {
-            Some(dilation) => clip_to_convex(&outer, &dilation),
+        let outer = match &self.dilation {
+            Some(dilation) => clip_to_convex(&outer, dilation),
             None => outer,
         };
         if outer.len() < 3 {
             return Region::empty();
         }
-        if let Some(near) = near_all_inner(from.hull(), reach.inner(), m, tau) {
-            holes.push(near);
+        if let Some(near) = &self.near {
+            holes.push(near.clone());
         }
         if holes.is_empty() {
-            Self::from_shape(Shape::Polygon(outer), scale, Construction::Polygons)
+            Region::from_shape(Shape::Polygon(outer), self.scale, Construction::Polygons)
         } else {
-            Self::from_differences(outer, holes, scale)
+            Region::from_differences(outer, holes, self.scale)
         }
     }
 }
@@ -135,6 +201,31 @@ mod tests {
             }
         }
         assert!(removed > 20, "the cut removed only {removed} (kept {kept})");
+    }
+
+    /// Cutting a region and its mirror image at once gives the two cuts
+    /// made one by one, bit for bit.
+    #[test]
+    fn the_pair_is_the_two_cuts() {
+        let all = configurations();
+        let tol = Tolerance::default();
+        for (k, a) in all.iter().enumerate() {
+            let b = &all[(k + 5) % all.len()];
+            let (ra, rb) = (a.region(), b.region());
+            let d = 0.5 * (rb.hull()[0][0] - ra.hull()[0][0]).hypot(rb.hull()[0][1]);
+            for reach in [
+                Reach::Band(Band::around(d.abs(), a.width()).unwrap()),
+                Reach::AtLeast(d.abs()),
+            ] {
+                let [up, down] = ra.within_reach_and_mirrored(&rb, reach, tol, a.width());
+                let one = ra.within_reach(&rb, reach, tol, a.width());
+                let other = ra.mirrored().within_reach(&rb, reach, tol, a.width());
+                assert_eq!(up.hull(), one.hull());
+                assert_eq!(down.hull(), other.hull());
+                assert_eq!(up.segments(), one.segments());
+                assert_eq!(down.segments(), other.segments());
+            }
+        }
     }
 
     #[test]

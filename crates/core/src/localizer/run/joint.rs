@@ -3,6 +3,8 @@
 //! neighbourhood changed since its last visit are tried with every
 //! localized w linked to o and p (docs/coverage.md "Joint criterion").
 
+use afala_geom::Tolerance;
+
 use super::{Found, Run, Via};
 use crate::bi_boundary::range_lower;
 use crate::criterion::{Criterion, Exact, Joint, JointNeighbor};
@@ -44,7 +46,11 @@ impl<C: Criterion> Run<'_, C> {
             .collect();
         base.sort_unstable_by_key(|&(j, _, step)| (step, j));
         base.truncate(opts.max_base_neighbors.max(2));
-        let joint = Joint::default();
+        let joint = Joint {
+            chain: opts.joint.chain,
+            tolerance: Tolerance::RelativeToEps(opts.joint.tolerance),
+            coarse: opts.joint.coarse.map(Tolerance::RelativeToEps),
+        };
         let mut ws: Vec<(NodeId, JointNeighbor, u32)> = Vec::new();
         for a in 0..base.len() {
             for b in a + 1..base.len() {
@@ -122,7 +128,7 @@ impl<C: Criterion> Run<'_, C> {
                         continue;
                     };
                     let neighbors: Vec<JointNeighbor> = ws.iter().map(|&(_, n, _)| n).collect();
-                    let Ok(d) = joint.decide(&cfg, &neighbors) else {
+                    let Ok(d) = joint.decide_cached(&cfg, &neighbors, &mut self.joint_cache) else {
                         self.stats.errors += 1;
                         continue;
                     };
