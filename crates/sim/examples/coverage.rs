@@ -59,9 +59,6 @@ fn variant(name: &str) -> (Exact, LocalizerOptions) {
             "joint" => o.joint.enabled = true,
             "jbudget" => o.joint.max_checks_per_node = count(),
             "jw" => o.joint.max_neighbors = count(),
-            "jchain" => o.joint.chain = true,
-            "jtol" => o.joint.tolerance = 1.0 / count() as f64,
-            "jcoarse" => o.joint.coarse = Some(1.0 / count() as f64),
             _ => panic!("unknown variant part {part}"),
         }
     }

@@ -109,13 +109,6 @@ pub struct JointDecision {
 pub struct Joint {
     /// Polygonization tolerance of every region and cut.
     pub tolerance: Tolerance,
-    /// Cut i's regions also by every w whose side q decides (one cut half
-    /// empty), before testing the others (docs/geometry.md §9).
-    pub chain: bool,
-    /// A coarser tolerance tried first, or `None`: the fine one runs only
-    /// when the coarse test is ambiguous with a side near exclusion (as
-    /// [`Exact::coarse`]; sound at any tolerance).
-    pub coarse: Option<Tolerance>,
 }
 
 impl Default for Joint {
@@ -123,8 +116,6 @@ impl Default for Joint {
     fn default() -> Self {
         Self {
             tolerance: Tolerance::default(),
-            chain: false,
-            coarse: None,
         }
     }
 }
@@ -148,11 +139,6 @@ fn reach_width(r: Reach) -> f64 {
 /// True when no distance in `bounds` satisfies `reach` (`None`: empty).
 fn excludes(bounds: Option<DistanceBounds>, reach: Reach) -> bool {
     bounds.is_none_or(|b| !reach.meets(b.min, b.max))
-}
-
-/// True when bounds `slack` tighter on both ends would exclude `reach`.
-fn near_excluding(bounds: Option<DistanceBounds>, reach: Reach, slack: f64) -> bool {
-    bounds.is_none_or(|b| !reach.meets(b.min + slack, b.max - slack))
 }
 
 impl Joint {
@@ -193,25 +179,7 @@ impl Joint {
         for (index, w) in ws.iter().enumerate() {
             w.validate(index, cfg.eps)?;
         }
-        if let Some(coarse) = self.coarse {
-            let (first, near) = self.decide_at(cfg, ws, coarse, cache.as_deref_mut())?;
-            if first.verdict != Verdict::Ambiguous || !near {
-                return Ok(first);
-            }
-        }
-        Ok(self.decide_at(cfg, ws, self.tolerance, cache)?.0)
-    }
-
-    /// The test at one tolerance, and whether an ambiguous side came near
-    /// exclusion (within `4τ + 0.05 ε` of it, as [`Exact`]'s coarse pass
-    /// asks: a finer tolerance may exclude it).
-    fn decide_at(
-        &self,
-        cfg: &LocalConfig,
-        ws: &[JointNeighbor],
-        tolerance: Tolerance,
-        mut cache: Option<&mut JointCache>,
-    ) -> Result<(JointDecision, bool), ConfigError> {
+        let tolerance = self.tolerance;
         let exact = Exact::with_tolerance(tolerance);
         let s = cfg.band(cfg.op)?;
         let q_bands = [s, cfg.band(cfg.oq)?, cfg.band(cfg.pq)?];
@@ -227,10 +195,8 @@ impl Joint {
         };
         if rq.is_empty() {
             let verdict = Verdict::Inconsistent;
-            return Ok((JointDecision { verdict, by: None }, false));
+            return Ok(JointDecision { verdict, by: None });
         }
-        let cut =
-            |r: &Region, from: &Region, c: Reach, width: f64| r.within_reach(from, c, tolerance, width);
         // Each set is polygonized at the widest band of the measurements
         // it is built from (any width gives an outer approximation; this
         // one makes the set a function of those measurements alone, so it
@@ -255,25 +221,19 @@ impl Joint {
             None => Arc::new(build_sides()?),
         };
         let mut by: [Option<usize>; 2] = [None, None];
-        // With `chain`: i's regions cut by the w placed on one side.
-        let mut chained: Option<[Region; 2]> = None;
-        let mut tested: Vec<(usize, Arc<[Region; 2]>, Reach)> = Vec::new();
-        let i_width = cfg.resolution()?;
-        let slack = 4.0 * tolerance.sagitta(i_width, cfg.scale()) + 0.05 * i_width;
-        let mut near = false;
         for (k, w) in ws.iter().enumerate() {
             if by.iter().all(Option::is_some) {
                 break;
             }
             let (ow, pw) = (cfg.band(w.ow)?, cfg.band(w.pw)?);
             let (qw, wi) = (reach(cfg, w.qw)?, reach(cfg, w.wi)?);
-            let w_width = q_width
-                .max(ow.half_width())
-                .max(pw.half_width())
-                .max(reach_width(qw));
             let build_halves = || -> Result<[Region; 2], ConfigError> {
+                let width = q_width
+                    .max(ow.half_width())
+                    .max(pw.half_width())
+                    .max(reach_width(qw));
                 let upper = exact.region_on(cfg, w.ow, w.pw, s)?;
-                Ok(upper.within_reach_and_mirrored(&rq, qw, tolerance, w_width))
+                Ok(upper.within_reach_and_mirrored(&rq, qw, tolerance, width))
             };
             let halves = match cache.as_deref_mut() {
                 Some(c) => {
@@ -286,50 +246,13 @@ impl Joint {
                 }
                 None => Arc::new(build_halves()?),
             };
-            let one_side = match (halves[0].is_empty(), halves[1].is_empty()) {
-                (false, true) => Some(0),
-                (true, false) => Some(1),
-                _ => None,
-            };
-            if let (true, Some(t)) = (self.chain, one_side) {
-                let width = i_width.max(w_width).max(reach_width(wi));
-                let current = chained.get_or_insert_with(|| [sides[0].clone(), sides[1].clone()]);
-                for (side, r) in current.iter_mut().enumerate() {
-                    if by[side].is_none() {
-                        *r = cut(r, &halves[t], wi, width);
-                        if r.is_empty() {
-                            by[side] = Some(k);
-                        }
-                    }
-                }
-            }
-            let now = chained.as_ref().unwrap_or(&*sides);
-            for (side, r) in now.iter().enumerate() {
-                if by[side].is_some() {
-                    continue;
-                }
-                let bounds = halves.each_ref().map(|h| DistanceBounds::between(r, h));
-                if bounds.iter().all(|b| excludes(*b, wi)) {
+            for (side, r) in sides.iter().enumerate() {
+                if by[side].is_none()
+                    && halves
+                        .iter()
+                        .all(|h| excludes(DistanceBounds::between(r, h), wi))
+                {
                     by[side] = Some(k);
-                } else if bounds.iter().all(|b| near_excluding(*b, wi, slack)) {
-                    near = true;
-                }
-            }
-            tested.push((k, halves, wi));
-        }
-        // The w tested before the last chained cut, again on the cut sets.
-        if let Some(now) = &chained {
-            for (k, halves, wi) in &tested {
-                for (side, r) in now.iter().enumerate() {
-                    if by[side].is_some() {
-                        continue;
-                    }
-                    let bounds = halves.each_ref().map(|h| DistanceBounds::between(r, h));
-                    if bounds.iter().all(|b| excludes(*b, *wi)) {
-                        by[side] = Some(*k);
-                    } else if bounds.iter().all(|b| near_excluding(*b, *wi, slack)) {
-                        near = true;
-                    }
                 }
             }
         }
@@ -342,6 +265,6 @@ impl Joint {
             Verdict::Opposite => by[0],
             Verdict::Inconsistent | Verdict::Ambiguous => None,
         };
-        Ok((JointDecision { verdict, by }, near))
+        Ok(JointDecision { verdict, by })
     }
 }

@@ -92,14 +92,6 @@ pub struct JointOptions {
     /// Joint neighbours w tried per reference, at most (those linked to
     /// the node first).
     pub max_neighbors: usize,
-    /// i's regions also cut by every w whose side q decides
-    /// ([`Joint::chain`](crate::criterion::Joint::chain)).
-    pub chain: bool,
-    /// τ/ε of the joint test's sets ([`Joint::tolerance`](crate::criterion::Joint::tolerance)).
-    pub tolerance: f64,
-    /// τ/ε of a coarse first pass, or `None`
-    /// ([`Joint::coarse`](crate::criterion::Joint::coarse)).
-    pub coarse: Option<f64>,
 }
 
 impl Default for JointOptions {
@@ -108,9 +100,6 @@ impl Default for JointOptions {
             enabled: false,
             max_checks_per_node: 32,
             max_neighbors: 16,
-            chain: false,
-            tolerance: 1.0 / 400.0,
-            coarse: None,
         }
     }
 }

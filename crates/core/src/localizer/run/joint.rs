@@ -3,8 +3,6 @@
 //! neighbourhood changed since its last visit are tried with every
 //! localized w linked to o and p (docs/coverage.md "Joint criterion").
 
-use afala_geom::Tolerance;
-
 use super::{Found, Run, Via};
 use crate::bi_boundary::range_lower;
 use crate::criterion::{Criterion, Exact, Joint, JointNeighbor};
@@ -46,11 +44,7 @@ impl<C: Criterion> Run<'_, C> {
             .collect();
         base.sort_unstable_by_key(|&(j, _, step)| (step, j));
         base.truncate(opts.max_base_neighbors.max(2));
-        let joint = Joint {
-            chain: opts.joint.chain,
-            tolerance: Tolerance::RelativeToEps(opts.joint.tolerance),
-            coarse: opts.joint.coarse.map(Tolerance::RelativeToEps),
-        };
+        let joint = Joint::default();
         let mut ws: Vec<(NodeId, JointNeighbor, u32)> = Vec::new();
         for a in 0..base.len() {
             for b in a + 1..base.len() {
