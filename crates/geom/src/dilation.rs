@@ -1,11 +1,12 @@
-//! The outer Minkowski dilation of a convex polygon by a disk: a convex
-//! polygon containing `conv(hull) ⊕ disk(b)` grown by a margin, the part
+//! The outer Minkowski dilation of a convex polygon by a disk: half-planes
+//! whose intersection contains `conv(hull) ⊕ disk(b)` grown by a margin, the part
 //! of [`Region::within_reach`](crate::Region::within_reach) that bounds
 //! how far a point can be from a region (docs/geometry.md §9).
 
 use std::f64::consts::PI;
 
 use crate::arc::circumscribed_step;
+use crate::clip::HalfPlane;
 
 /// At most this many support directions (the polygon is sound at any
 /// count; the cap only bounds the work on degenerate tolerances).
@@ -15,7 +16,7 @@ const MAX_DIRECTIONS: usize = 1024;
 const U: f64 = f64::EPSILON;
 
 /// Edge normals closer than this (radians) to a direction already taken
-/// are dropped: the meet of two nearly parallel lines is ill-conditioned.
+/// are dropped (a duplicate adds nothing).
 const NORMAL_GAP: f64 = 1e-6;
 
 /// Whether angle `t` is within `gap` of one of `sorted` (ascending), both
@@ -37,23 +38,24 @@ fn near_sorted(sorted: &[f64], t: f64, gap: f64) -> bool {
         })
 }
 
-/// A convex, counter-clockwise polygon containing
-/// `conv(hull) ⊕ disk(b + m)`: the intersection of the support half-planes
-/// `{x : u·x ≤ max_v u·v + b + m + e}` over N equally spaced directions
-/// u and the hull's edge normals, with N chosen so that the polygon strays
-/// at most `tau` beyond the rounded corners (`(b + m)(1/cos(π/N) − 1) ≤
-/// τ`). `e` covers the rounding of the vertices (each the meet of two
-/// neighbouring support lines at least γ apart, γ the least gap between
-/// the directions: an error below `16 U (|h| + scale) / sin γ`). Every
-/// half-plane holds the dilation exactly, so their intersection does, at
-/// any N. `None` when `hull` is empty.
+/// Support half-planes whose intersection contains `conv(hull) ⊕ disk(b +
+/// m)`: `{x : u·x ≤ max_v u·v + b + m + e}` over N equally spaced
+/// directions u and the hull's edge normals, with N chosen so that their
+/// intersection strays at most `tau` beyond the rounded corners (`(b +
+/// m)(1/cos(π/N) − 1) ≤ τ`). Each half-plane holds the dilation by itself,
+/// so their intersection does at any N and whatever the directions'
+/// accuracy; `e` covers the rounding of the offsets and of the clip's own
+/// side tests (docs/geometry.md §9). No vertex is computed: the meets of
+/// nearly parallel support lines are ill-conditioned, and a polygon built
+/// from them could cut off part of the dilation (fuzz finding 10). `None`
+/// when `hull` is empty.
 pub(crate) fn dilation_outer(
     hull: &[[f64; 2]],
     b: f64,
     m: f64,
     tau: f64,
     scale: f64,
-) -> Option<Vec<[f64; 2]>> {
+) -> Option<Vec<HalfPlane>> {
     if hull.is_empty() || !b.is_finite() {
         return None;
     }
@@ -64,8 +66,10 @@ pub(crate) fn dilation_outer(
     let delta = 2.0 * PI / n as f64;
     // The normals of the hull's edges (both signs: an extra half-plane is
     // always sound), which make the flat sides exact, and the equally
-    // spaced directions not within δ/8 of a normal. Both lists are kept
-    // sorted, so that "near an angle taken" looks at four angles, not all.
+    // spaced directions not within δ/8 of a normal. The angles taken are
+    // also kept sorted, so that "near an angle taken" looks at four angles,
+    // not all (the half-planes stay in the order they are taken).
+    let mut kept: Vec<f64> = Vec::with_capacity(n + 2 * hull.len());
     let mut normals: Vec<f64> = Vec::with_capacity(2 * hull.len());
     for k in 0..hull.len() {
         let (a, b) = (hull[k], hull[(k + 1) % hull.len()]);
@@ -76,51 +80,38 @@ pub(crate) fn dilation_outer(
                 if !near_sorted(&normals, normal, NORMAL_GAP) {
                     let at = normals.partition_point(|&l| l <= normal);
                     normals.insert(at, normal);
+                    kept.push(normal);
                 }
             }
         }
     }
+    // Increasing in k: `spaced` stays sorted.
     let mut spaced: Vec<f64> = Vec::with_capacity(n);
     for k in 0..n {
         let t = delta * k as f64;
         if !near_sorted(&normals, t, delta / 8.0) && !near_sorted(&spaced, t, delta / 8.0) {
-            // Increasing in k: `spaced` stays sorted.
             spaced.push(t);
+            kept.push(t);
         }
     }
-    let mut kept = normals;
-    kept.extend(spaced);
-    kept.sort_unstable_by(f64::total_cmp);
-    let n = kept.len();
     let dirs: Vec<[f64; 2]> = kept.iter().map(|t| [t.cos(), t.sin()]).collect();
-    let mut h: Vec<f64> = dirs
+    let support: Vec<f64> = dirs
         .iter()
         .map(|u| {
             hull.iter()
                 .map(|v| u[0] * v[0] + u[1] * v[1])
                 .fold(f64::NEG_INFINITY, f64::max)
-                + r
         })
         .collect();
-    let h_max = h.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-    let min_gap = (0..n)
-        .map(|k| (kept[(k + 1) % n] - kept[k]).rem_euclid(2.0 * PI))
-        .fold(delta, f64::min);
-    let e = 16.0 * U * (h_max + scale) / min_gap.sin() + 1e-12 * scale;
-    for v in &mut h {
-        *v += e;
-    }
+    let h_max = support.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    // |u| = 1 ± 2U, so a point v + z of the dilation has u·(v + z) ≤
+    // u·v + r(1 + 2U); each dot product (here and in the clip's side test
+    // at a point of size ≤ scale) is off by at most 2U of its terms' size.
+    let e = 8.0 * U * (h_max + scale + r) + 1e-12 * scale;
     Some(
-        (0..n)
-            .map(|k| {
-                let j = (k + 1) % n;
-                let (u, w) = (dirs[k], dirs[j]);
-                let det = u[0] * w[1] - u[1] * w[0];
-                [
-                    (h[k] * w[1] - h[j] * u[1]) / det,
-                    (u[0] * h[j] - w[0] * h[k]) / det,
-                ]
-            })
+        dirs.into_iter()
+            .zip(support)
+            .map(|(u, h)| (u, h + r + e))
             .collect(),
     )
 }
@@ -128,6 +119,13 @@ pub(crate) fn dilation_outer(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::bounds::point_segment_distance;
+    use crate::clip::clip_to_halfplanes;
+    use crate::testing::uniform;
+
+    fn holds(planes: &[HalfPlane], z: [f64; 2]) -> bool {
+        planes.iter().all(|&(u, h)| u[0] * z[0] + u[1] * z[1] <= h)
+    }
 
     /// The four-angle test says what a scan of every angle says, near the
     /// wrap and on exact ties too.
@@ -163,9 +161,6 @@ mod tests {
             }
         }
     }
-    use crate::bounds::point_segment_distance;
-    use crate::clip::winding;
-    use crate::testing::uniform;
 
     #[test]
     fn holds_every_point_within_b_of_the_hull_and_little_more() {
@@ -179,7 +174,10 @@ mod tests {
             );
             let b = 0.5 + 20.0 * next();
             let tau = 0.01;
-            let poly = dilation_outer(&hull, b, 0.0, tau, 40.0).unwrap();
+            let planes = dilation_outer(&hull, b, 0.0, tau, 40.0).unwrap();
+            let big = 1e3;
+            let square = [[-big, -big], [big, -big], [big, big], [-big, big]];
+            let poly = clip_to_halfplanes(&square, &planes);
             for _ in 0..400 {
                 // A point of the hull plus a vector of length ≤ b.
                 let (s, t) = (next(), next());
@@ -190,7 +188,7 @@ mod tests {
                 ];
                 let (rho, th) = (b * next().sqrt(), 2.0 * PI * t);
                 let z = [base[0] + rho * th.cos(), base[1] + rho * th.sin()];
-                assert_ne!(winding(&poly, z), 0, "{z:?} outside");
+                assert!(holds(&planes, z), "{z:?} outside");
             }
             // The vertices stray at most about τ beyond distance b (up to 2τ).
             for p in &poly {

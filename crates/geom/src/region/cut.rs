@@ -2,7 +2,7 @@
 //! [`Region::within_reach`].
 
 use super::{Construction, Region, Shape};
-use crate::clip::clip_to_convex;
+use crate::clip::{HalfPlane, clip_to_halfplanes};
 use crate::dilation::dilation_outer;
 use crate::far::near_all_inner;
 use crate::margin::inflation;
@@ -15,8 +15,8 @@ impl Region {
     /// ≥ D}` for [`Reach::AtLeast`] (docs/geometry.md §9).
     ///
     /// Such an x lies within `b = band.outer()` of from's hull (so inside
-    /// an outer polygon of `hull ⊕ disk(b)`, which clips self's outer
-    /// polygon) and is not closer than `a = reach.inner()` to every hull
+    /// the support half-planes of `hull ⊕ disk(b)`, which clip self's
+    /// outer polygon) and is not closer than `a = reach.inner()` to every hull
     /// vertex (so outside an inner polygon of `⋂_v D°(v, a)`, removed like
     /// the lens). Arcs are polygonized to the sagitta of `tolerance` at
     /// error scale `width`. Empty when either region is.
@@ -87,7 +87,7 @@ impl Region {
 /// is bounded) and inside `near` (when not empty), built from `from` and
 /// the extent of the region cut (its margin and tolerance).
 struct Cut {
-    dilation: Option<Vec<[f64; 2]>>,
+    dilation: Option<Vec<HalfPlane>>,
     near: Option<Vec<[f64; 2]>>,
     scale: f64,
 }
@@ -127,7 +127,7 @@ impl Cut {
             Shape::Minus(outer, holes) => (outer.clone(), holes.clone()),
         };
         let outer = match &self.dilation {
-            Some(dilation) => clip_to_convex(&outer, dilation),
+            Some(dilation) => clip_to_halfplanes(&outer, dilation),
             None => outer,
         };
         if outer.len() < 3 {
