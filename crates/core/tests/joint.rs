@@ -119,7 +119,10 @@ fn the_cache_gives_the_uncached_decisions() {
         }
     }
     assert!(cache.hits() > 300, "only {} hits", cache.hits());
-    assert!(checks > 400 && decided > 40, "{checks} checks, {decided} decided");
+    assert!(
+        checks > 400 && decided > 40,
+        "{checks} checks, {decided} decided"
+    );
 }
 
 /// The property above is not vacuous: on such configurations the joint

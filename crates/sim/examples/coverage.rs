@@ -95,7 +95,10 @@ fn main() {
     let variants: Vec<_> = names.iter().map(|n| variant(n)).collect();
     let mut spec = SweepSpec::paper(Figure::Fig6);
     if let Ok(panels) = std::env::var("AFALA_PANELS") {
-        let keep: Vec<String> = panels.split(',').map(|r| format!("r = {}", r.trim())).collect();
+        let keep: Vec<String> = panels
+            .split(',')
+            .map(|r| format!("r = {}", r.trim()))
+            .collect();
         spec.points.retain(|p| keep.contains(&p.panel));
     }
     let start = Instant::now();

@@ -211,7 +211,10 @@ impl Joint {
         let sides = match cache.as_deref_mut() {
             Some(c) => {
                 let mut key: SidesKey = [0; 21];
-                for (k, m) in [cfg.op, cfg.oq, cfg.pq, cfg.oi, cfg.pi].into_iter().enumerate() {
+                for (k, m) in [cfg.op, cfg.oq, cfg.pq, cfg.oi, cfg.pi]
+                    .into_iter()
+                    .enumerate()
+                {
                     key[3 * k..3 * k + 3].copy_from_slice(&cfg.band(m)?.to_bits());
                 }
                 key[15..19].copy_from_slice(&reach_bits(qi));

@@ -192,7 +192,7 @@ mod tests {
     fn builds_once_and_starts_over_when_full() {
         let mut cache = JointCache::new(2);
         let builds = std::cell::Cell::new(0);
-        let mut get = |cache: &mut JointCache, k: u64| {
+        let get = |cache: &mut JointCache, k: u64| {
             cache
                 .halves([k; 23], || {
                     builds.set(builds.get() + 1);
@@ -211,7 +211,10 @@ mod tests {
         assert!(cache.sides([9; 21], || Err("bad")).is_err());
         assert!(
             cache
-                .sides([9; 21], || Ok::<_, &str>([Region::empty(), Region::empty()]))
+                .sides([9; 21], || Ok::<_, &str>([
+                    Region::empty(),
+                    Region::empty()
+                ]))
                 .is_ok()
         );
     }

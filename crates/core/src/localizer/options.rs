@@ -98,7 +98,7 @@ impl Default for JointOptions {
     fn default() -> Self {
         Self {
             enabled: false,
-            max_checks_per_node: 32,
+            max_checks_per_node: 128,
             max_neighbors: 16,
         }
     }
