@@ -11,10 +11,13 @@
 //! approximation and every cut keeps all feasible points, so the true side
 //! is never excluded while every measurement is within its band.
 
+use std::sync::Arc;
+
 use afala_geom::{DistanceBounds, Reach, Region, Tolerance};
 use serde::{Deserialize, Serialize};
 
-use super::Exact;
+use super::joint_cache::{HalvesKey, SidesKey, reach_bits, tolerance_bits};
+use super::{Exact, JointCache, RegionCache};
 use crate::{ConfigError, LocalConfig, Measurement, MeasurementError, ThirdConstraint, Verdict};
 
 /// What is known of one localized node w linked to o and p: its measured
@@ -125,6 +128,14 @@ fn reach(cfg: &LocalConfig, c: ThirdConstraint) -> Result<Reach, ConfigError> {
     })
 }
 
+/// The half-width of a constraint's band (0 for a lower bound).
+fn reach_width(r: Reach) -> f64 {
+    match r {
+        Reach::Band(b) => b.half_width(),
+        Reach::AtLeast(_) => 0.0,
+    }
+}
+
 /// True when no distance in `bounds` satisfies `reach` (`None`: empty).
 fn excludes(bounds: Option<DistanceBounds>, reach: Reach) -> bool {
     bounds.is_none_or(|b| !reach.meets(b.min, b.max))
@@ -140,45 +151,104 @@ impl Joint {
         cfg: &LocalConfig,
         ws: &[JointNeighbor],
     ) -> Result<JointDecision, ConfigError> {
+        self.decide_with(cfg, ws, None)
+    }
+
+    /// As [`Joint::decide`], taking R_q, i's cut regions and every w's cut
+    /// halves from `cache` when it holds them and leaving there what it
+    /// builds ([`JointCache`]): the same decision, bit for bit.
+    ///
+    /// # Errors
+    /// See [`Joint::decide`].
+    pub fn decide_cached(
+        &self,
+        cfg: &LocalConfig,
+        ws: &[JointNeighbor],
+        cache: &mut JointCache,
+    ) -> Result<JointDecision, ConfigError> {
+        self.decide_with(cfg, ws, Some(cache))
+    }
+
+    fn decide_with(
+        &self,
+        cfg: &LocalConfig,
+        ws: &[JointNeighbor],
+        mut cache: Option<&mut JointCache>,
+    ) -> Result<JointDecision, ConfigError> {
         cfg.validate()?;
         for (index, w) in ws.iter().enumerate() {
             w.validate(index, cfg.eps)?;
         }
-        let exact = Exact::with_tolerance(self.tolerance);
-        let (rq, ri) = exact.regions(cfg)?;
-        let ambiguous = JointDecision {
-            verdict: Verdict::Ambiguous,
-            by: None,
+        let tolerance = self.tolerance;
+        let exact = Exact::with_tolerance(tolerance);
+        let s = cfg.band(cfg.op)?;
+        let q_bands = [s, cfg.band(cfg.oq)?, cfg.band(cfg.pq)?];
+        let q_key = RegionCache::key(q_bands, [s.inner(), s.outer()], tolerance);
+        let build_rq = || exact.region_on(cfg, cfg.oq, cfg.pq, s);
+        let owned_rq;
+        let rq = match cache.as_deref_mut() {
+            Some(c) => c.rq.get_or_build(q_key, build_rq)?.clone(),
+            None => {
+                owned_rq = build_rq()?;
+                owned_rq
+            }
         };
         if rq.is_empty() {
-            return Ok(JointDecision {
-                verdict: Verdict::Inconsistent,
-                by: None,
-            });
+            let verdict = Verdict::Inconsistent;
+            return Ok(JointDecision { verdict, by: None });
         }
-        let mut width = cfg.resolution()?;
-        for w in ws {
-            for c in [w.qw, w.wi] {
-                if let Reach::Band(b) = reach(cfg, c)? {
-                    width = width.max(b.half_width());
-                }
-            }
-            width = width.max(cfg.band(w.ow)?.half_width());
-            width = width.max(cfg.band(w.pw)?.half_width());
-        }
+        // Each set is polygonized at the widest band of the measurements
+        // it is built from (any width gives an outer approximation; this
+        // one makes the set a function of those measurements alone, so it
+        // can be cached and re-checked with fewer neighbours).
+        let q_width = q_bands.iter().fold(0.0f64, |a, b| a.max(b.half_width()));
         let qi = reach(cfg, cfg.third)?;
-        let cut =
-            |r: &Region, from: &Region, c: Reach| r.within_reach(from, c, self.tolerance, width);
-        let sides = [cut(&ri, &rq, qi), cut(&ri.mirrored(), &rq, qi)];
+        let build_sides = || -> Result<[Region; 2], ConfigError> {
+            let width = cfg.resolution()?;
+            let ri = exact.region_on(cfg, cfg.oi, cfg.pi, s)?;
+            Ok(ri.within_reach_and_mirrored(&rq, qi, tolerance, width))
+        };
+        let sides = match cache.as_deref_mut() {
+            Some(c) => {
+                let mut key: SidesKey = [0; 21];
+                for (k, m) in [cfg.op, cfg.oq, cfg.pq, cfg.oi, cfg.pi]
+                    .into_iter()
+                    .enumerate()
+                {
+                    key[3 * k..3 * k + 3].copy_from_slice(&cfg.band(m)?.to_bits());
+                }
+                key[15..19].copy_from_slice(&reach_bits(qi));
+                key[19..21].copy_from_slice(&tolerance_bits(tolerance));
+                c.sides(key, build_sides)?
+            }
+            None => Arc::new(build_sides()?),
+        };
         let mut by: [Option<usize>; 2] = [None, None];
-        let s = cfg.band(cfg.op)?;
         for (k, w) in ws.iter().enumerate() {
             if by.iter().all(Option::is_some) {
                 break;
             }
+            let (ow, pw) = (cfg.band(w.ow)?, cfg.band(w.pw)?);
             let (qw, wi) = (reach(cfg, w.qw)?, reach(cfg, w.wi)?);
-            let upper = exact.region_on(cfg, w.ow, w.pw, s)?;
-            let halves = [cut(&upper, &rq, qw), cut(&upper.mirrored(), &rq, qw)];
+            let build_halves = || -> Result<[Region; 2], ConfigError> {
+                let width = q_width
+                    .max(ow.half_width())
+                    .max(pw.half_width())
+                    .max(reach_width(qw));
+                let upper = exact.region_on(cfg, w.ow, w.pw, s)?;
+                Ok(upper.within_reach_and_mirrored(&rq, qw, tolerance, width))
+            };
+            let halves = match cache.as_deref_mut() {
+                Some(c) => {
+                    let mut key: HalvesKey = [0; 23];
+                    key[..13].copy_from_slice(&q_key);
+                    key[13..16].copy_from_slice(&ow.to_bits());
+                    key[16..19].copy_from_slice(&pw.to_bits());
+                    key[19..23].copy_from_slice(&reach_bits(qw));
+                    c.halves(key, build_halves)?
+                }
+                None => Arc::new(build_halves()?),
+            };
             for (side, r) in sides.iter().enumerate() {
                 if by[side].is_none()
                     && halves
@@ -193,11 +263,11 @@ impl Joint {
         // have missed it only through its looser bounds).
         let excluded = [0, 1].map(|side| sides[side].is_empty() || by[side].is_some());
         let verdict = Verdict::from_exclusions(excluded[0], excluded[1]);
-        Ok(match verdict {
-            Verdict::Same => JointDecision { verdict, by: by[1] },
-            Verdict::Opposite => JointDecision { verdict, by: by[0] },
-            Verdict::Inconsistent => JointDecision { verdict, by: None },
-            Verdict::Ambiguous => ambiguous,
-        })
+        let by = match verdict {
+            Verdict::Same => by[1],
+            Verdict::Opposite => by[0],
+            Verdict::Inconsistent | Verdict::Ambiguous => None,
+        };
+        Ok(JointDecision { verdict, by })
     }
 }

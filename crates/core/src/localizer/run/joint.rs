@@ -122,7 +122,7 @@ impl<C: Criterion> Run<'_, C> {
                         continue;
                     };
                     let neighbors: Vec<JointNeighbor> = ws.iter().map(|&(_, n, _)| n).collect();
-                    let Ok(d) = joint.decide(&cfg, &neighbors) else {
+                    let Ok(d) = joint.decide_cached(&cfg, &neighbors, &mut self.joint_cache) else {
                         self.stats.errors += 1;
                         continue;
                     };
