@@ -104,8 +104,10 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 mod audit;
+mod hop;
 mod localization;
 mod options;
+mod place;
 mod polish;
 mod run;
 pub mod screen;
@@ -290,6 +292,11 @@ impl<C: Criterion> Localizer<C> {
                 if g.mds_start {
                     self.solve_from_mds(net, &mut out, &mut stats);
                 }
+                let (bases, iterations) = (
+                    self.options.placement_bases,
+                    self.options.refine_iterations,
+                );
+                hop::hop(net, &mut out, &mut stats, g, bases, iterations);
             }
             out.global = Some(stats);
         }

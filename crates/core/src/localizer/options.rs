@@ -38,6 +38,12 @@ pub struct LocalizerOptions {
     pub refine: bool,
     /// Gauss–Newton iterations of the refinement.
     pub refine_iterations: usize,
+    /// Besides the bilateration on its certified base, a newly placed node
+    /// is also refined from the mirror points of this many
+    /// best-conditioned pairs of its placed neighbours (those on the
+    /// certified side only), and the lowest-cost result is kept (0: only
+    /// the certified base; docs/accuracy.md).
+    pub placement_bases: usize,
     /// Criterion calls per node over the whole run, at most: the search's
     /// budget. Within it a node tries every reference it has, best-ranked
     /// first, and is retried whenever a new reference of it appears; the
@@ -127,6 +133,7 @@ impl Default for LocalizerOptions {
         Self {
             refine: true,
             refine_iterations: 10,
+            placement_bases: 4,
             max_checks_per_node: 1024,
             max_base_neighbors: 16,
             early_score: 3.0,

@@ -3,11 +3,12 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
+use super::place::Side;
 use super::screen::{Base, Candidate, Screen, norm, screen};
 use super::{Localization, LocalizeStats, Localizer, NodeStatus, Refinement, UnlocalizedReason};
 use crate::bi_boundary::range_lower;
 use crate::criterion::{CheckCache, Criterion};
-use crate::estimate::{local_coordinates, place, refine};
+use crate::estimate::{local_coordinates, place};
 use crate::network::{Network, NodeId};
 use crate::point::{Point, orient};
 use crate::provenance::{JointUse, Provenance, Theorem};
@@ -471,13 +472,13 @@ impl<'a, C: Criterion> Run<'a, C> {
         if self.loc.options.refine && self.loc.options.refinement != Refinement::None {
             let mut anchors = std::mem::take(&mut self.anchors);
             self.anchors_of(i, &mut anchors);
-            let refined = refine(
+            let refined = self.refine_from_starts(
                 z,
                 &anchors,
-                oh,
-                ph,
-                side,
-                self.loc.options.refine_iterations,
+                Side {
+                    reference: [oh, ph, qh],
+                    side,
+                },
             );
             self.anchors = anchors;
             if refined[0].is_finite() && refined[1].is_finite() {

@@ -99,6 +99,15 @@ pub struct GlobalOptions {
     /// without the sides, and keep the result if every certified side holds
     /// there and its cost is lower.
     pub mds_start: bool,
+    /// On networks of at most [`GlobalOptions::resolve_max_nodes`] nodes,
+    /// after the starts: basin hops from this many nodes, those with the
+    /// largest residual cost first (each moved to another placement on its
+    /// certified side, the nodes placed after it re-placed where their
+    /// side breaks, solved again, kept if the cost is lower;
+    /// `crate::localizer` docs, docs/accuracy.md). 0: none.
+    pub hop_nodes: usize,
+    /// … trying at most this many other placements of each.
+    pub hop_starts: usize,
 }
 
 impl Default for GlobalOptions {
@@ -115,6 +124,8 @@ impl Default for GlobalOptions {
             pcg_max_iterations: 100,
             second_start: true,
             mds_start: true,
+            hop_nodes: 8,
+            hop_starts: 3,
         }
     }
 }
@@ -144,6 +155,9 @@ pub struct GlobalStats {
     pub not_rigid: Vec<NodeId>,
     /// Which start the kept result came from.
     pub start: Start,
+    /// Basin hops that lowered the cost ([`GlobalOptions::hop_nodes`]).
+    #[serde(default)]
+    pub hops: usize,
 }
 
 /// The starts of the global solve (each result keeps every certified side;

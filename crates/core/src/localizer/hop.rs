@@ -1,0 +1,250 @@
+//! Basin hops after the final solve: a node is moved to another
+//! least-squares placement on its certified side, the nodes placed after it
+//! whose certified side that breaks are placed again in localization order,
+//! and the side-keeping global solve runs from there; the result is kept
+//! when its cost is lower.
+//!
+//! Why: a node placed late from an ill-conditioned base, or an arm of a few
+//! nodes on a thin hinge, can end in a local minimum that no continuous
+//! side-keeping step leaves (its neighbours were placed from it and hold it
+//! there), while another placement of the same node on the same certified
+//! side, with the nodes that depend on it re-placed, is in the basin of a
+//! lower cost (docs/accuracy.md). Tried on the nodes with the largest
+//! residual cost first ([`GlobalOptions::hop_nodes`]).
+//!
+//! **Sides.** Every candidate is on its node's certified side
+//! ([`super::place`]); a trial is solved only if every certified side holds
+//! there, the solve keeps them, and the result is kept only if they still
+//! hold ([`sides_hold`]). Decisions never read estimates.
+
+// Negated float comparisons are deliberate: they reject NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+use super::Localization;
+use super::place::{Side, alternatives, local_cost, refine_best};
+use crate::Verdict;
+use crate::estimate::{local_coordinates, place, refine, side_holds};
+use crate::network::{Network, NodeId};
+use crate::point::{Point, dist, orient};
+use crate::provenance::Provenance;
+use crate::solve::global::{GlobalOptions, GlobalStats, sides_hold, solve_global};
+
+/// The side node `i` must be on at `est`: its verdict against its recorded
+/// reference; `None` when a point of the reference is missing or q̂ is on
+/// line ô–p̂.
+fn certified_side(est: &[Option<Point>], prov: &Provenance) -> Option<Side> {
+    let [o, p, q] = prov.reference;
+    let (oh, ph, qh) = (est[o]?, est[p]?, est[q]?);
+    let q_side = orient(oh, ph, qh);
+    if !(q_side != 0.0) {
+        return None;
+    }
+    let side = match prov.verdict {
+        Verdict::Same => q_side.signum(),
+        _ => -q_side.signum(),
+    };
+    Some(Side {
+        reference: [oh, ph, qh],
+        side,
+    })
+}
+
+/// The placed neighbours of `i` at `est` with their measured distances.
+fn anchors_of(net: &Network, est: &[Option<Point>], i: NodeId, out: &mut Vec<(Point, f64)>) {
+    out.clear();
+    out.extend(
+        net.neighbors(i)
+            .iter()
+            .filter_map(|&(j, d)| est[j].map(|c| (c, d))),
+    );
+}
+
+/// Node `i`'s share of the least-squares cost at `est`.
+fn node_cost(net: &Network, est: &[Option<Point>], i: NodeId) -> f64 {
+    let Some(z) = est[i] else { return 0.0 };
+    net.neighbors(i)
+        .iter()
+        .filter_map(|&(j, d)| est[j].map(|c| (dist(z, c) - d).powi(2)))
+        .sum()
+}
+
+/// The hops of the module docs on `out` (solved, with `stats` its final
+/// solve); `bases` and `iterations` as for placement
+/// ([`LocalizerOptions::placement_bases`](super::LocalizerOptions::placement_bases),
+/// [`LocalizerOptions::refine_iterations`](super::LocalizerOptions::refine_iterations)).
+pub(super) fn hop(
+    net: &Network,
+    out: &mut Localization,
+    stats: &mut GlobalStats,
+    options: &GlobalOptions,
+    bases: usize,
+    iterations: usize,
+) {
+    let n = out.estimates.len().min(net.len());
+    let hop_nodes: usize = std::env::var("AFALA_HOP").ok().and_then(|s| s.parse().ok()).unwrap_or(options.hop_nodes); // TEMP
+    if hop_nodes == 0 || options.hop_starts == 0 {
+        return;
+    }
+    let prov: Vec<Option<Provenance>> = (0..n).map(|i| out.provenance(i).copied()).collect();
+    let checked: Vec<NodeId> = (0..n).filter(|&i| prov[i].is_some()).collect();
+    let mut order = checked.clone();
+    order.sort_by_key(|&i| prov[i].map_or(0, |p| p.step));
+    let mut movable = vec![true; n];
+    for &i in &stats.not_rigid {
+        if i < n {
+            movable[i] = false;
+        }
+    }
+    let mut worst: Vec<(f64, NodeId)> = checked
+        .iter()
+        .filter(|&&i| movable[i])
+        .map(|&i| (node_cost(net, &out.estimates, i), i))
+        .collect();
+    worst.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+    // The worst nodes, each followed by its reference (a node placed from
+    // a misplaced one inherits its error and shows the larger residual).
+    let mut tried = vec![false; n];
+    let mut candidates = Vec::new();
+    for &(_, v) in worst.iter().take(hop_nodes) {
+        let refs = prov[v].map_or([v; 3], |p| p.reference);
+        for u in std::iter::once(v).chain(refs) {
+            if !tried[u] && prov[u].is_some() && movable[u] {
+                tried[u] = true;
+                candidates.push(u);
+            }
+        }
+    }
+    let dbg = std::env::var("AFALA_DBG").is_ok(); // TEMP
+    for &v in &candidates {
+        let Some((members, cleared)) = tail(&out.estimates, &prov, &order, v) else {
+            continue;
+        };
+        for first in minima(net, &cleared, &prov, v, bases, iterations, options.hop_starts) {
+            let Some(trial) = retail(net, &cleared, &prov, &members, first, bases, iterations) else {
+                if dbg { eprintln!("retail {v}: failed"); }
+                continue;
+            };
+            if !sides_hold(&trial, &prov, &checked, out.initial, 1.0) {
+                if dbg { eprintln!("retail {v}: sides fail"); }
+                continue;
+            }
+            let (est, solved) = solve_global(net, &trial, &prov, out.initial, options);
+            if dbg { eprintln!("retail {v} at {first:?}: {:.3} vs {:.3}", solved.final_cost, stats.final_cost); }
+            if solved.final_cost < stats.final_cost
+                && sides_hold(&est, &prov, &checked, out.initial, 1.0)
+            {
+                out.estimates = est;
+                *stats = GlobalStats {
+                    start: stats.start,
+                    hops: stats.hops + 1,
+                    ..solved
+                };
+                break;
+            }
+        }
+    }
+}
+
+/// Node `v` and the nodes whose reference depends on it (transitively),
+/// in localization order, and `est` with all of them unplaced; `None`
+/// when a node of `order` has no provenance.
+fn tail(
+    est: &[Option<Point>],
+    prov: &[Option<Provenance>],
+    order: &[NodeId],
+    v: NodeId,
+) -> Option<(Vec<NodeId>, Vec<Option<Point>>)> {
+    let step = prov[v]?.step;
+    let mut inside = vec![false; est.len()];
+    inside[v] = true;
+    let mut members = Vec::new();
+    for &u in order {
+        let pu = prov[u]?;
+        if u == v || (pu.step > step && pu.reference.iter().any(|&r| inside[r])) {
+            inside[u] = true;
+            members.push(u);
+        }
+    }
+    let mut cleared = est.to_vec();
+    for &u in &members {
+        cleared[u] = None;
+    }
+    Some((members, cleared))
+}
+
+/// The distinct local minima of `v`'s placement on its certified side
+/// against the placed nodes of `est` (from its certified base and the
+/// [`alternatives`]), cheapest first, at most `count + 1`.
+fn minima(
+    net: &Network,
+    est: &[Option<Point>],
+    prov: &[Option<Provenance>],
+    v: NodeId,
+    bases: usize,
+    iterations: usize,
+    count: usize,
+) -> Vec<Point> {
+    let Some((start, side, anchors)) = start_of(net, est, prov, v) else {
+        return Vec::new();
+    };
+    let [o, p, _] = side.reference;
+    let first = refine(start, &anchors, o, p, side.side, iterations);
+    let mut found = vec![(first, local_cost(first, &anchors))];
+    let reach = anchors.iter().fold(0.0f64, |m, &(_, d)| m.max(d));
+    // Starts that refine to within this of a minimum found are the same.
+    let apart = 1e-2 * reach;
+    for (z, c) in alternatives(&anchors, side, bases.max(1), iterations) {
+        if found.iter().all(|&(w, _)| dist(z, w) > apart) {
+            found.push((z, c));
+        }
+    }
+    found.sort_by(|a, b| a.1.total_cmp(&b.1));
+    found.into_iter().take(count + 1).map(|(z, _)| z).collect()
+}
+
+/// The bilateration of `v` on its certified base at `est`, its side and
+/// its placed neighbours.
+fn start_of(
+    net: &Network,
+    est: &[Option<Point>],
+    prov: &[Option<Provenance>],
+    v: NodeId,
+) -> Option<(Point, Side, Vec<(Point, f64)>)> {
+    let pv = prov[v]?;
+    let side = certified_side(est, &pv)?;
+    let [o, p, _] = pv.reference;
+    let [oh, ph, _] = side.reference;
+    let (x, y) = local_coordinates(dist(oh, ph), net.distance(o, v)?, net.distance(p, v)?);
+    let mut anchors = Vec::new();
+    anchors_of(net, est, v, &mut anchors);
+    Some((place(oh, ph, side.side, x, y), side, anchors))
+}
+
+/// `est` (with `members` unplaced) with the first member at `first` and
+/// the others placed again in order, each from its certified base and the
+/// [`refine_best`] starts against the nodes placed so far; `None` when one
+/// cannot be placed on its certified side.
+fn retail(
+    net: &Network,
+    est: &[Option<Point>],
+    prov: &[Option<Provenance>],
+    members: &[NodeId],
+    first: Point,
+    bases: usize,
+    iterations: usize,
+) -> Option<Vec<Option<Point>>> {
+    let mut trial = est.to_vec();
+    let (&v, rest) = members.split_first()?;
+    trial[v] = Some(first);
+    if !side_holds(&trial, v, prov[v].as_ref()) {
+        return None;
+    }
+    for &u in rest {
+        let (start, side, anchors) = start_of(net, &trial, prov, u)?;
+        trial[u] = Some(refine_best(start, &anchors, side, bases, iterations));
+        if !side_holds(&trial, u, prov[u].as_ref()) {
+            return None;
+        }
+    }
+    Some(trial)
+}

@@ -1,0 +1,150 @@
+//! Where a decided node is put: the refinement of its bilateration on the
+//! certified base, and of further starts from better-conditioned pairs of
+//! its placed neighbours, keeping the least-squares best.
+//!
+//! The certified base (o, p) of a reference is chosen for what it decides,
+//! not for how well it places: a short base seen from far away amplifies
+//! the distance errors into the along-base coordinate, and a local
+//! refinement from there can stop in a wrong minimum that later nodes are
+//! placed from (docs/accuracy.md). Any pair (a, b) of placed neighbours
+//! gives two more starts (the mirror points of bilateration on â–b̂); the
+//! best-conditioned pairs are tried. **Sides.** The side is certified for
+//! the recorded reference only: a start is used only if it lies on the
+//! certified side of line ô–p̂, the refinement keeps it there
+//! ([`refine`]), and a result is kept only if it holds the side by the
+//! margin of [`side_holds`](crate::estimate::side_holds); so every result
+//! has the orientation product the verdict certifies. Starts on the other
+//! side are dropped, never reflected.
+
+// Negated float comparisons are deliberate: they reject NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+use super::run::Run;
+use crate::criterion::Criterion;
+use crate::estimate::{local_coordinates, place, refine, side_margin};
+use crate::point::{Point, dist, orient};
+
+/// Σ (|z − c| − d)² over `anchors`.
+pub(super) fn local_cost(z: Point, anchors: &[(Point, f64)]) -> f64 {
+    anchors
+        .iter()
+        .map(|&(c, d)| {
+            let r = dist(z, c) - d;
+            r * r
+        })
+        .sum()
+}
+
+/// Where a node may be put: on side `side` of line `o`–`p`, the side its
+/// verdict certifies relative to `q`.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Side {
+    /// ô, p̂, q̂ of the certified reference.
+    pub reference: [Point; 3],
+    /// +1: left of ô → p̂; −1: right.
+    pub side: f64,
+}
+
+impl Side {
+    /// Whether `z` is on the side by the margin of
+    /// [`side_holds`](crate::estimate::side_holds).
+    fn holds(&self, z: Point) -> bool {
+        let [o, p, q] = self.reference;
+        let len = dist(o, p);
+        let s = if self.side < 0.0 { -1.0 } else { 1.0 };
+        len > 0.0 && s * orient(o, p, z) / len >= side_margin(len + dist(q, o) + dist(z, o))
+    }
+}
+
+/// Refined starts from the `k` best-conditioned pairs of `anchors` (by the
+/// sine of the angle at which their circles cross): the mirror points of
+/// bilateration on each pair that lie on the certified side, each refined
+/// against all anchors ([`refine`], which keeps the side), with its cost;
+/// only results that hold the side ([`Side`]).
+pub(super) fn alternatives(
+    anchors: &[(Point, f64)],
+    side: Side,
+    k: usize,
+    iterations: usize,
+) -> Vec<(Point, f64)> {
+    let [o, p, _] = side.reference;
+    let mut out = Vec::new();
+    if k == 0 || anchors.len() < 3 {
+        return out;
+    }
+    let len = dist(o, p);
+    let s = if side.side < 0.0 { -1.0 } else { 1.0 };
+    let scale = anchors.iter().fold(len, |m, &(_, d)| m.max(d));
+    // A start must be where `refine` accepts it.
+    let start_ok = |z: Point| s * orient(o, p, z) / len >= 2.0 * side_margin(scale);
+    let m = anchors.len().min(16);
+    let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
+    for a in 0..m {
+        for b in a + 1..m {
+            let ((ca, da), (cb, db)) = (anchors[a], anchors[b]);
+            let base = dist(ca, cb);
+            if !(base > 0.0 && da > 0.0 && db > 0.0) {
+                continue;
+            }
+            let (_, y) = local_coordinates(base, da, db);
+            let sin = base * y / (da * db);
+            if sin.is_finite() {
+                pairs.push((sin, a, b));
+            }
+        }
+    }
+    pairs.sort_by(|x, y| y.0.total_cmp(&x.0));
+    for &(_, a, b) in pairs.iter().take(k) {
+        let ((ca, da), (cb, db)) = (anchors[a], anchors[b]);
+        let (x, y) = local_coordinates(dist(ca, cb), da, db);
+        for mirror in [1.0, -1.0] {
+            let z = place(ca, cb, mirror, x, y);
+            if !(z[0].is_finite() && z[1].is_finite()) || !start_ok(z) {
+                continue;
+            }
+            let z = refine(z, anchors, o, p, side.side, iterations);
+            if z[0].is_finite() && z[1].is_finite() && side.holds(z) {
+                out.push((z, local_cost(z, anchors)));
+            }
+        }
+    }
+    out
+}
+
+/// The refinement of `start` (on the certified side), or the cheapest of
+/// [`alternatives`] when it costs less.
+pub(super) fn refine_best(
+    start: Point,
+    anchors: &[(Point, f64)],
+    side: Side,
+    k: usize,
+    iterations: usize,
+) -> Point {
+    let [o, p, _] = side.reference;
+    let mut best = refine(start, anchors, o, p, side.side, iterations);
+    let mut best_cost = local_cost(best, anchors);
+    for (z, c) in alternatives(anchors, side, k, iterations) {
+        if c < best_cost {
+            best = z;
+            best_cost = c;
+        }
+    }
+    best
+}
+
+impl<C: Criterion> Run<'_, C> {
+    /// The refined estimate of a node placed at `start` on its certified
+    /// side, given its placed neighbours `anchors`: [`refine_best`] with
+    /// [`LocalizerOptions::placement_bases`](super::LocalizerOptions::placement_bases)
+    /// pairs.
+    pub(super) fn refine_from_starts(
+        &self,
+        start: Point,
+        anchors: &[(Point, f64)],
+        side: Side,
+    ) -> Point {
+        let opts = self.loc.options;
+        let k = std::env::var("AFALA_PB").ok().and_then(|s| s.parse().ok()).unwrap_or(opts.placement_bases); // TEMP
+        refine_best(start, anchors, side, k, opts.refine_iterations)
+    }
+}
