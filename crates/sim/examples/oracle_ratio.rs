@@ -13,6 +13,7 @@
 //! ```
 //!
 //! Prints one line per δ of the panel: median and worst of both ratios,
+//! the nodes more than r/2 off after the fit (summed over the networks),
 //! and the networks where `afala` is more than 5 % above its oracle, with
 //! both least-squares costs and the number of links whose residual exceeds
 //! the error bound at each solution.
@@ -61,6 +62,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("r = {radius}: delta, afala median/worst, oracle median/worst, afala > 1.05 x oracle");
     for point in spec.points.iter().filter(|p| p.config.radius() == radius) {
         let (mut ours, mut oracle, mut behind) = (Vec::new(), Vec::new(), Vec::new());
+        // Nodes more than r/2 off after the rigid fit, summed over networks.
+        let (mut gross, mut gross_oracle) = (0, 0);
         for k in 0..instances {
             let seed = instance_seed(base, point.index as u64, k as u64);
             let inst = Instance::generate(&point.config, seed)?;
@@ -106,6 +109,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 usize::MAX,
             );
             let Some(o) = acc.ratio else { continue };
+            gross += run.metrics.accuracy.gross_fit;
+            gross_oracle += acc.gross_fit;
             ours.push(ratio);
             oracle.push(o);
             if ratio > 1.05 * o {
@@ -119,7 +124,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         let ((om, ow), (bm, bw)) = (quantiles(ours.clone()), quantiles(oracle.clone()));
         println!(
-            "delta {:<4} afala {om:.3} / {ow:.3}   oracle {bm:.3} / {bw:.3}   {} of {} behind{}{}",
+            "delta {:<4} afala {om:.3} / {ow:.3}   oracle {bm:.3} / {bw:.3}   > r/2 {gross} vs {gross_oracle}   {} of {} behind{}{}",
             point.config.delta,
             behind.len(),
             ours.len(),

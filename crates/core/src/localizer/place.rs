@@ -148,3 +148,59 @@ impl<C: Criterion> Run<'_, C> {
         refine_best(start, anchors, side, k, opts.refine_iterations)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Anchors nearly on a line leave a mirror-image local minimum that a
+    /// refinement started there cannot leave; a well-conditioned pair of
+    /// anchors starts in the truth's basin.
+    #[test]
+    fn a_better_conditioned_pair_leaves_the_mirror_minimum() {
+        let truth = [10.0, 6.0];
+        let anchors: Vec<(Point, f64)> = [[0.0, 0.0], [10.0, 0.5], [20.0, 0.0], [-3.0, 10.0]]
+            .iter()
+            .map(|&c| (c, dist(c, truth)))
+            .collect();
+        // Certified base o = (0, 0), p = (−3, 10): the truth and its mirror
+        // across the x-axis are both on its right.
+        let side = Side {
+            reference: [[0.0, 0.0], [-3.0, 10.0], [5.0, 2.0]],
+            side: -1.0,
+        };
+        assert!(side.holds(truth) && side.holds([10.0, -6.0]));
+        let start = [10.0, -6.0];
+        let plain = refine(start, &anchors, [0.0, 0.0], [-3.0, 10.0], -1.0, 10);
+        assert!(dist(plain, truth) > 5.0, "{plain:?}");
+        let best = refine_best(start, &anchors, side, 4, 10);
+        assert!(dist(best, truth) < 1e-6, "{best:?}");
+        assert!(local_cost(best, &anchors) <= local_cost(plain, &anchors));
+        // Without other pairs, the plain refinement.
+        assert_eq!(refine_best(start, &anchors, side, 0, 10), plain);
+    }
+
+    /// Every alternative is on the certified side, even where the better
+    /// minimum is not.
+    #[test]
+    fn alternatives_never_leave_the_certified_side() {
+        let truth = [10.0, 6.0];
+        let anchors: Vec<(Point, f64)> = [[0.0, 0.0], [10.0, 0.5], [20.0, 0.0], [-3.0, 10.0]]
+            .iter()
+            .map(|&c| (c, dist(c, truth)))
+            .collect();
+        // The certified side is below the x-axis: the truth is excluded.
+        let side = Side {
+            reference: [[0.0, 0.0], [20.0, 0.0], [5.0, 2.0]],
+            side: -1.0,
+        };
+        let alts = alternatives(&anchors, side, 6, 10);
+        assert!(!alts.is_empty());
+        for (z, c) in alts {
+            assert!(z[1] < 0.0 && side.holds(z), "{z:?}");
+            assert!((local_cost(z, &anchors) - c).abs() < 1e-12);
+        }
+        let best = refine_best([10.0, -6.0], &anchors, side, 6, 10);
+        assert!(best[1] < 0.0);
+    }
+}
