@@ -1,21 +1,25 @@
-//! Basin hops after the final solve: a node is moved to another
-//! least-squares placement on its certified side, the nodes placed after it
-//! whose certified side that breaks are placed again in localization order,
-//! and the side-keeping global solve runs from there; the result is kept
-//! when its cost is lower.
+//! Basin hops after the final solve: a node and the nodes placed from it
+//! (its *tail*: every later node whose reference contains a member,
+//! transitively) are taken out and placed again in localization order,
+//! the node at each distinct local minimum of its placement on its
+//! certified side, the others each at its best start ([`refine_best`]),
+//! against the solved positions of the rest; the side-keeping global solve
+//! runs from there, and the result is kept when its cost is lower.
 //!
 //! Why: a node placed late from an ill-conditioned base, or an arm of a few
 //! nodes on a thin hinge, can end in a local minimum that no continuous
-//! side-keeping step leaves (its neighbours were placed from it and hold it
-//! there), while another placement of the same node on the same certified
-//! side, with the nodes that depend on it re-placed, is in the basin of a
-//! lower cost (docs/accuracy.md). Tried on the nodes with the largest
-//! residual cost first ([`GlobalOptions::hop_nodes`]).
+//! side-keeping step leaves (the nodes placed from it hold it there, and
+//! each node alone is at its own best placement), while the same nodes
+//! placed again against the *solved* rest, with the node in another of its
+//! minima, are in the basin of a lower cost (docs/accuracy.md). Tried on
+//! the nodes with the largest residual cost and the nodes of their
+//! references ([`GlobalOptions::hop_nodes`]).
 //!
-//! **Sides.** Every candidate is on its node's certified side
-//! ([`super::place`]); a trial is solved only if every certified side holds
-//! there, the solve keeps them, and the result is kept only if they still
-//! hold ([`sides_hold`]). Decisions never read estimates.
+//! **Sides.** Every placement is on its node's certified side against its
+//! recorded reference ([`super::place`]); a trial is solved only if every
+//! certified side holds there, the solve keeps them, and the result is
+//! kept only if they still hold ([`sides_hold`]). Decisions never read
+//! estimates.
 
 // Negated float comparisons are deliberate: they reject NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -69,7 +73,7 @@ fn node_cost(net: &Network, est: &[Option<Point>], i: NodeId) -> f64 {
 }
 
 /// The hops of the module docs on `out` (solved, with `stats` its final
-/// solve); `bases` and `iterations` as for placement
+/// solve; networks of at most [`GlobalOptions::hop_max_nodes`] nodes); `bases` and `iterations` as for placement
 /// ([`LocalizerOptions::placement_bases`](super::LocalizerOptions::placement_bases),
 /// [`LocalizerOptions::refine_iterations`](super::LocalizerOptions::refine_iterations)).
 pub(super) fn hop(
@@ -81,8 +85,8 @@ pub(super) fn hop(
     iterations: usize,
 ) {
     let n = out.estimates.len().min(net.len());
-    let hop_nodes: usize = std::env::var("AFALA_HOP").ok().and_then(|s| s.parse().ok()).unwrap_or(options.hop_nodes); // TEMP
-    if hop_nodes == 0 || options.hop_starts == 0 {
+    let hop_nodes = options.hop_nodes;
+    if hop_nodes == 0 || options.hop_starts == 0 || net.len() > options.hop_max_nodes {
         return;
     }
     let prov: Vec<Option<Provenance>> = (0..n).map(|i| out.provenance(i).copied()).collect();
@@ -114,22 +118,27 @@ pub(super) fn hop(
             }
         }
     }
-    let dbg = std::env::var("AFALA_DBG").is_ok(); // TEMP
     for &v in &candidates {
         let Some((members, cleared)) = tail(&out.estimates, &prov, &order, v) else {
             continue;
         };
-        for first in minima(net, &cleared, &prov, v, bases, iterations, options.hop_starts) {
-            let Some(trial) = retail(net, &cleared, &prov, &members, first, bases, iterations) else {
-                if dbg { eprintln!("retail {v}: failed"); }
+        for first in minima(
+            net,
+            &cleared,
+            &prov,
+            v,
+            bases,
+            iterations,
+            options.hop_starts,
+        ) {
+            let Some(trial) = retail(net, &cleared, &prov, &members, first, bases, iterations)
+            else {
                 continue;
             };
             if !sides_hold(&trial, &prov, &checked, out.initial, 1.0) {
-                if dbg { eprintln!("retail {v}: sides fail"); }
                 continue;
             }
             let (est, solved) = solve_global(net, &trial, &prov, out.initial, options);
-            if dbg { eprintln!("retail {v} at {first:?}: {:.3} vs {:.3}", solved.final_cost, stats.final_cost); }
             if solved.final_cost < stats.final_cost
                 && sides_hold(&est, &prov, &checked, out.initial, 1.0)
             {

@@ -292,10 +292,8 @@ impl<C: Criterion> Localizer<C> {
                 if g.mds_start {
                     self.solve_from_mds(net, &mut out, &mut stats);
                 }
-                let (bases, iterations) = (
-                    self.options.placement_bases,
-                    self.options.refine_iterations,
-                );
+                let (bases, iterations) =
+                    (self.options.placement_bases, self.options.refine_iterations);
                 hop::hop(net, &mut out, &mut stats, g, bases, iterations);
             }
             out.global = Some(stats);

@@ -42,7 +42,9 @@ pub struct LocalizerOptions {
     /// is also refined from the mirror points of this many
     /// best-conditioned pairs of its placed neighbours (those on the
     /// certified side only), and the lowest-cost result is kept (0: only
-    /// the certified base; docs/accuracy.md).
+    /// the certified base; docs/accuracy.md). Only on networks of at most
+    /// [`GlobalOptions::resolve_max_nodes`] nodes, like the other extra
+    /// starts.
     pub placement_bases: usize,
     /// Criterion calls per node over the whole run, at most: the search's
     /// budget. Within it a node tries every reference it has, best-ranked

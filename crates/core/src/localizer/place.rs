@@ -136,7 +136,9 @@ impl<C: Criterion> Run<'_, C> {
     /// The refined estimate of a node placed at `start` on its certified
     /// side, given its placed neighbours `anchors`: [`refine_best`] with
     /// [`LocalizerOptions::placement_bases`](super::LocalizerOptions::placement_bases)
-    /// pairs.
+    /// pairs on networks of at most
+    /// [`GlobalOptions::resolve_max_nodes`](crate::solve::global::GlobalOptions::resolve_max_nodes)
+    /// nodes, one start on larger ones.
     pub(super) fn refine_from_starts(
         &self,
         start: Point,
@@ -144,7 +146,14 @@ impl<C: Criterion> Run<'_, C> {
         side: Side,
     ) -> Point {
         let opts = self.loc.options;
-        let k = std::env::var("AFALA_PB").ok().and_then(|s| s.parse().ok()).unwrap_or(opts.placement_bases); // TEMP
+        // Large networks keep one start: their placements are well
+        // conditioned by density, and the extra refinements would cost
+        // most at the scale where the localization's time matters.
+        let k = if self.net.len() <= opts.global.resolve_max_nodes {
+            opts.placement_bases
+        } else {
+            0
+        };
         refine_best(start, anchors, side, k, opts.refine_iterations)
     }
 }

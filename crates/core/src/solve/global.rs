@@ -99,15 +99,19 @@ pub struct GlobalOptions {
     /// without the sides, and keep the result if every certified side holds
     /// there and its cost is lower.
     pub mds_start: bool,
-    /// On networks of at most [`GlobalOptions::resolve_max_nodes`] nodes,
-    /// after the starts: basin hops from this many nodes, those with the
-    /// largest residual cost first (each moved to another placement on its
-    /// certified side, the nodes placed after it re-placed where their
-    /// side breaks, solved again, kept if the cost is lower;
-    /// `crate::localizer` docs, docs/accuracy.md). 0: none.
+    /// On networks of at most [`GlobalOptions::hop_max_nodes`] nodes,
+    /// after the starts: basin hops from this many nodes of largest
+    /// residual cost and the nodes of their references (each, with the
+    /// nodes placed from it, placed again on its certified side against
+    /// the solved rest, solved again, kept if the cost is lower;
+    /// docs/accuracy.md). 0: none.
     pub hop_nodes: usize,
-    /// … trying at most this many other placements of each.
+    /// … trying, besides its placement from its certified base, at most
+    /// this many other local minima of each …
     pub hop_starts: usize,
+    /// … on networks of at most this many nodes (each trial is a global
+    /// solve).
+    pub hop_max_nodes: usize,
 }
 
 impl Default for GlobalOptions {
@@ -126,6 +130,7 @@ impl Default for GlobalOptions {
             mds_start: true,
             hop_nodes: 8,
             hop_starts: 3,
+            hop_max_nodes: 500,
         }
     }
 }
