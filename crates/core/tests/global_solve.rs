@@ -111,6 +111,35 @@ proptest! {
         prop_assert!(local.localized() >= 3);
     }
 
+    /// The placement starts and the basin hops only ever trade a
+    /// solution for a cheaper one with every certified side kept: the
+    /// default ends at no higher cost than the solve without them (the
+    /// sides and no-flip checks are the test above, on the default).
+    #[test]
+    fn placement_starts_and_hops_never_raise_the_final_cost(
+        seed in 0u64..1_000_000,
+        n in 40usize..90,
+        r in 18.0f64..30.0,
+        eps in 0.1f64..1.5,
+    ) {
+        let (_, net) = scenario(n, r, eps, seed);
+        let initial = InitialTriangle::Choose { choice: TriangleChoice::Special, seed, range: None };
+        let run = |hops: usize| {
+            let mut opts = LocalizerOptions::default();
+            opts.global.hop_nodes = hops;
+            Localizer::new(opts).localize(&net, initial).ok()
+        };
+        let (Some(with), Some(without)) = (run(8), run(0)) else {
+            return Ok(());
+        };
+        let (a, b) = (with.global.unwrap(), without.global.unwrap());
+        prop_assert!(a.final_cost <= b.final_cost, "{} > {}", a.final_cost, b.final_cost);
+        prop_assert_eq!(a.hops == 0, a.final_cost == b.final_cost);
+        for i in 0..n {
+            prop_assert!(side_holds(&with.estimates, i, with.provenance(i)), "node {i}");
+        }
+    }
+
     #[test]
     fn solve_from_any_start_never_raises_the_cost_or_returns_nan(
         seed in 0u64..1_000_000,
