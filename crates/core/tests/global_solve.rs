@@ -132,7 +132,7 @@ proptest! {
         let (Some(with), Some(without)) = (run(8), run(0)) else {
             return Ok(());
         };
-        let (a, b) = (with.global.unwrap(), without.global.unwrap());
+        let (a, b) = (with.global.clone().unwrap(), without.global.clone().unwrap());
         prop_assert!(a.final_cost <= b.final_cost, "{} > {}", a.final_cost, b.final_cost);
         prop_assert_eq!(a.hops == 0, a.final_cost == b.final_cost);
         for i in 0..n {
