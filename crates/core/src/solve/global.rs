@@ -99,6 +99,19 @@ pub struct GlobalOptions {
     /// without the sides, and keep the result if every certified side holds
     /// there and its cost is lower.
     pub mds_start: bool,
+    /// On networks of at most [`GlobalOptions::hop_max_nodes`] nodes,
+    /// after the starts: basin hops from this many nodes of largest
+    /// residual cost and the nodes of their references (each, with the
+    /// nodes placed from it, placed again on its certified side against
+    /// the solved rest, solved again, kept if the cost is lower;
+    /// docs/accuracy.md). 0: none.
+    pub hop_nodes: usize,
+    /// … trying, besides its placement from its certified base, at most
+    /// this many other local minima of each …
+    pub hop_starts: usize,
+    /// … on networks of at most this many nodes (each trial is a global
+    /// solve).
+    pub hop_max_nodes: usize,
 }
 
 impl Default for GlobalOptions {
@@ -115,6 +128,9 @@ impl Default for GlobalOptions {
             pcg_max_iterations: 100,
             second_start: true,
             mds_start: true,
+            hop_nodes: 8,
+            hop_starts: 3,
+            hop_max_nodes: 500,
         }
     }
 }
@@ -144,6 +160,9 @@ pub struct GlobalStats {
     pub not_rigid: Vec<NodeId>,
     /// Which start the kept result came from.
     pub start: Start,
+    /// Basin hops that lowered the cost ([`GlobalOptions::hop_nodes`]).
+    #[serde(default)]
+    pub hops: usize,
 }
 
 /// The starts of the global solve (each result keeps every certified side;
