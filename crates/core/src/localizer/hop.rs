@@ -211,6 +211,9 @@ fn minima(
     found.into_iter().take(count + 1).map(|(z, _)| z).collect()
 }
 
+/// A node's placed neighbours and their measured distances to it.
+type Anchors = Vec<(Point, f64)>;
+
 /// The bilateration of `v` on its certified base at `est`, its side and
 /// its placed neighbours.
 fn start_of(
@@ -218,7 +221,7 @@ fn start_of(
     est: &[Option<Point>],
     prov: &[Option<Provenance>],
     v: NodeId,
-) -> Option<(Point, Side, Vec<(Point, f64)>)> {
+) -> Option<(Point, Side, Anchors)> {
     let pv = prov[v]?;
     let side = certified_side(est, &pv)?;
     let [o, p, _] = pv.reference;

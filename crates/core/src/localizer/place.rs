@@ -99,7 +99,7 @@ pub(super) fn alternatives(
         let (x, y) = local_coordinates(dist(ca, cb), da, db);
         for mirror in [1.0, -1.0] {
             let z = place(ca, cb, mirror, x, y);
-            if !(z[0].is_finite() && z[1].is_finite()) || !start_ok(z) {
+            if !(z[0].is_finite() && z[1].is_finite() && start_ok(z)) {
                 continue;
             }
             let z = refine(z, anchors, o, p, side.side, iterations);
