@@ -145,20 +145,49 @@ pub fn side_holds_by(
     let (Some(oh), Some(ph), Some(qh), Some(zj)) = (get(o), get(p), get(q), get(j)) else {
         return false;
     };
-    let norm = |dx: f64, dy: f64| (dx * dx + dy * dy).sqrt();
-    let len = norm(ph[0] - oh[0], ph[1] - oh[1]);
+    let len = norm(oh, ph);
     if !(len > 0.0) {
         return false;
     }
-    let (sq, sj) = (orient(oh, ph, qh) / len, orient(oh, ph, zj) / len);
-    let scale = len + norm(qh[0] - oh[0], qh[1] - oh[1]) + norm(zj[0] - oh[0], zj[1] - oh[1]);
-    let margin = side_margin(scale);
+    let sq = orient(oh, ph, qh) / len;
     let want = if prov.verdict == Verdict::Same {
         1.0
     } else {
         -1.0
     };
-    sq.abs() >= margin && sj.abs() >= margin && sq.signum() * sj.signum() == want
+    sq.abs() >= side_margin(side_scale([oh, ph, qh], zj))
+        && on_side([oh, ph, qh], sq.signum() * want, zj)
+}
+
+/// The scale of [`side_margin`] for `z` against the reference ô, p̂, q̂:
+/// `|p̂ − ô| + |q̂ − ô| + |z − ô|`.
+fn side_scale([o, p, q]: [Point; 3], z: Point) -> f64 {
+    norm(o, p) + norm(q, o) + norm(z, o)
+}
+
+/// |a − b| by the square root (not `hypot`: [`side_holds`] runs for every
+/// node after every solve step).
+fn norm(a: Point, b: Point) -> f64 {
+    ((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1])).sqrt()
+}
+
+/// Whether `z` is on side `side` (+1: left of ô → p̂, −1: right) of line
+/// ô–p̂ by at least [`side_margin`] at the scale of the reference and `z`:
+/// the test [`side_holds`] applies to a placed node, for a point not yet
+/// placed.
+///
+/// ```
+/// use afala_core::estimate::on_side;
+/// let reference = [[0.0, 0.0], [10.0, 0.0], [5.0, 3.0]];
+/// assert!(on_side(reference, 1.0, [4.0, 2.0]));
+/// assert!(!on_side(reference, -1.0, [4.0, 2.0]));
+/// assert!(!on_side(reference, 1.0, [4.0, 0.0]));
+/// ```
+pub fn on_side(reference: [Point; 3], side: f64, z: Point) -> bool {
+    let [o, p, _] = reference;
+    let len = norm(o, p);
+    let s = if side < 0.0 { -1.0 } else { 1.0 };
+    len > 0.0 && s * orient(o, p, z) / len >= side_margin(side_scale(reference, z))
 }
 
 /// Least-squares refinement of `start` against measured distances to placed

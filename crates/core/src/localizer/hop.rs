@@ -25,7 +25,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::Localization;
-use super::place::{Side, alternatives, local_cost, refine_best};
+use super::place::{Side, alternatives, anchors_of, local_cost, refine_best};
 use crate::Verdict;
 use crate::estimate::{local_coordinates, place, refine, side_holds};
 use crate::network::{Network, NodeId};
@@ -51,16 +51,6 @@ fn certified_side(est: &[Option<Point>], prov: &Provenance) -> Option<Side> {
         reference: [oh, ph, qh],
         side,
     })
-}
-
-/// The placed neighbours of `i` at `est` with their measured distances.
-fn anchors_of(net: &Network, est: &[Option<Point>], i: NodeId, out: &mut Vec<(Point, f64)>) {
-    out.clear();
-    out.extend(
-        net.neighbors(i)
-            .iter()
-            .filter_map(|&(j, d)| est[j].map(|c| (c, d))),
-    );
 }
 
 /// Node `i`'s share of the least-squares cost at `est`.
@@ -228,7 +218,7 @@ fn start_of(
     let [oh, ph, _] = side.reference;
     let (x, y) = local_coordinates(dist(oh, ph), net.distance(o, v)?, net.distance(p, v)?);
     let mut anchors = Vec::new();
-    anchors_of(net, est, v, &mut anchors);
+    anchors_of(net, |j| est[j], v, &mut anchors);
     Some((place(oh, ph, side.side, x, y), side, anchors))
 }
 

@@ -21,7 +21,8 @@
 
 use super::run::Run;
 use crate::criterion::Criterion;
-use crate::estimate::{local_coordinates, place, refine, side_margin};
+use crate::estimate::{local_coordinates, on_side, place, refine, side_margin};
+use crate::network::{Network, NodeId};
 use crate::point::{Point, dist, orient};
 
 /// Σ (|z − c| − d)² over `anchors`.
@@ -49,11 +50,24 @@ impl Side {
     /// Whether `z` is on the side by the margin of
     /// [`side_holds`](crate::estimate::side_holds).
     fn holds(&self, z: Point) -> bool {
-        let [o, p, q] = self.reference;
-        let len = dist(o, p);
-        let s = if self.side < 0.0 { -1.0 } else { 1.0 };
-        len > 0.0 && s * orient(o, p, z) / len >= side_margin(len + dist(q, o) + dist(z, o))
+        on_side(self.reference, self.side, z)
     }
+}
+
+/// The placed neighbours of `i` (positions by `get`) with their measured
+/// distances: the anchors of its refinement.
+pub(super) fn anchors_of(
+    net: &Network,
+    get: impl Fn(NodeId) -> Option<Point>,
+    i: NodeId,
+    out: &mut Vec<(Point, f64)>,
+) {
+    out.clear();
+    out.extend(
+        net.neighbors(i)
+            .iter()
+            .filter_map(|&(j, d)| get(j).map(|c| (c, d))),
+    );
 }
 
 /// Refined starts from the `k` best-conditioned pairs of `anchors` (by the

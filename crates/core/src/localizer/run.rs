@@ -445,13 +445,7 @@ impl<'a, C: Criterion> Run<'a, C> {
     /// The placed neighbours of `i` with their measured distances: the
     /// anchors of its refinement.
     pub fn anchors_of(&self, i: NodeId, anchors: &mut Vec<(Point, f64)>) {
-        anchors.clear();
-        anchors.extend(
-            self.net
-                .neighbors(i)
-                .iter()
-                .filter_map(|&(j, d)| self.est(j).map(|c| (c, d))),
-        );
+        super::place::anchors_of(self.net, |j| self.est(j), i, anchors);
     }
 
     /// The estimate of `i` from a decided reference: bilateration placed on
