@@ -8,7 +8,7 @@ use afala_core::localizer::{Localization, Localizer, LocalizerOptions, Refinemen
 use afala_core::methods::{InitialTriangle, Point, TriangleChoice};
 use afala_core::network::{Edge, Network};
 use afala_core::point::orient;
-use afala_core::solve::global::{GlobalOptions, solve_global};
+use afala_core::solve::global::{Escalation, GlobalOptions, Start, solve_global};
 use proptest::prelude::*;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -127,6 +127,7 @@ proptest! {
         let run = |hops: usize| {
             let mut opts = LocalizerOptions::default();
             opts.global.hop_nodes = hops;
+            opts.global.escalation = Escalation::ALWAYS;
             Localizer::new(opts).localize(&net, initial).ok()
         };
         let (Some(with), Some(without)) = (run(8), run(0)) else {
@@ -137,6 +138,46 @@ proptest! {
         prop_assert_eq!(a.hops == 0, a.final_cost == b.final_cost);
         for i in 0..n {
             prop_assert!(side_holds(&with.estimates, i, with.provenance(i)), "node {i}");
+        }
+    }
+
+    /// The escalation only chooses between the first solve and the full
+    /// search: the default's result is bit for bit one of the two, the
+    /// search never costs more than the first solve, and every side holds
+    /// in all three.
+    #[test]
+    fn the_default_is_the_first_solve_or_the_full_search(
+        seed in 0u64..1_000_000,
+        n in 40usize..90,
+        r in 18.0f64..40.0,
+        eps in 0.0f64..2.0,
+    ) {
+        let (_, net) = scenario(n, r, eps, seed);
+        let initial = InitialTriangle::Choose { choice: TriangleChoice::Special, seed, range: None };
+        let run = |escalation: Escalation| {
+            let mut opts = LocalizerOptions::default();
+            opts.global.escalation = escalation;
+            Localizer::new(opts).localize(&net, initial).ok()
+        };
+        let (Some(first), Some(search), Some(default)) =
+            (run(Escalation::NEVER), run(Escalation::ALWAYS), run(Escalation::default()))
+        else {
+            return Ok(());
+        };
+        let cost = |l: &Localization| l.global.as_ref().unwrap().final_cost;
+        prop_assert!(cost(&search) <= cost(&first), "{} > {}", cost(&search), cost(&first));
+        prop_assert_eq!(first.global.as_ref().unwrap().start, Start::Local);
+        prop_assert!(
+            default.estimates == first.estimates || default.estimates == search.estimates,
+            "the default is neither"
+        );
+        let escalated = Escalation::default().wanted(&net, &first.estimates);
+        let expected = if escalated { &search } else { &first };
+        prop_assert_eq!(&default.estimates, &expected.estimates);
+        for l in [&first, &search, &default] {
+            for i in 0..n {
+                prop_assert!(side_holds(&l.estimates, i, l.provenance(i)), "node {i}");
+            }
         }
     }
 

@@ -261,43 +261,53 @@ impl<C: Criterion> Localizer<C> {
     ) -> Result<Localization, MethodError> {
         let tri = choose_triangle(net, initial)?;
         let placed = frame(net, tri).ok_or(MethodError::DegenerateTriangle(tri))?;
-        let mut out = self.run(net, tri, placed, true);
-        if self.options.refinement == Refinement::Global {
-            let mut stats = self.solve(net, &mut out);
-            let g = &self.options.global;
-            if net.len() <= g.resolve_max_nodes {
-                if g.second_start {
-                    // The incremental re-solves usually undo a fold early,
-                    // but can also lock one in; the same decisions refined
-                    // locally sometimes sit in the better basin
-                    // (docs/accuracy.md). Over the same placed nodes the two
-                    // costs sum the same links.
-                    let mut alt = self.run(net, tri, placed, false);
-                    let same_nodes = out
-                        .estimates
-                        .iter()
-                        .zip(&alt.estimates)
-                        .all(|(a, b)| a.is_some() == b.is_some());
-                    if same_nodes {
-                        let alt_stats = self.solve(net, &mut alt);
-                        if alt_stats.final_cost < stats.final_cost {
-                            out = alt;
-                            stats = GlobalStats {
-                                start: Start::Local,
-                                ..alt_stats
-                            };
-                        }
+        let g = &self.options.global;
+        if self.options.refinement != Refinement::Global {
+            return Ok(self.run(net, tri, placed, false));
+        }
+        if net.len() > g.resolve_max_nodes {
+            let mut out = self.run(net, tri, placed, true);
+            out.global = Some(self.solve(net, &mut out));
+            return Ok(out);
+        }
+        // Small networks: one solve from the decisions refined locally,
+        // and the costlier search only when that solve shows a layout the
+        // measurements exclude (docs/accuracy.md measures both).
+        let mut out = self.run(net, tri, placed, false);
+        let mut stats = GlobalStats {
+            start: Start::Local,
+            ..self.solve(net, &mut out)
+        };
+        if g.escalation.wanted(net, &out.estimates) {
+            if g.second_start {
+                // The incremental re-solves often undo a fold early, but
+                // can also lock one in (docs/accuracy.md). Over the same
+                // placed nodes the two costs sum the same links.
+                let mut alt = self.run(net, tri, placed, true);
+                let same_nodes = out
+                    .estimates
+                    .iter()
+                    .zip(&alt.estimates)
+                    .all(|(a, b)| a.is_some() == b.is_some());
+                if same_nodes {
+                    let alt_stats = self.solve(net, &mut alt);
+                    if alt_stats.final_cost < stats.final_cost {
+                        out = alt;
+                        stats = GlobalStats {
+                            start: Start::Incremental,
+                            ..alt_stats
+                        };
                     }
                 }
-                if g.mds_start {
-                    self.solve_from_mds(net, &mut out, &mut stats);
-                }
-                let (bases, iterations) =
-                    (self.options.placement_bases, self.options.refine_iterations);
-                hop::hop(net, &mut out, &mut stats, g, bases, iterations);
             }
-            out.global = Some(stats);
+            if g.mds_start {
+                self.solve_from_mds(net, &mut out, &mut stats);
+            }
+            let (bases, iterations) =
+                (self.options.placement_bases, self.options.refine_iterations);
+            hop::hop(net, &mut out, &mut stats, g, bases, iterations);
         }
+        out.global = Some(stats);
         Ok(out)
     }
 }

@@ -89,10 +89,11 @@ pub struct GlobalOptions {
     /// … or after this many iterations.
     pub pcg_max_iterations: usize,
     /// On networks of at most [`GlobalOptions::resolve_max_nodes`] nodes,
-    /// also localize without the incremental re-solves, solve from there,
-    /// and keep the lower-cost result when both placed the same nodes
-    /// ([`crate::localizer::Localizer::localize`]; it doubles the
-    /// localization's cost on those networks).
+    /// which are first localized without the incremental re-solves and
+    /// solved, when the [`GlobalOptions::escalation`] asks: also localize
+    /// with them, solve from there, and keep the lower-cost result when
+    /// both placed the same nodes
+    /// ([`crate::localizer::Localizer::localize`]).
     pub second_start: bool,
     /// On networks of at most [`GlobalOptions::resolve_max_nodes`] nodes,
     /// also solve from the MDS layout ([`crate::solve::mds`]), first
@@ -112,6 +113,93 @@ pub struct GlobalOptions {
     /// … on networks of at most this many nodes (each trial is a global
     /// solve).
     pub hop_max_nodes: usize,
+    /// When the costlier search of a network of at most
+    /// [`GlobalOptions::resolve_max_nodes`] nodes runs: its incremental
+    /// re-solves ([`GlobalOptions::second_start`]), the MDS start and the
+    /// hops.
+    pub escalation: Escalation,
+}
+
+/// When the localizer searches beyond its first solve (the solve from the
+/// decisions refined locally). Most networks are solved right by that one
+/// solve; the search pays where the network is sparse or the solve shows a
+/// layout the measurements exclude (docs/accuracy.md, "When to search
+/// further", measures the default). The search runs when, after the first
+/// solve ([`crate::solve::consistency::links_beyond`]):
+///
+/// * some link is outside its measured interval widened by
+///   [`Escalation::far`] half-widths on each side, or
+/// * more than [`Escalation::share`] of the links are outside it widened
+///   by [`Escalation::slack`] half-widths, or
+/// * the placed nodes have fewer than [`Escalation::sparse`] links each
+///   and some link is outside its interval: a sparse layout rests on few
+///   redundant links, and a wrong basin there can keep every link within
+///   a little of its interval; a layout within every interval is as good
+///   as the measurements tell.
+///
+/// ```
+/// use afala_core::solve::global::Escalation;
+/// assert!(Escalation::ALWAYS.sparse.is_infinite());
+/// assert_eq!(Escalation::default().far, 1.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Escalation {
+    /// Links between placed nodes per placed node below which a network is
+    /// sparse.
+    pub sparse: f64,
+    /// Half-widths of slack on each side of a link's interval for the
+    /// share test …
+    pub slack: f64,
+    /// … and the share of the links that may be beyond it.
+    pub share: f64,
+    /// Half-widths of slack no link may be beyond.
+    pub far: f64,
+}
+
+impl Default for Escalation {
+    fn default() -> Self {
+        Self {
+            sparse: 8.0,
+            slack: 0.5,
+            share: 0.005,
+            far: 1.0,
+        }
+    }
+}
+
+impl Escalation {
+    /// The search on every network.
+    pub const ALWAYS: Escalation = Escalation {
+        sparse: f64::INFINITY,
+        slack: 0.0,
+        share: 0.0,
+        far: 0.0,
+    };
+    /// The first solve only.
+    pub const NEVER: Escalation = Escalation {
+        sparse: 0.0,
+        slack: f64::INFINITY,
+        share: 1.0,
+        far: f64::INFINITY,
+    };
+
+    /// Whether the search goes on past the first solve `est`.
+    pub fn wanted(self, net: &Network, est: &[Option<Point>]) -> bool {
+        use crate::solve::consistency::links_beyond;
+        if self == Escalation::ALWAYS {
+            return true;
+        }
+        if self == Escalation::NEVER {
+            return false;
+        }
+        let placed = est.iter().filter(|z| z.is_some()).count();
+        let bare = links_beyond(net, est, 0.0);
+        let sparse = (bare.links as f64) < self.sparse * placed as f64;
+        (sparse && bare.beyond > 0)
+            || links_beyond(net, est, self.slack).share() > self.share
+            || links_beyond(net, est, self.far).beyond > 0
+    }
 }
 
 impl Default for GlobalOptions {
@@ -131,6 +219,7 @@ impl Default for GlobalOptions {
             hop_nodes: 8,
             hop_starts: 3,
             hop_max_nodes: 500,
+            escalation: Escalation::default(),
         }
     }
 }

@@ -4,6 +4,7 @@
 //! definite algebra both it and the Cramér–Rao bound ([`crate::crlb`]) use
 //! ([`sparse`]).
 
+pub mod consistency;
 pub mod global;
 pub mod mds;
 pub mod normal;

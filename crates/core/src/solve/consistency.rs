@@ -1,0 +1,88 @@
+//! Whether a layout is one the measurements allow: the links whose
+//! estimated length lies outside the measured interval (a reading ± ε, or
+//! the link's own bound), widened by a slack. A layout no bounded-error
+//! truth could have is the mark of a fold or a wrong basin; the localizer
+//! runs its costlier starts and hops only on such layouts
+//! ([`GlobalOptions::escalation`](crate::solve::global::GlobalOptions::escalation),
+//! docs/accuracy.md).
+//!
+//! ```
+//! use afala_core::network::{Edge, Network};
+//! use afala_core::solve::consistency::{Beyond, links_beyond};
+//! // Three links of a right triangle, read within ±0.1.
+//! let edges = [
+//!     Edge { a: 0, b: 1, distance: 3.0 },
+//!     Edge { a: 1, b: 2, distance: 4.05 },
+//!     Edge { a: 0, b: 2, distance: 5.0 },
+//! ];
+//! let net = Network::new(3, 0.1, &edges)?;
+//! let truth = [Some([0.0, 0.0]), Some([3.0, 0.0]), Some([3.0, 4.0])];
+//! assert_eq!(links_beyond(&net, &truth, 0.0), Beyond { links: 3, beyond: 0 });
+//! // Node 2 folded onto the other side of 0–1 keeps every length: no link shows it.
+//! let folded = [Some([0.0, 0.0]), Some([3.0, 0.0]), Some([3.0, -4.0])];
+//! assert_eq!(links_beyond(&net, &folded, 0.0).beyond, 0);
+//! // Node 2 pulled 1 unit off: two links beyond ±0.1, still within ±(1 + 10)·0.1.
+//! let off = [Some([0.0, 0.0]), Some([3.0, 0.0]), Some([3.0, 3.0])];
+//! assert_eq!(links_beyond(&net, &off, 0.0).beyond, 2);
+//! assert_eq!(links_beyond(&net, &off, 10.0).beyond, 0);
+//! // Only links between placed nodes count.
+//! let two = [Some([0.0, 0.0]), Some([3.0, 0.0]), None];
+//! assert_eq!(links_beyond(&net, &two, 0.0), Beyond { links: 1, beyond: 0 });
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+use crate::network::Network;
+use crate::point::{Point, dist};
+
+/// How many links between placed nodes there are, and how many of them
+/// are beyond their interval ([`links_beyond`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Beyond {
+    /// Links whose both ends are placed.
+    pub links: usize,
+    /// … of which this many are longer or shorter than their interval
+    /// allows.
+    pub beyond: usize,
+}
+
+impl Beyond {
+    /// The share of the links that are beyond (0 without links).
+    pub fn share(self) -> f64 {
+        if self.links == 0 {
+            0.0
+        } else {
+            self.beyond as f64 / self.links as f64
+        }
+    }
+}
+
+/// The links between placed nodes of `est`, and those whose length is
+/// outside their measured interval widened by `slack` half-widths on each
+/// side (and by 10⁻⁹ of the link's length, so that an exact network
+/// solved to rounding shows none). A link whose measurement cannot be read
+/// as an interval counts as beyond; a non-finite estimate does too.
+pub fn links_beyond(net: &Network, est: &[Option<Point>], slack: f64) -> Beyond {
+    let eps = Some(net.eps());
+    let mut out = Beyond::default();
+    for e in net.edges() {
+        let (Some(Some(a)), Some(Some(b))) = (est.get(e.a), est.get(e.b)) else {
+            continue;
+        };
+        out.links += 1;
+        let Some(band) = net.measurement(e.a, e.b).and_then(|m| m.band(eps).ok()) else {
+            out.beyond += 1;
+            continue;
+        };
+        // An infinite slack admits every length, even of a reading with ε = 0.
+        let widen = if slack == f64::INFINITY {
+            slack
+        } else {
+            slack * band.half_width() + 1e-9 * band.outer().max(1.0)
+        };
+        let length = dist(*a, *b);
+        if !(length >= band.inner() - widen && length <= band.outer() + widen) {
+            out.beyond += 1;
+        }
+    }
+    out
+}
