@@ -17,18 +17,28 @@
 //! (tolerance ε/N); `noaudit` (without the audit, for timing;
 //! every other variant runs it, [`LocalizerOptions::audit`]); `joint`
 //! (the joint criterion on, [`LocalizerOptions::joint`]), `jbudget-N` (N joint checks
-//! per node), `jw-N` (N joint neighbours per reference). For example
+//! per node), `jw-N` (N joint neighbours per reference); the estimation:
+//! `local` / `none` ([`Refinement`]), `nosecond`, `nomds`, `nohop`,
+//! `noresolve` (the global solve's extra starts, hops and incremental
+//! re-solves off, [`GlobalOptions`](afala_core::solve::global::GlobalOptions)),
+//! `always` / `never` (they run on every network / none), `gate-L-X-S-F`
+//! (they run when the placed nodes have fewer than L links each, more
+//! than a share S of the links is more than X half-widths outside its
+//! interval, or one is more than F, [`Escalation`]). For example
 //! `default slice-3+budget-1024 joint+noaudit`. `AFALA_PANELS=20,30`
-//! restricts the run to the panels r = 20 and r = 30. Results:
+//! restricts the run to the panels r = 20 and r = 30; `AFALA_SEED=S` takes
+//! the instances of sweep seed S (default 1, the sweep's). Results:
 //! docs/coverage.md.
 
 use std::time::Instant;
 
 use afala_core::criterion::Exact;
 use afala_core::localizer::UnlocalizedReason;
-use afala_core::localizer::{Localizer, LocalizerOptions};
+use afala_core::localizer::{Localizer, LocalizerOptions, Refinement};
 use afala_core::methods::TriangleChoice;
+use afala_core::solve::global::Escalation;
 use afala_geom::Tolerance;
+use afala_sim::accuracy::accuracy_with;
 use afala_sim::flip::flips;
 use afala_sim::instance::Instance;
 use afala_sim::seed::instance_seed;
@@ -59,6 +69,26 @@ fn variant(name: &str) -> (Exact, LocalizerOptions) {
             "joint" => o.joint.enabled = true,
             "jbudget" => o.joint.max_checks_per_node = count(),
             "jw" => o.joint.max_neighbors = count(),
+            "local" => o.refinement = Refinement::Local,
+            "none" => o.refinement = Refinement::None,
+            "nosecond" => o.global.second_start = false,
+            "nomds" => o.global.mds_start = false,
+            "nohop" => o.global.hop_nodes = 0,
+            "noresolve" => o.global.resolve_max_nodes = 0,
+            "always" => o.global.escalation = Escalation::ALWAYS,
+            "never" => o.global.escalation = Escalation::NEVER,
+            "gate" => {
+                let v: Vec<f64> = value
+                    .split('-')
+                    .map(|x| x.parse().expect("gate-SPARSE-SLACK-SHARE-FAR"))
+                    .collect();
+                o.global.escalation = Escalation {
+                    sparse: v[0],
+                    slack: v[1],
+                    share: v[2],
+                    far: v[3],
+                };
+            }
             _ => panic!("unknown variant part {part}"),
         }
     }
@@ -66,8 +96,10 @@ fn variant(name: &str) -> (Exact, LocalizerOptions) {
 }
 
 /// Sums over the instances of one point, per variant.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Default)]
 struct Sums {
+    /// RMS/CRLB after the rigid fit, per network where the bound exists.
+    ratios: Vec<f64>,
     localized: usize,
     nodes: usize,
     flips: usize,
@@ -101,6 +133,7 @@ fn main() {
             .collect();
         spec.points.retain(|p| keep.contains(&p.panel));
     }
+    let base: u64 = std::env::var("AFALA_SEED").map_or(1, |s| s.parse().expect("AFALA_SEED"));
     let start = Instant::now();
     let rows: Vec<Vec<Sums>> = on_threads(Some(threads), || {
         spec.points
@@ -109,7 +142,7 @@ fn main() {
                 (0..instances)
                     .into_par_iter()
                     .map(|k| {
-                        let seed = instance_seed(1, point.index as u64, k as u64);
+                        let seed = instance_seed(base, point.index as u64, k as u64);
                         let inst = Instance::generate(&point.config, seed).expect("instance");
                         let initial = inst.initial(TriangleChoice::Special, seed);
                         variants
@@ -121,6 +154,15 @@ fn main() {
                                     return Sums::default();
                                 };
                                 let seconds = t0.elapsed().as_secs_f64();
+                                let outcome = res.to_outcome();
+                                let acc = accuracy_with(
+                                    &inst.scenario.positions,
+                                    &inst.network,
+                                    &outcome,
+                                    &inst.noise(),
+                                    point.config.radius() / 2.0,
+                                    usize::MAX,
+                                );
                                 let too_few = res
                                     .unlocalized()
                                     .filter(|(_, r)| {
@@ -128,9 +170,10 @@ fn main() {
                                     })
                                     .count();
                                 Sums {
+                                    ratios: acc.ratio.into_iter().collect(),
                                     localized: res.localized(),
                                     nodes: res.estimates.len(),
-                                    flips: flips(&inst.scenario.positions, &res.to_outcome()).len(),
+                                    flips: flips(&inst.scenario.positions, &outcome).len(),
                                     checks: res.stats.checks,
                                     joint_checks: res.stats.joint_checks,
                                     skipped: res.stats.skipped_decidable.unwrap_or(0),
@@ -145,7 +188,7 @@ fn main() {
                     })
                     .reduce(
                         || vec![Sums::default(); variants.len()],
-                        |a, b| a.iter().zip(&b).map(|(x, y)| add(*x, *y)).collect(),
+                        |a, b| a.into_iter().zip(b).map(|(x, y)| add(x, y)).collect(),
                     )
             })
             .collect()
@@ -156,14 +199,20 @@ fn main() {
         start.elapsed().as_secs_f64()
     );
     println!(
-        "| panel | δ | variant | localized | flips | checks/net | joint/net | skipped decidable | over budget | too few / ambiguous | ms/net |"
+        "| panel | δ | variant | localized | flips | checks/net | joint/net | skipped decidable | over budget | too few / ambiguous | RMS/CRLB median / worst | ms/net |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
     for (point, sums) in spec.points.iter().zip(&rows) {
         for (name, s) in names.iter().zip(sums) {
             let runs = s.runs.max(1) as f64;
+            let mut r = s.ratios.clone();
+            r.sort_by(f64::total_cmp);
+            let (median, worst) = match r.len() {
+                0 => (f64::NAN, f64::NAN),
+                k => (r[k / 2], r[k - 1]),
+            };
             println!(
-                "| {} | {} | {name} | {:.4} | {} | {:.1} | {:.1} | {} | {} | {} / {} | {:.2} |",
+                "| {} | {} | {name} | {:.4} | {} | {:.1} | {:.1} | {} | {} | {} / {} | {median:.3} / {worst:.3} | {:.2} |",
                 point.panel,
                 point.x,
                 s.localized as f64 / s.nodes.max(1) as f64,
@@ -182,6 +231,7 @@ fn main() {
 
 fn add(a: Sums, b: Sums) -> Sums {
     Sums {
+        ratios: [a.ratios, b.ratios].concat(),
         localized: a.localized + b.localized,
         nodes: a.nodes + b.nodes,
         flips: a.flips + b.flips,
