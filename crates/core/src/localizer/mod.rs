@@ -23,6 +23,16 @@
 //!    the certified side of the moved node and of every node whose reference
 //!    contains it, so the estimated orientation products stay those the
 //!    verdicts certify.
+//! 5. With [`Refinement::Global`] (the default), the side-keeping global
+//!    solve ([`crate::solve::global`]). A network of at most
+//!    [`GlobalOptions::resolve_max_nodes`](crate::solve::global::GlobalOptions::resolve_max_nodes)
+//!    nodes is solved once from the local refinement; only where
+//!    [`GlobalOptions::escalation`](crate::solve::global::GlobalOptions::escalation)
+//!    asks (a sparse network, or links left outside their intervals) does
+//!    the search go on: the decisions again with incremental re-solves, the
+//!    MDS start, basin hops, the lowest cost kept (docs/accuracy.md).
+//!    Larger networks are re-solved incrementally while their first nodes
+//!    are placed, then solved once.
 //!
 //! # Work per node (design for large networks)
 //!
