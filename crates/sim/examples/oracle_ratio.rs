@@ -19,6 +19,7 @@
 //! the error bound at each solution.
 
 use afala_core::methods::{Outcome, Point, TriangleChoice};
+use afala_core::solve::consistency::links_beyond;
 use afala_core::solve::global::{GlobalOptions, solve_global};
 use afala_sim::accuracy::accuracy;
 use afala_sim::align::RigidMotion;
@@ -28,21 +29,18 @@ use afala_sim::seed::instance_seed;
 use afala_sim::sweep::{Figure, SweepSpec};
 
 /// The least-squares cost of `est` over the links between placed nodes,
-/// and how many of those links have a residual beyond the error bound
-/// (positions no bounded-error truth can have).
+/// and how many of those links are outside their measured interval
+/// (positions no bounded-error truth can have, [`links_beyond`]).
 fn cost_and_violations(inst: &Instance, est: &[Option<Point>]) -> (f64, usize) {
     let net = &inst.network;
-    let eps = net.eps();
-    let (mut cost, mut over) = (0.0, 0);
+    let mut cost = 0.0;
     for e in net.edges() {
         let (Some(a), Some(b)) = (est[e.a], est[e.b]) else {
             continue;
         };
-        let r = (a[0] - b[0]).hypot(a[1] - b[1]) - e.distance;
-        cost += r * r;
-        over += usize::from(r.abs() > eps);
+        cost += ((a[0] - b[0]).hypot(a[1] - b[1]) - e.distance).powi(2);
     }
-    (cost, over)
+    (cost, links_beyond(net, est, 0.0).beyond)
 }
 
 fn quantiles(mut v: Vec<f64>) -> (f64, f64) {
