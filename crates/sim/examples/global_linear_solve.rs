@@ -6,8 +6,12 @@
 //! one's time, iterations, cost and RMS error after the rigid fit.
 //!
 //! ```text
-//! cargo run --release -p afala-sim --example global_linear_solve -- NODES RADIUS DELTA SIDE SEED
+//! cargo run --release -p afala-sim --example global_linear_solve -- NODES RADIUS DELTA SIDE SEED [SOLVERS]
 //! ```
+//! SOLVERS (default `direct,iterative`) is a comma-separated list of
+//! `direct`, `iterative` and `iterative-LINKS-TOLERANCE` (the iterative
+//! solve with [`GlobalOptions::preconditioner_links`] = LINKS and
+//! [`GlobalOptions::pcg_tolerance`] = TOLERANCE).
 //! (docs/accuracy.md: the scaling network of 10⁵ nodes is
 //! `100000 30 0.2 2236.068 1`.)
 
@@ -59,11 +63,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "  RMS after the fit: {:.4}",
         rms(res.estimates.clone()).unwrap_or(f64::NAN)
     );
-    for (name, direct_max_nodes) in [("direct", usize::MAX), ("iterative", 0)] {
-        let options = GlobalOptions {
-            direct_max_nodes,
-            ..GlobalOptions::default()
-        };
+    let solvers = get(5, "direct,iterative");
+    for name in solvers.split(',') {
+        let mut options = GlobalOptions::default();
+        let parts: Vec<&str> = name.split('-').collect();
+        match parts.as_slice() {
+            ["direct"] => options.direct_max_nodes = usize::MAX,
+            ["iterative"] => options.direct_max_nodes = 0,
+            ["iterative", links, tolerance] => {
+                options.direct_max_nodes = 0;
+                options.preconditioner_links = links.parse()?;
+                options.pcg_tolerance = tolerance.parse()?;
+            }
+            _ => return Err(format!("unknown solver {name}").into()),
+        }
         let started = Instant::now();
         let (est, stats) = solve_global(
             &inst.network,

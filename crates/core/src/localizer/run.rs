@@ -35,6 +35,12 @@ pub(super) struct NodeState {
     /// Joint checks spent on it so far (against
     /// [`JointOptions::max_checks_per_node`](super::JointOptions::max_checks_per_node)).
     pub joint_checks: u32,
+    /// The clock and localized-neighbour count of its latest heap entry: a
+    /// second entry with both equal would be popped after it and skipped
+    /// as stale, so it is not pushed (a dense network's 2-hop
+    /// announcements would otherwise push each node once per common
+    /// localized neighbour).
+    pub queued: (u32, u32),
 }
 
 impl NodeState {
@@ -174,8 +180,14 @@ impl<'a, C: Criterion> Run<'a, C> {
 
     /// Queues `j` for a visit if it is waiting and has a base.
     fn queue(&mut self, j: NodeId) {
-        let node = &self.nodes[j];
-        if node.placed.is_none() && node.localized_neighbors >= 2 && node.last_visit < self.clock {
+        let node = &mut self.nodes[j];
+        let entry = (self.clock, node.localized_neighbors);
+        if node.placed.is_none()
+            && node.localized_neighbors >= 2
+            && node.last_visit < self.clock
+            && node.queued != entry
+        {
+            node.queued = entry;
             self.seq += 1;
             self.heap
                 .push((node.localized_neighbors, Reverse(self.seq), self.clock, j));
