@@ -25,6 +25,8 @@
 //! let off = [Some([0.0, 0.0]), Some([3.0, 0.0]), Some([3.0, 3.0])];
 //! assert_eq!(links_beyond(&net, &off, 0.0).beyond, 2);
 //! assert_eq!(links_beyond(&net, &off, 10.0).beyond, 0);
+//! // Slack −1: the readings themselves; the truth misses 1–2 by 0.05.
+//! assert_eq!(links_beyond(&net, &truth, -1.0).beyond, 1);
 //! // Only links between placed nodes count.
 //! let two = [Some([0.0, 0.0]), Some([3.0, 0.0]), None];
 //! assert_eq!(links_beyond(&net, &two, 0.0), Beyond { links: 1, beyond: 0 });
@@ -59,7 +61,8 @@ impl Beyond {
 /// The links between placed nodes of `est`, and those whose length is
 /// outside their measured interval widened by `slack` half-widths on each
 /// side (and by 10⁻⁹ of the link's length, so that an exact network
-/// solved to rounding shows none). A link whose measurement cannot be read
+/// solved to rounding shows none; a slack of −1 shrinks the interval to
+/// its midpoint, the estimate the solve fits). A link whose measurement cannot be read
 /// as an interval counts as beyond; a non-finite estimate does too.
 pub fn links_beyond(net: &Network, est: &[Option<Point>], slack: f64) -> Beyond {
     let eps = Some(net.eps());

@@ -132,10 +132,10 @@ pub struct GlobalOptions {
 /// * more than [`Escalation::share`] of the links are outside it widened
 ///   by [`Escalation::slack`] half-widths, or
 /// * the placed nodes have fewer than [`Escalation::sparse`] links each
-///   and some link is outside its interval: a sparse layout rests on few
-///   redundant links, and a wrong basin there can keep every link within
-///   a little of its interval; a layout within every interval is as good
-///   as the measurements tell.
+///   and the layout does not fit every measurement exactly (to 10⁻⁹ of
+///   it): a sparse layout rests on few redundant links, and a wrong basin
+///   there can keep every link within its interval; a layout that fits
+///   every measurement exactly (exact distances) cannot be improved.
 ///
 /// ```
 /// use afala_core::solve::global::Escalation;
@@ -160,7 +160,7 @@ pub struct Escalation {
 impl Default for Escalation {
     fn default() -> Self {
         Self {
-            sparse: 8.0,
+            sparse: 9.0,
             slack: 0.5,
             share: 0.005,
             far: 1.0,
@@ -194,9 +194,10 @@ impl Escalation {
             return false;
         }
         let placed = est.iter().filter(|z| z.is_some()).count();
-        let bare = links_beyond(net, est, 0.0);
-        let sparse = (bare.links as f64) < self.sparse * placed as f64;
-        (sparse && bare.beyond > 0)
+        // Slack −1 shrinks each interval to its estimate (± 10⁻⁹ of it).
+        let exact = links_beyond(net, est, -1.0);
+        let sparse = (exact.links as f64) < self.sparse * placed as f64;
+        (sparse && exact.beyond > 0)
             || links_beyond(net, est, self.slack).share() > self.share
             || links_beyond(net, est, self.far).beyond > 0
     }
