@@ -302,10 +302,18 @@ pub fn solve_global(
     for (k, &i) in ids.iter().enumerate() {
         index[i] = k;
     }
-    let links: Vec<(usize, usize, f64)> = net
-        .edges()
-        .filter(|e| e.a < n && e.b < n && index[e.a] != usize::MAX && index[e.b] != usize::MAX)
-        .map(|e| (index[e.a], index[e.b], e.distance))
+    // The links among the rigid nodes, in `Network::edges` order, read from
+    // their own rows: an incremental re-solve of the first placed nodes of
+    // a large network then costs their links, not the network's.
+    let links: Vec<(usize, usize, f64)> = ids
+        .iter()
+        .flat_map(|&a| {
+            let index = &index;
+            net.neighbors(a)
+                .iter()
+                .filter(move |&&(b, _)| a < b && b < n && index[b] != usize::MAX)
+                .map(move |&(b, d)| (index[a], index[b], d))
+        })
         .collect();
     let m = ids.len();
     stats.nodes = m;
