@@ -24,15 +24,14 @@
 //!    contains it, so the estimated orientation products stay those the
 //!    verdicts certify.
 //! 5. With [`Refinement::Global`] (the default), the side-keeping global
-//!    solve ([`crate::solve::global`]). A network of at most
-//!    [`GlobalOptions::resolve_max_nodes`](crate::solve::global::GlobalOptions::resolve_max_nodes)
-//!    nodes is solved once from the local refinement; only where
+//!    solve ([`crate::solve::global`]), once from the local refinement;
+//!    only where
 //!    [`GlobalOptions::escalation`](crate::solve::global::GlobalOptions::escalation)
 //!    asks (a sparse network, or links left outside their intervals) does
-//!    the search go on: the decisions again with incremental re-solves, the
-//!    MDS start, basin hops, the lowest cost kept (docs/accuracy.md).
-//!    Larger networks are re-solved incrementally while their first nodes
-//!    are placed, then solved once.
+//!    the search go on: the decisions again with incremental re-solves
+//!    (while the first 1,000 nodes are placed), and on networks of at most
+//!    1,000 / 500 nodes the MDS start and basin hops; the lowest cost is
+//!    kept (docs/accuracy.md).
 //!
 //! # Work per node (design for large networks)
 //!
@@ -275,14 +274,11 @@ impl<C: Criterion> Localizer<C> {
         if self.options.refinement != Refinement::Global {
             return Ok(self.run(net, tri, placed, false));
         }
-        if net.len() > g.resolve_max_nodes {
-            let mut out = self.run(net, tri, placed, true);
-            out.global = Some(self.solve(net, &mut out));
-            return Ok(out);
-        }
-        // Small networks: one solve from the decisions refined locally,
-        // and the costlier search only when that solve shows a layout the
-        // measurements exclude (docs/accuracy.md measures both).
+        // One solve from the decisions refined locally, and the costlier
+        // search only where the network is sparse or that solve shows a
+        // layout the measurements exclude (docs/accuracy.md measures
+        // both). On large networks the search is the second start alone:
+        // the MDS start and the hops stop at their own sizes.
         let mut out = self.run(net, tri, placed, false);
         let mut stats = GlobalStats {
             start: Start::Local,

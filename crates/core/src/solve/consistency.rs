@@ -62,29 +62,43 @@ impl Beyond {
 /// outside their measured interval widened by `slack` half-widths on each
 /// side (and by 10⁻⁹ of the link's length, so that an exact network
 /// solved to rounding shows none; a slack of −1 shrinks the interval to
-/// its midpoint, the estimate the solve fits). A link whose measurement cannot be read
-/// as an interval counts as beyond; a non-finite estimate does too.
+/// its midpoint, the estimate the solve fits). A link whose measurement
+/// cannot be read as an interval counts as beyond; a non-finite estimate
+/// does too.
 pub fn links_beyond(net: &Network, est: &[Option<Point>], slack: f64) -> Beyond {
+    links_beyond_each(net, est, [slack])[0]
+}
+
+/// [`links_beyond`] at several slacks in one pass over the links.
+pub fn links_beyond_each<const K: usize>(
+    net: &Network,
+    est: &[Option<Point>],
+    slacks: [f64; K],
+) -> [Beyond; K] {
     let eps = Some(net.eps());
-    let mut out = Beyond::default();
+    let mut out = [Beyond::default(); K];
     for e in net.edges() {
         let (Some(Some(a)), Some(Some(b))) = (est.get(e.a), est.get(e.b)) else {
             continue;
         };
-        out.links += 1;
-        let Some(band) = net.measurement(e.a, e.b).and_then(|m| m.band(eps).ok()) else {
-            out.beyond += 1;
-            continue;
-        };
-        // An infinite slack admits every length, even of a reading with ε = 0.
-        let widen = if slack == f64::INFINITY {
-            slack
-        } else {
-            slack * band.half_width() + 1e-9 * band.outer().max(1.0)
-        };
+        let band = net.measurement(e.a, e.b).and_then(|m| m.band(eps).ok());
         let length = dist(*a, *b);
-        if !(length >= band.inner() - widen && length <= band.outer() + widen) {
-            out.beyond += 1;
+        for (count, &slack) in out.iter_mut().zip(&slacks) {
+            count.links += 1;
+            let Some(band) = band else {
+                count.beyond += 1;
+                continue;
+            };
+            // An infinite slack admits every length, even of a reading
+            // with ε = 0.
+            let widen = if slack == f64::INFINITY {
+                slack
+            } else {
+                slack * band.half_width() + 1e-9 * band.outer().max(1.0)
+            };
+            if !(length >= band.inner() - widen && length <= band.outer() + widen) {
+                count.beyond += 1;
+            }
         }
     }
     out

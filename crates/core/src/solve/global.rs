@@ -88,9 +88,8 @@ pub struct GlobalOptions {
     pub pcg_tolerance: f64,
     /// … or after this many iterations.
     pub pcg_max_iterations: usize,
-    /// On networks of at most [`GlobalOptions::resolve_max_nodes`] nodes,
-    /// which are first localized without the incremental re-solves and
-    /// solved, when the [`GlobalOptions::escalation`] asks: also localize
+    /// Networks are first localized without the incremental re-solves and
+    /// solved; when the [`GlobalOptions::escalation`] asks: also localize
     /// with them, solve from there, and keep the lower-cost result when
     /// both placed the same nodes
     /// ([`crate::localizer::Localizer::localize`]).
@@ -113,10 +112,10 @@ pub struct GlobalOptions {
     /// … on networks of at most this many nodes (each trial is a global
     /// solve).
     pub hop_max_nodes: usize,
-    /// When the costlier search of a network of at most
-    /// [`GlobalOptions::resolve_max_nodes`] nodes runs: its incremental
-    /// re-solves ([`GlobalOptions::second_start`]), the MDS start and the
-    /// hops.
+    /// When the costlier search runs: the incremental re-solves
+    /// ([`GlobalOptions::second_start`]) and, on networks of at most
+    /// [`GlobalOptions::resolve_max_nodes`] and
+    /// [`GlobalOptions::hop_max_nodes`] nodes, the MDS start and the hops.
     pub escalation: Escalation,
 }
 
@@ -186,7 +185,7 @@ impl Escalation {
 
     /// Whether the search goes on past the first solve `est`.
     pub fn wanted(self, net: &Network, est: &[Option<Point>]) -> bool {
-        use crate::solve::consistency::links_beyond;
+        use crate::solve::consistency::links_beyond_each;
         if self == Escalation::ALWAYS {
             return true;
         }
@@ -195,11 +194,9 @@ impl Escalation {
         }
         let placed = est.iter().filter(|z| z.is_some()).count();
         // Slack −1 shrinks each interval to its estimate (± 10⁻⁹ of it).
-        let exact = links_beyond(net, est, -1.0);
+        let [exact, near, far] = links_beyond_each(net, est, [-1.0, self.slack, self.far]);
         let sparse = (exact.links as f64) < self.sparse * placed as f64;
-        (sparse && exact.beyond > 0)
-            || links_beyond(net, est, self.slack).share() > self.share
-            || links_beyond(net, est, self.far).beyond > 0
+        (sparse && exact.beyond > 0) || near.share() > self.share || far.beyond > 0
     }
 }
 
