@@ -39,21 +39,31 @@ fn scenario(n: usize, r: f64, eps: f64, seed: u64) -> (Vec<Point>, Network) {
     (truth, Network::new(n, eps, &edges).unwrap())
 }
 
-fn localize(net: &Network, mode: Refinement, seed: u64, iterative: bool) -> Option<Localization> {
-    let mut opts = LocalizerOptions {
-        refinement: mode,
-        ..LocalizerOptions::default()
-    };
-    if iterative {
-        // The linear solve of large networks, forced on small ones.
-        opts.global.direct_max_nodes = 0;
-    }
+/// Localizes `net` from its special triangle with the default options
+/// changed by `set`.
+fn localize_with(
+    net: &Network,
+    seed: u64,
+    set: impl FnOnce(&mut LocalizerOptions),
+) -> Option<Localization> {
+    let mut opts = LocalizerOptions::default();
+    set(&mut opts);
     let initial = InitialTriangle::Choose {
         choice: TriangleChoice::Special,
         seed,
         range: None,
     };
     Localizer::new(opts).localize(net, initial).ok()
+}
+
+fn localize(net: &Network, mode: Refinement, seed: u64, iterative: bool) -> Option<Localization> {
+    localize_with(net, seed, |opts| {
+        opts.refinement = mode;
+        if iterative {
+            // The linear solve of large networks, forced on small ones.
+            opts.global.direct_max_nodes = 0;
+        }
+    })
 }
 
 fn sign(x: f64) -> f64 {
@@ -123,12 +133,11 @@ proptest! {
         eps in 0.1f64..1.5,
     ) {
         let (_, net) = scenario(n, r, eps, seed);
-        let initial = InitialTriangle::Choose { choice: TriangleChoice::Special, seed, range: None };
         let run = |hops: usize| {
-            let mut opts = LocalizerOptions::default();
-            opts.global.hop_nodes = hops;
-            opts.global.escalation = Escalation::ALWAYS;
-            Localizer::new(opts).localize(&net, initial).ok()
+            localize_with(&net, seed, |opts| {
+                opts.global.hop_nodes = hops;
+                opts.global.escalation = Escalation::ALWAYS;
+            })
         };
         let (Some(with), Some(without)) = (run(8), run(0)) else {
             return Ok(());
@@ -153,11 +162,8 @@ proptest! {
         eps in 0.0f64..2.0,
     ) {
         let (_, net) = scenario(n, r, eps, seed);
-        let initial = InitialTriangle::Choose { choice: TriangleChoice::Special, seed, range: None };
         let run = |escalation: Escalation| {
-            let mut opts = LocalizerOptions::default();
-            opts.global.escalation = escalation;
-            Localizer::new(opts).localize(&net, initial).ok()
+            localize_with(&net, seed, |opts| opts.global.escalation = escalation)
         };
         let (Some(first), Some(search), Some(default)) =
             (run(Escalation::NEVER), run(Escalation::ALWAYS), run(Escalation::default()))

@@ -1,7 +1,7 @@
 //! What tells a first solve that needs the costlier search from one that
 //! does not: for every Fig. 6 network (n = 100, the sweep's instances),
 //! the links beyond their interval after the first solve (at slack 0, 0.5
-//! and 1 half-widths, [`links_beyond`]), the cost over the links, and the
+//! and 1 half-widths, [`links_beyond_each`](afala_core::solve::consistency::links_beyond_each)), the cost over the links, and the
 //! RMS/CRLB of the first solve and of the full search
 //! ([`Escalation::Always`]). One line per network where the search moved
 //! the ratio by more than 2 %, then a summary per point.
@@ -14,7 +14,7 @@
 
 use afala_core::localizer::{Localizer, LocalizerOptions};
 use afala_core::methods::TriangleChoice;
-use afala_core::solve::consistency::links_beyond;
+use afala_core::solve::consistency::{link_cost, links_beyond_each};
 use afala_core::solve::global::Escalation;
 use afala_sim::accuracy::accuracy_with;
 use afala_sim::instance::Instance;
@@ -70,34 +70,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 continue;
             };
             nets += 1;
-            let (mut links, mut cost) = (0usize, 0.0);
-            for e in net.edges() {
-                if let (Some(x), Some(y)) = (est[e.a], est[e.b]) {
-                    links += 1;
-                    cost += ((x[0] - y[0]).hypot(x[1] - y[1]) - e.distance).powi(2);
-                }
-            }
+            let [bare, near, far] = links_beyond_each(net, &est, [0.0, 0.5, 1.0]);
             let eps2 = net.eps().powi(2).max(f64::MIN_POSITIVE);
-            if (first - search).abs() > 0.02 * search {
-                helped += 1;
+            let moved = (first - search).abs() > 0.02 * search;
+            helped += usize::from(moved);
+            if moved || near.beyond > 0 {
                 println!(
-                    "{} {} {seed}: {} {} {} {links} {:.4} {first:.3} {search:.3}",
+                    "{}{} {} {seed}: {} {} {} {} {:.4} {first:.3} {search:.3}",
+                    if moved { "" } else { "  (same) " },
                     point.panel,
                     point.config.delta,
-                    links_beyond(net, &est, 0.0).beyond,
-                    links_beyond(net, &est, 0.5).beyond,
-                    links_beyond(net, &est, 1.0).beyond,
-                    cost / links.max(1) as f64 / eps2,
-                );
-            } else if links_beyond(net, &est, 0.5).beyond > 0 {
-                println!(
-                    "  (same) {} {} {seed}: {} {} {} {links} {:.4} {first:.3} {search:.3}",
-                    point.panel,
-                    point.config.delta,
-                    links_beyond(net, &est, 0.0).beyond,
-                    links_beyond(net, &est, 0.5).beyond,
-                    links_beyond(net, &est, 1.0).beyond,
-                    cost / links.max(1) as f64 / eps2,
+                    bare.beyond,
+                    near.beyond,
+                    far.beyond,
+                    bare.links,
+                    link_cost(net, &est) / bare.links.max(1) as f64 / eps2,
                 );
             }
         }

@@ -19,7 +19,7 @@
 //! the error bound at each solution.
 
 use afala_core::methods::{Outcome, Point, TriangleChoice};
-use afala_core::solve::consistency::links_beyond;
+use afala_core::solve::consistency::{link_cost, links_beyond};
 use afala_core::solve::global::{GlobalOptions, solve_global};
 use afala_sim::accuracy::accuracy;
 use afala_sim::align::RigidMotion;
@@ -33,14 +33,7 @@ use afala_sim::sweep::{Figure, SweepSpec};
 /// (positions no bounded-error truth can have, [`links_beyond`]).
 fn cost_and_violations(inst: &Instance, est: &[Option<Point>]) -> (f64, usize) {
     let net = &inst.network;
-    let mut cost = 0.0;
-    for e in net.edges() {
-        let (Some(a), Some(b)) = (est[e.a], est[e.b]) else {
-            continue;
-        };
-        cost += ((a[0] - b[0]).hypot(a[1] - b[1]) - e.distance).powi(2);
-    }
-    (cost, links_beyond(net, est, 0.0).beyond)
+    (link_cost(net, est), links_beyond(net, est, 0.0).beyond)
 }
 
 fn quantiles(mut v: Vec<f64>) -> (f64, f64) {

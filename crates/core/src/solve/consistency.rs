@@ -49,6 +49,12 @@ pub struct Beyond {
 
 impl Beyond {
     /// The share of the links that are beyond (0 without links).
+    ///
+    /// ```
+    /// use afala_core::solve::consistency::Beyond;
+    /// assert_eq!(Beyond { links: 4, beyond: 1 }.share(), 0.25);
+    /// assert_eq!(Beyond::default().share(), 0.0);
+    /// ```
     pub fn share(self) -> f64 {
         if self.links == 0 {
             0.0
@@ -70,6 +76,17 @@ pub fn links_beyond(net: &Network, est: &[Option<Point>], slack: f64) -> Beyond 
 }
 
 /// [`links_beyond`] at several slacks in one pass over the links.
+///
+/// ```
+/// use afala_core::network::{Edge, Network};
+/// use afala_core::solve::consistency::{links_beyond, links_beyond_each};
+/// let net = Network::new(2, 0.1, &[Edge { a: 0, b: 1, distance: 3.0 }])?;
+/// let est = [Some([0.0, 0.0]), Some([3.15, 0.0])];
+/// let [bare, wide] = links_beyond_each(&net, &est, [0.0, 1.0]);
+/// assert_eq!((bare.beyond, wide.beyond), (1, 0));
+/// assert_eq!(bare, links_beyond(&net, &est, 0.0));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn links_beyond_each<const K: usize>(
     net: &Network,
     est: &[Option<Point>],
@@ -102,4 +119,26 @@ pub fn links_beyond_each<const K: usize>(
         }
     }
     out
+}
+
+/// The least-squares cost of `est` over the links between placed nodes,
+/// Σ (|ẑ_a − ẑ_b| − d̂_ab)²: what the global solve minimizes
+/// ([`crate::solve::global::GlobalStats::final_cost`] over its rigid
+/// nodes), for any layout.
+///
+/// ```
+/// use afala_core::network::{Edge, Network};
+/// use afala_core::solve::consistency::link_cost;
+/// let net = Network::new(2, 0.1, &[Edge { a: 0, b: 1, distance: 3.0 }])?;
+/// assert_eq!(link_cost(&net, &[Some([0.0, 0.0]), Some([3.5, 0.0])]), 0.25);
+/// assert_eq!(link_cost(&net, &[Some([0.0, 0.0]), None]), 0.0);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn link_cost(net: &Network, est: &[Option<Point>]) -> f64 {
+    net.edges()
+        .filter_map(|e| match (est.get(e.a), est.get(e.b)) {
+            (Some(Some(a)), Some(Some(b))) => Some((dist(*a, *b) - e.distance).powi(2)),
+            _ => None,
+        })
+        .sum()
 }

@@ -184,6 +184,21 @@ impl Escalation {
     };
 
     /// Whether the search goes on past the first solve `est`.
+    ///
+    /// ```
+    /// use afala_core::network::{Edge, Network};
+    /// use afala_core::solve::global::Escalation;
+    /// let net = Network::new(2, 0.1, &[Edge { a: 0, b: 1, distance: 3.0 }])?;
+    /// let fits = [Some([0.0, 0.0]), Some([3.0, 0.0])];
+    /// let off = [Some([0.0, 0.0]), Some([3.5, 0.0])];
+    /// // Two nodes, one link: sparse, but an exact fit needs no search …
+    /// assert!(!Escalation::default().wanted(&net, &fits));
+    /// // … and a link 4 half-widths outside its interval does.
+    /// assert!(Escalation::default().wanted(&net, &off));
+    /// assert!(Escalation::ALWAYS.wanted(&net, &fits));
+    /// assert!(!Escalation::NEVER.wanted(&net, &off));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
     pub fn wanted(self, net: &Network, est: &[Option<Point>]) -> bool {
         use crate::solve::consistency::links_beyond_each;
         if self == Escalation::ALWAYS {
@@ -257,10 +272,11 @@ pub struct GlobalStats {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Start {
-    /// The localization with its incremental re-solves.
+    /// The localization with its incremental re-solves (the second start,
+    /// [`GlobalOptions::second_start`]).
     #[default]
     Incremental,
-    /// The same decisions refined locally ([`GlobalOptions::second_start`]).
+    /// The decisions refined locally: the first solve of every network.
     Local,
     /// Classical MDS of the shortest paths ([`GlobalOptions::mds_start`],
     /// [`crate::solve::mds`]).
