@@ -57,6 +57,11 @@ use crate::provenance::Provenance;
 use crate::solve::normal::NormalEquations;
 use crate::solve::rigidity::rigid_closure;
 
+/// Damping (relative to JᵀJ's diagonal) up to which an accepted full step
+/// counts as a Gauss–Newton step for the stopping rule
+/// ([`GlobalOptions::tolerance`]).
+const NEWTON_DAMPING: f64 = 1e-3;
+
 /// Tuning of the global solve.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -64,7 +69,14 @@ pub struct GlobalOptions {
     /// Levenberg–Marquardt iterations, at most.
     pub max_iterations: usize,
     /// Stop when an accepted step lowers the cost by less than this
-    /// fraction.
+    /// fraction, or after two Gauss–Newton steps (full length, damping at
+    /// most 10⁻³) whose gains, extrapolated geometrically, predict that
+    /// the next one would. The default, 10⁻⁷ of the cost, is far below
+    /// what the noise leaves: near the minimum a step's gain is the squared
+    /// error it removes in the metric of JᵀJ, and the estimate's own
+    /// statistical error there is ≈ σ² per unknown, so what is left is
+    /// ≲ 10⁻³ of the estimate's error on every network of the figures
+    /// (docs/accuracy.md).
     pub tolerance: f64,
     /// Halvings of a step that breaks a certified side before it is given
     /// up (and the damping raised).
@@ -219,7 +231,7 @@ impl Default for GlobalOptions {
     fn default() -> Self {
         Self {
             max_iterations: 30,
-            tolerance: 1e-9,
+            tolerance: 1e-7,
             max_halvings: 12,
             resolve_growth: 1.2,
             resolve_max_nodes: 1000,
@@ -370,6 +382,7 @@ pub fn solve_global(
         return (est, stats);
     }
     let mut lambda = 1e-6;
+    let mut last_newton_gain: Option<f64> = None;
     let mut grad = vec![0.0; 2 * m];
     let mut diag = vec![0.0; 2 * m];
     let mut dirs = vec![[0.0; 2]; links.len()];
@@ -443,15 +456,29 @@ pub fn solve_global(
                 Some((cand, fc)) => {
                     stats.accepted += 1;
                     let gain = f - fc;
+                    let newton = t == 1.0 && lambda <= NEWTON_DAMPING;
                     z = cand;
                     f = fc;
                     lambda = (lambda / 3.0).max(1e-12);
-                    if gain <= options.tolerance * f.max(f64::MIN_POSITIVE) {
+                    // Two Gauss–Newton steps in a row whose gains fall
+                    // predict the next gain geometrically: exactly under
+                    // linear convergence, from above under the faster
+                    // convergence near a minimum. A step of 10⁵ nodes costs
+                    // seconds; the one this skips would gain ≈ 10⁻¹¹ of the
+                    // cost there (docs/performance.md).
+                    let next = match last_newton_gain {
+                        Some(last) if newton && gain < last => gain * (gain / last),
+                        _ => f64::INFINITY,
+                    };
+                    last_newton_gain = newton.then_some(gain);
+                    let small = options.tolerance * f.max(f64::MIN_POSITIVE);
+                    if gain <= small || next <= small {
                         break 'outer;
                     }
                     continue 'outer;
                 }
                 None => {
+                    last_newton_gain = None;
                     for (k, &i) in ids.iter().enumerate() {
                         trial[i] = Some([z[2 * k], z[2 * k + 1]]);
                     }

@@ -97,7 +97,7 @@ impl NormalEquations {
         }
         entries.extend((0..2 * nodes).map(|v| (v, v)));
         Ok(Self {
-            pattern: SpdPattern::new(2 * nodes, &entries)?,
+            pattern: SpdPattern::new_blocked(2 * nodes, 2, &entries)?,
             kept,
             direct,
             tolerance: options.pcg_tolerance,
@@ -222,15 +222,35 @@ impl NormalEquations {
 /// Each node's `per_node` shortest links (by measured distance, ties by
 /// index), as indices into `links`, without repeats, in index order.
 fn shortest_links(nodes: usize, links: &[(usize, usize, f64)], per_node: usize) -> Vec<usize> {
-    let mut incident: Vec<Vec<usize>> = vec![Vec::new(); nodes];
-    for (k, &(a, b, _)) in links.iter().enumerate() {
-        incident[a].push(k);
-        incident[b].push(k);
+    // Incident links of each node, compressed: (distance, link) pairs.
+    let mut start = vec![0usize; nodes + 1];
+    for &(a, b, _) in links {
+        start[a + 1] += 1;
+        start[b + 1] += 1;
+    }
+    for v in 0..nodes {
+        start[v + 1] += start[v];
+    }
+    let mut next = start.clone();
+    let mut incident = vec![(0.0, 0usize); start[nodes]];
+    for (k, &(a, b, d)) in links.iter().enumerate() {
+        for v in [a, b] {
+            incident[next[v]] = (d, k);
+            next[v] += 1;
+        }
     }
     let mut keep = vec![false; links.len()];
-    for row in &mut incident {
-        row.sort_by(|&x, &y| links[x].2.total_cmp(&links[y].2).then(x.cmp(&y)));
-        for &k in row.iter().take(per_node) {
+    let by_length = |x: &(f64, usize), y: &(f64, usize)| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1));
+    for v in 0..nodes {
+        let row = &mut incident[start[v]..start[v + 1]];
+        let take = per_node.min(row.len());
+        if take == 0 {
+            continue;
+        }
+        if take < row.len() {
+            row.select_nth_unstable_by(take - 1, by_length);
+        }
+        for &(_, k) in &row[..take] {
             keep[k] = true;
         }
     }

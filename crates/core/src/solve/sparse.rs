@@ -46,6 +46,9 @@ pub enum SparseError {
     /// permuted matrix was not positive or lost all its digits.
     #[error("not positive definite (pivot {0})")]
     NotPositiveDefinite(usize),
+    /// The block size is 0 or does not divide the matrix's size.
+    #[error("a {0} x {0} matrix cannot be split into blocks of {1}")]
+    Blocks(usize, usize),
     /// `faer` could not allocate or analyse the pattern.
     #[error("sparse analysis failed: {0}")]
     Faer(String),
@@ -137,34 +140,86 @@ impl SpdPattern {
     /// [`SparseError::BadEntry`] for an entry outside the upper triangle;
     /// [`SparseError::Faer`] when the analysis fails (allocation).
     pub fn new(n: usize, entries: &[(usize, usize)]) -> Result<Self, SparseError> {
+        Self::new_blocked(n, 1, entries)
+    }
+
+    /// As [`SpdPattern::new`] for a matrix of `block` × `block` blocks
+    /// (unknowns `block·k .. block·k + block` belong to block k): the AMD
+    /// ordering is computed on the pattern of the blocks and each block's
+    /// unknowns stay together. The global solve's unknowns are the two
+    /// coordinates of each node, so its ordering analyses a pattern a
+    /// quarter the size (docs/performance.md).
+    ///
+    /// ```
+    /// use afala_core::solve::sparse::SpdPattern;
+    /// // Two 2 × 2 blocks: [[4, 1, 1, 0], [1, 3, 0, 1], [1, 0, 5, 0], [0, 1, 0, 6]].
+    /// let entries = [(0, 0), (0, 1), (1, 1), (0, 2), (1, 3), (2, 2), (3, 3)];
+    /// let values = [4.0, 1.0, 3.0, 1.0, 1.0, 5.0, 6.0];
+    /// let factor = SpdPattern::new_blocked(4, 2, &entries)?.factor(&values)?;
+    /// let mut x = vec![1.0, 0.0, 0.0, 0.0];
+    /// factor.solve_in_place(&mut x);
+    /// assert!((4.0 * x[0] + x[1] + x[2] - 1.0).abs() < 1e-12);
+    /// assert!((x[0] + 5.0 * x[2]).abs() < 1e-12);
+    /// assert!(SpdPattern::new_blocked(3, 2, &[]).is_err());
+    /// # Ok::<(), afala_core::solve::sparse::SparseError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`SpdPattern::new`]; [`SparseError::Blocks`] when `block` is 0
+    /// or does not divide `n`.
+    pub fn new_blocked(
+        n: usize,
+        block: usize,
+        entries: &[(usize, usize)],
+    ) -> Result<Self, SparseError> {
+        if block == 0 || !n.is_multiple_of(block) {
+            return Err(SparseError::Blocks(n, block));
+        }
         if let Some(&(r, c)) = entries.iter().find(|&&(r, c)| r > c || c >= n) {
             return Err(SparseError::BadEntry(r, c, n));
         }
+        let blocks = n / block;
         // Every diagonal entry is present (the factor needs it).
-        let mut all: Vec<(usize, usize)> = entries.to_vec();
-        all.extend((0..n).map(|i| (i, i)));
-        let (cp, ri) = compress(n, all.iter().copied());
+        let (cp, ri) = compress(
+            blocks,
+            entries
+                .iter()
+                .map(|&(r, c)| (r / block, c / block))
+                .chain((0..blocks).map(|k| (k, k))),
+        );
         let nnz = ri.len();
-        let mut perm = vec![0usize; n];
-        let mut perm_inv = vec![0usize; n];
+        let mut block_perm = vec![0usize; blocks];
+        let mut block_perm_inv = vec![0usize; blocks];
         {
-            let sym = SymbolicSparseColMatRef::new_checked(n, n, &cp, None, &ri);
+            let sym = SymbolicSparseColMatRef::new_checked(blocks, blocks, &cp, None, &ri);
             let mut mem =
-                MemBuffer::try_new(amd::order_scratch::<usize>(n, nnz)).map_err(faer_err)?;
+                MemBuffer::try_new(amd::order_scratch::<usize>(blocks, nnz)).map_err(faer_err)?;
             amd::order(
-                &mut perm,
-                &mut perm_inv,
+                &mut block_perm,
+                &mut block_perm_inv,
                 sym,
                 amd::Control::default(),
                 MemStack::new(&mut mem),
             )
             .map_err(faer_err)?;
         }
+        let perm: Vec<usize> = (0..n)
+            .map(|v| block * block_perm[v / block] + v % block)
+            .collect();
+        let perm_inv: Vec<usize> = (0..n)
+            .map(|v| block * block_perm_inv[v / block] + v % block)
+            .collect();
         let up = |r: usize, c: usize| {
             let (a, b) = (perm_inv[r], perm_inv[c]);
             (a.min(b), a.max(b))
         };
-        let (col_ptr, row_idx) = compress(n, all.iter().map(|&(r, c)| up(r, c)));
+        let (col_ptr, row_idx) = compress(
+            n,
+            entries
+                .iter()
+                .map(|&(r, c)| up(r, c))
+                .chain((0..n).map(|i| (i, i))),
+        );
         let slot = entries
             .iter()
             .map(|&(r, c)| {
@@ -435,19 +490,42 @@ impl SelectedInverse<'_> {
     }
 }
 
-/// Compressed columns of a set of (row, col) pairs: sorted, deduplicated.
+/// Compressed columns of a set of (row, col) pairs, `col < n`: rows sorted
+/// and deduplicated within each column. Bucketed by column first, so only
+/// each column's few rows are sorted.
 fn compress(n: usize, pairs: impl Iterator<Item = (usize, usize)>) -> (Vec<usize>, Vec<usize>) {
-    let mut v: Vec<(usize, usize)> = pairs.map(|(r, c)| (c, r)).collect();
-    v.sort_unstable();
-    v.dedup();
+    let pairs: Vec<(usize, usize)> = pairs.collect();
     let mut col_ptr = vec![0usize; n + 1];
-    for &(c, _) in &v {
+    for &(_, c) in &pairs {
         col_ptr[c + 1] += 1;
     }
     for c in 0..n {
         col_ptr[c + 1] += col_ptr[c];
     }
-    (col_ptr, v.into_iter().map(|(_, r)| r).collect())
+    let mut next = col_ptr.clone();
+    let mut rows = vec![0usize; pairs.len()];
+    for &(r, c) in &pairs {
+        rows[next[c]] = r;
+        next[c] += 1;
+    }
+    // Sort and deduplicate each column, compacting in place.
+    let mut out = 0;
+    let mut start = 0;
+    for c in 0..n {
+        let end = col_ptr[c + 1];
+        rows[start..end].sort_unstable();
+        let first = out;
+        for k in start..end {
+            if out == first || rows[out - 1] != rows[k] {
+                rows[out] = rows[k];
+                out += 1;
+            }
+        }
+        start = end;
+        col_ptr[c + 1] = out;
+    }
+    rows.truncate(out);
+    (col_ptr, rows)
 }
 
 #[cfg(test)]
@@ -514,6 +592,21 @@ mod tests {
             for (p, q) in x.iter().zip(&x2) {
                 assert!((p - q).abs() < 1e-10, "{p} {q}");
             }
+            // The same matrix ordered by blocks: n = 5 + 4·seed is odd, so
+            // blocks of 1, and of 3 or 5 where they divide it.
+            for block in [1, 3, 5].into_iter().filter(|k| n % k == 0) {
+                let mut x3 = b.clone();
+                let blocked = SpdPattern::new_blocked(n, block, &e).unwrap();
+                blocked.solve(&v, &mut x3).unwrap();
+                let fb = blocked.factor(&v).unwrap();
+                let zb = fb.selected_inverse();
+                for (p, q) in x.iter().zip(&x3) {
+                    assert!((p - q).abs() < 1e-10, "block {block}: {p} {q}");
+                }
+                for &(i, j) in &e {
+                    assert!((zb.get(i, j).unwrap() - inv[(i, j)]).abs() < 1e-12);
+                }
+            }
             let r = &dense * nalgebra::DVector::from_vec(x) - nalgebra::DVector::from_vec(b);
             assert!(r.norm() < 1e-10);
         }
@@ -521,6 +614,11 @@ mod tests {
 
     #[test]
     fn singular_and_bad_input_are_errors() {
+        assert_eq!(
+            SpdPattern::new_blocked(4, 3, &[]).unwrap_err(),
+            SparseError::Blocks(4, 3)
+        );
+        assert!(SpdPattern::new_blocked(4, 0, &[]).is_err());
         // [[1, 1], [1, 1]] is singular.
         let p = SpdPattern::new(2, &[(0, 0), (0, 1), (1, 1)]).unwrap();
         assert!(matches!(
