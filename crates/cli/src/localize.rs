@@ -65,6 +65,13 @@ pub struct Args {
     /// ambiguous (decisions by it carry theorem 3 and the neighbour used).
     #[arg(long)]
     pub joint: bool,
+    /// Initial triangles `afala` tries, at most, when a run from the
+    /// rule's triangle leaves nodes unlocalized: each further one among
+    /// nodes no run localized; the run localizing the most is kept (1: the
+    /// paper's single triangle; docs/coverage.md).
+    #[arg(long, value_name = "N", default_value_t = LocalizerOptions::default().initial_triangles as u64,
+          value_parser = clap::value_parser!(u64).range(1..))]
+    pub initial_triangles: u64,
 }
 
 impl Args {
@@ -108,6 +115,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
             enabled: args.joint,
             ..JointOptions::default()
         },
+        initial_triangles: args.initial_triangles as usize,
         ..LocalizerOptions::default()
     };
     let result = Localizer::new(options)

@@ -27,6 +27,7 @@ use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use afala_core::localizer::LocalizerOptions;
 use afala_core::methods::TriangleChoice;
 use afala_core::network::NodeId;
 use afala_sim::methods::MethodKind;
@@ -80,6 +81,13 @@ pub struct Args {
     /// `afala`'s estimation after the certified decisions.
     #[arg(long, value_enum, default_value = "global")]
     pub refine: RefineArg,
+    /// Initial triangles `afala` tries, at most, when a run from the
+    /// rule's triangle leaves nodes unlocalized: each further one among
+    /// nodes no run localized; the run localizing the most is kept (1: the
+    /// paper's single triangle; docs/coverage.md).
+    #[arg(long, value_name = "N", default_value_t = LocalizerOptions::default().initial_triangles as u64,
+          value_parser = clap::value_parser!(u64).range(1..))]
+    pub initial_triangles: u64,
     /// Compute the Cramér–Rao bound only up to this many rigid nodes (it
     /// costs far more than the localization at large n).
     #[arg(long, value_name = "N", default_value_t = afala_sim::instance::DEFAULT_CRLB_MAX_NODES)]
@@ -130,6 +138,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         seed: args.seed,
         side: args.side,
         refine: args.refine.mode(),
+        initial_triangles: args.initial_triangles as usize,
         crlb_max_nodes: args.crlb_max_nodes,
         radius_min: args.radius_min,
         ranging: Ranging {

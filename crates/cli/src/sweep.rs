@@ -19,6 +19,7 @@ use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
+use afala_core::localizer::LocalizerOptions;
 use afala_sim::methods::MethodKind;
 use afala_sim::sweep::{self, Figure, Partial, Row, Shard, SweepSpec};
 
@@ -66,6 +67,13 @@ pub struct Args {
     /// ambiguous (docs/coverage.md "Joint criterion").
     #[arg(long)]
     pub joint: bool,
+    /// Initial triangles `afala` tries, at most, when a run from the
+    /// rule's triangle leaves nodes unlocalized: each further one among
+    /// nodes no run localized; the run localizing the most is kept (1: the
+    /// paper's single triangle; docs/coverage.md).
+    #[arg(long, value_name = "N", default_value_t = LocalizerOptions::default().initial_triangles as u64,
+          value_parser = clap::value_parser!(u64).range(1..))]
+    pub initial_triangles: u64,
 }
 
 /// Subcommands of `afala sweep`.
@@ -123,6 +131,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
     let mut spec = SweepSpec::paper(figure);
     spec.refinement = args.refine.mode();
     spec.joint = args.joint;
+    spec.initial_triangles = args.initial_triangles as usize;
     let methods = if args.methods.is_empty() {
         MethodKind::ALL.to_vec()
     } else {

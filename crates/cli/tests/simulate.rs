@@ -122,6 +122,64 @@ fn simulate_refuses_bad_input() {
     assert!(!out.status.success());
 }
 
+/// `--initial-triangles`: recorded, at least 1, and on a network where the
+/// paper's triangle stalls (7 of 100 nodes) further triangles localize
+/// more, still without a flip.
+#[test]
+fn simulate_tries_further_initial_triangles() {
+    let run = |k: &str| {
+        let out = afala()
+            .args([
+                "simulate",
+                "--nodes",
+                "100",
+                "--radius",
+                "20",
+                "--delta",
+                "3",
+                "--seed",
+                "1",
+                "--initial-triangles",
+                k,
+            ])
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
+    };
+    let (one, eight) = (run("1"), run("8"));
+    assert_eq!(one["params"]["initial_triangles"], 1);
+    assert_eq!(eight["params"]["initial_triangles"], 8);
+    let localized = |v: &serde_json::Value| v["metrics"]["localized"].as_u64().unwrap();
+    assert!(
+        localized(&eight) > localized(&one),
+        "{} vs {}",
+        localized(&eight),
+        localized(&one)
+    );
+    assert_eq!(eight["metrics"]["flips"], 0);
+    let out = afala()
+        .args([
+            "simulate",
+            "--nodes",
+            "10",
+            "--radius",
+            "30",
+            "--delta",
+            "0.2",
+            "--initial-triangles",
+            "0",
+        ])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--initial-triangles"));
+}
+
 /// A CI-sized Fig. 6: two instances per point, every method.
 #[test]
 fn sweep_ci_sized_fig6() {

@@ -181,45 +181,59 @@ pub fn choose_triangle(
             check_given(net, t)?;
             Ok(t)
         }
-        InitialTriangle::Choose {
-            choice,
-            seed,
-            range,
-        } => {
-            let mut rng = ChaCha8Rng::seed_from_u64(seed);
-            let special_min = match choice {
-                TriangleChoice::Special => {
-                    let r = match range {
-                        Some(r) if r.is_finite() && r > 0.0 => r,
-                        Some(_) => return Err(MethodError::NoTriangle(choice)),
-                        None => net.max_distance().unwrap_or(0.0),
-                    };
-                    Some(0.8 * r)
-                }
-                TriangleChoice::Random => None,
-            };
-            let mut chosen: Option<[NodeId; 3]> = None;
-            let mut count: u64 = 0;
-            for_each_triangle(net, |a, b, c, ab, ac, bc| {
-                if let Some(min) = special_min
-                    && !(ab > min && ac > min && bc > min && acute(ab, ac, bc))
-                {
-                    return;
-                }
-                let t = oriented(a, b, c, ab, ac, bc);
-                if frame(net, t).is_none() {
-                    return;
-                }
-                // Reservoir sampling: the k-th qualifying triangle replaces
-                // the current choice with probability 1/k.
-                count += 1;
-                if count == 1 || rng.random_range(0..count) == 0 {
-                    chosen = Some(t);
-                }
-            });
-            chosen.ok_or(MethodError::NoTriangle(choice))
-        }
+        InitialTriangle::Choose { .. } => choose_among(net, initial, None),
     }
+}
+
+/// The rule's choice among the triangles all of whose nodes are `allowed`
+/// (every triangle when `None`); a given triangle is returned checked, as
+/// by [`choose_triangle`]. What the localizer's further initial triangles
+/// are drawn by ([`LocalizerOptions::initial_triangles`](crate::localizer::LocalizerOptions::initial_triangles)).
+pub(crate) fn choose_among(
+    net: &Network,
+    initial: InitialTriangle,
+    allowed: Option<&[bool]>,
+) -> Result<[NodeId; 3], MethodError> {
+    let InitialTriangle::Choose {
+        choice,
+        seed,
+        range,
+    } = initial
+    else {
+        return choose_triangle(net, initial);
+    };
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let special_min = match choice {
+        TriangleChoice::Special => {
+            let r = match range {
+                Some(r) if r.is_finite() && r > 0.0 => r,
+                Some(_) => return Err(MethodError::NoTriangle(choice)),
+                None => net.max_distance().unwrap_or(0.0),
+            };
+            Some(0.8 * r)
+        }
+        TriangleChoice::Random => None,
+    };
+    let mut chosen: Option<[NodeId; 3]> = None;
+    let mut count: u64 = 0;
+    for_each_triangle(net, allowed, |a, b, c, ab, ac, bc| {
+        if let Some(min) = special_min
+            && !(ab > min && ac > min && bc > min && acute(ab, ac, bc))
+        {
+            return;
+        }
+        let t = oriented(a, b, c, ab, ac, bc);
+        if frame(net, t).is_none() {
+            return;
+        }
+        // Reservoir sampling: the k-th qualifying triangle replaces the
+        // current choice with probability 1/k.
+        count += 1;
+        if count == 1 || rng.random_range(0..count) == 0 {
+            chosen = Some(t);
+        }
+    });
+    chosen.ok_or(MethodError::NoTriangle(choice))
 }
 
 /// Estimates of the initial triangle in its own frame: `o = (0, 0)`,
@@ -292,21 +306,29 @@ fn oriented(a: NodeId, b: NodeId, c: NodeId, ab: f64, ac: f64, bc: f64) -> [Node
 }
 
 /// Calls `f(a, b, c, d_ab, d_ac, d_bc)` for every triangle `a < b < c` of
-/// mutually adjacent nodes, in lexicographic order.
-pub(crate) fn for_each_triangle(
+/// mutually adjacent nodes that are all `allowed` (all nodes when `None`),
+/// in lexicographic order; rows of nodes not allowed are skipped.
+fn for_each_triangle(
     net: &Network,
+    allowed: Option<&[bool]>,
     mut f: impl FnMut(NodeId, NodeId, NodeId, f64, f64, f64),
 ) {
-    for a in 0..net.len() {
+    let ok = |v: NodeId| allowed.is_none_or(|a| a.get(v).copied().unwrap_or(false));
+    for a in (0..net.len()).filter(|&a| ok(a)) {
         let na = net.neighbors(a);
         let start = na.partition_point(|&(v, _)| v <= a);
         for (k, &(b, ab)) in na[start..].iter().enumerate() {
+            if !ok(b) {
+                continue;
+            }
             // Common neighbours c > b of a and b: merge the tails.
             let ta = &na[start + k + 1..];
             let nb = net.neighbors(b);
             let tb = &nb[nb.partition_point(|&(v, _)| v <= b)..];
             for (c, ac, bc) in crate::network::common(ta, tb) {
-                f(a, b, c, ab, ac, bc);
+                if ok(c) {
+                    f(a, b, c, ab, ac, bc);
+                }
             }
         }
     }
@@ -351,8 +373,32 @@ mod tests {
     #[test]
     fn enumerates_each_triangle_once() {
         let mut seen = Vec::new();
-        for_each_triangle(&square(), |a, b, c, _, _, _| seen.push([a, b, c]));
+        for_each_triangle(&square(), None, |a, b, c, _, _, _| seen.push([a, b, c]));
         assert_eq!(seen, vec![[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]]);
+        // Only the triangles of allowed nodes, and a drawn one among them.
+        let allowed = [false, true, true, true];
+        seen.clear();
+        for_each_triangle(&square(), Some(&allowed), |a, b, c, _, _, _| {
+            seen.push([a, b, c])
+        });
+        assert_eq!(seen, vec![[1, 2, 3]]);
+        for s in 0..8 {
+            let t = choose_among(
+                &square(),
+                choose(TriangleChoice::Random, s, None),
+                Some(&allowed),
+            );
+            assert!(t.unwrap().iter().all(|&v| v != 0));
+        }
+        let none = [true, true, false, false];
+        assert_eq!(
+            choose_among(
+                &square(),
+                choose(TriangleChoice::Random, 0, None),
+                Some(&none)
+            ),
+            Err(MethodError::NoTriangle(TriangleChoice::Random))
+        );
     }
 
     #[test]

@@ -560,3 +560,58 @@ fn ranges_are_validated_by_name() {
     assert_eq!(net.range(1), Some(7.0));
     assert_eq!(net.to_spec(), spec);
 }
+
+/// Further initial triangles (`LocalizerOptions::initial_triangles`): the
+/// kept run localizes at least as many nodes as the rule's first triangle,
+/// is the first run itself when no further one was tried, keeps the
+/// promise (no flip, every provenance re-checks against the network), and
+/// on sparse, noisy networks where the first triangle stalls some network
+/// gains. A given triangle is never replaced.
+#[test]
+fn further_initial_triangles_localize_more_and_never_flip() {
+    let (mut gained, mut tried) = (0, 0);
+    for seed in 0..24u64 {
+        let (truth, net) = random_network(100, 20.0, 3.0, ErrorModel::ClippedNormal, seed);
+        let bb = BiBoundary::new(&net);
+        let with = |k: usize| {
+            Localizer::new(LocalizerOptions {
+                initial_triangles: k,
+                ..LocalizerOptions::default()
+            })
+        };
+        let Ok(one) = with(1).localize(&net, special(seed, 20.0)) else {
+            continue;
+        };
+        let many = with(8).localize(&net, special(seed, 20.0)).unwrap();
+        assert_eq!(one.stats.further_triangles, 0);
+        assert!(many.localized() >= one.localized(), "seed {seed}");
+        if many.stats.further_triangles == 0 {
+            assert_eq!(many.estimates, one.estimates, "seed {seed}");
+            assert_eq!(
+                one.localized(),
+                net.len(),
+                "only a complete run stops the tries"
+            );
+        } else {
+            tried += 1;
+        }
+        if many.localized() > one.localized() {
+            gained += 1;
+            assert_ne!(many.initial, one.initial, "seed {seed}");
+        }
+        let flipped = flips(&truth, &many);
+        assert!(flipped.is_empty(), "seed {seed}: flipped {flipped:?}");
+        for i in 0..net.len() {
+            if let Some(p) = many.provenance(i) {
+                assert!(p.matches_network(&net, &bb, i), "seed {seed} node {i}");
+                assert!(p.recheck().unwrap(), "seed {seed} node {i}: {p:?}");
+            }
+        }
+        let given = InitialTriangle::Given(one.initial);
+        let fixed = with(8).localize(&net, given).unwrap();
+        assert_eq!(fixed.stats.further_triangles, 0);
+        assert_eq!(fixed.initial, one.initial);
+    }
+    assert!(tried >= 10, "{tried} networks tried further triangles");
+    assert!(gained >= 3, "{gained} networks gained");
+}

@@ -166,6 +166,8 @@ fn initial_triangle(
 /// `refine`: "global" (default; also True), "local" or "none" (also False),
 /// as the CLI's `--refine`. `joint`: run the joint criterion where the
 /// single checks leave a node ambiguous, as the CLI's `--joint`.
+/// `initial_triangles`: at most this many initial triangles of the rule
+/// when nodes are left unlocalized, as the CLI's `--initial-triangles`.
 ///
 /// `input` is recorded as `params.input` (the CLI records its `--input`
 /// path there; default "<numpy>", or "<network>" for a dict). Raises
@@ -181,7 +183,7 @@ fn initial_triangle(
 #[pyfunction]
 #[pyo3(signature = (n, edges=None, distances=None, eps=None, *, e_max=None, d_max=None,
                     bounds=None, ranges=None, triangle=None, seed=0, range=None, refine=None,
-                    joint=false, input=None))]
+                    joint=false, initial_triangles=None, input=None))]
 #[allow(clippy::too_many_arguments)] // mirrors the Python keyword arguments
 pub fn localize(
     py: Python<'_>,
@@ -198,6 +200,7 @@ pub fn localize(
     range: Option<f64>,
     refine: Option<&Bound<'_, PyAny>>,
     joint: bool,
+    initial_triangles: Option<usize>,
     input: Option<String>,
 ) -> PyResult<Localization> {
     let given = |o: Option<&Bound<'_, PyAny>>| o.is_some_and(|o| !o.is_none());
@@ -260,6 +263,7 @@ pub fn localize(
             enabled: joint,
             ..JointOptions::default()
         },
+        initial_triangles: crate::options::initial_triangles(initial_triangles)?,
         ..LocalizerOptions::default()
     };
     let report = py.detach(|| {

@@ -3,9 +3,22 @@
 use pyo3::prelude::*;
 use pyo3::types::PyBool;
 
-use afala_core::localizer::Refinement;
+use afala_core::localizer::{LocalizerOptions, Refinement};
 
 use crate::errors::value_error;
+
+/// The initial_triangles argument, as the CLI's `--initial-triangles`: at
+/// least 1; `None` is the default
+/// ([`LocalizerOptions::initial_triangles`]).
+pub fn initial_triangles(value: Option<usize>) -> PyResult<usize> {
+    match value {
+        None => Ok(LocalizerOptions::default().initial_triangles),
+        Some(0) => Err(value_error(
+            "initial_triangles 0: must be at least 1 (1 is the paper's single triangle)",
+        )),
+        Some(k) => Ok(k),
+    }
+}
 
 /// The refine argument, as the CLI's `--refine`: "global" (the default, also
 /// True), "local", or "none" (also False); `None` is the default.

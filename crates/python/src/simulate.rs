@@ -158,7 +158,8 @@ impl Simulation {
 /// ±epsilon (default delta) and m ~ U[−dmax, dmax]; localized by `method`
 /// ("afala", "afala-grid", "tla", "sela", "robust-quad") from the
 /// `triangle` rule ("special" or "random"), `refine` as the CLI's
-/// `--refine` ("global", "local", "none"). The same seed gives the same
+/// `--refine` ("global", "local", "none"), `initial_triangles` as its
+/// `--initial-triangles`. The same seed gives the same
 /// network, triangle and result as `afala simulate --seed`.
 ///
 /// Realistic ranging, as the CLI's options of the same names (the
@@ -181,7 +182,7 @@ impl Simulation {
 /// (0, 'biased_errors')
 #[pyfunction]
 #[pyo3(signature = (nodes, radius, delta, *, epsilon=None, dmax=0.0, triangle="special",
-                    method="afala", seed=0, side=DEFAULT_SIDE, refine=None,
+                    method="afala", seed=0, side=DEFAULT_SIDE, refine=None, initial_triangles=None,
                     crlb_max_nodes=DEFAULT_CRLB_MAX_NODES, radius_min=None,
                     error_model="constant", nlos_fraction=0.0, nlos_bias=0.0,
                     altitude_spread=None, altitude_eps=None))]
@@ -198,6 +199,7 @@ pub fn simulate(
     seed: u64,
     side: f64,
     refine: Option<&Bound<'_, PyAny>>,
+    initial_triangles: Option<usize>,
     crlb_max_nodes: usize,
     radius_min: Option<f64>,
     error_model: &str,
@@ -228,6 +230,7 @@ pub fn simulate(
         seed,
         side,
         refine: refine_mode(refine)?,
+        initial_triangles: crate::options::initial_triangles(initial_triangles)?,
         crlb_max_nodes,
         radius_min,
         ranging: Ranging {

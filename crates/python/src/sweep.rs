@@ -19,7 +19,8 @@ use crate::options::refine_mode;
 /// (`fig{N}.shard-K-of-N.json`); returns the file's path. Arguments as
 /// `afala sweep --figure N --shard K/N` (`methods`: names, default all;
 /// `threads`: worker threads, default all cores; `refine` as `--refine`;
-/// `joint` as `--joint`). The GIL is released while it runs.
+/// `joint` as `--joint`, `initial_triangles` as `--initial-triangles`).
+/// The GIL is released while it runs.
 ///
 /// >>> import afala, tempfile
 /// >>> d = tempfile.mkdtemp()
@@ -27,7 +28,7 @@ use crate::options::refine_mode;
 /// >>> afala.sweep_merge(parts, out=d).endswith("fig7.csv")
 /// True
 #[pyfunction]
-#[pyo3(signature = (figure, shard, count, *, instances=100, seed=1, methods=None, out=PathBuf::from("."), threads=None, refine=None, joint=false))]
+#[pyo3(signature = (figure, shard, count, *, instances=100, seed=1, methods=None, out=PathBuf::from("."), threads=None, refine=None, joint=false, initial_triangles=None))]
 #[allow(clippy::too_many_arguments)] // mirrors `afala sweep`'s options
 pub fn sweep_shard(
     py: Python<'_>,
@@ -41,6 +42,7 @@ pub fn sweep_shard(
     threads: Option<usize>,
     refine: Option<&Bound<'_, PyAny>>,
     joint: bool,
+    initial_triangles: Option<usize>,
 ) -> PyResult<String> {
     let figure = Figure::from_number(figure)
         .ok_or_else(|| value_error(format!("figure {figure}: must be 5, 6, 7 or 8")))?;
@@ -56,6 +58,7 @@ pub fn sweep_shard(
     let mut spec = SweepSpec::paper(figure);
     spec.refinement = refine_mode(refine)?;
     spec.joint = joint;
+    spec.initial_triangles = crate::options::initial_triangles(initial_triangles)?;
     py.detach(|| {
         std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
         let go = || sweep::run_shard(&spec, &methods, instances, seed, shard, &|| {});

@@ -169,6 +169,7 @@ def test_network_dict_equals_arrays_and_cli(run_cli, tmp_path):
 
 
 @pytest.mark.parametrize("flags,kwargs", [([], {}), (["--joint"], {"joint": True}),
+                                          (["--initial-triangles", "3"], {"initial_triangles": 3}),
                                           (["--refine", "local", "--seed", "3"], {"refine": "local", "seed": 3})])
 def test_per_edge_bounds_equal_cli_json(run_cli, tmp_path, flags, kwargs):
     spec = with_edge_bounds(example_spec())

@@ -91,7 +91,8 @@ def test_dask_driver_on_a_local_cluster(tmp_path, single):
     assert_same_outputs(tmp_path, single)
 
 
-@pytest.mark.parametrize("kwargs,flags", [({"joint": True}, ["--joint"]), ({"refine": "local"}, ["--refine", "local"])])
+@pytest.mark.parametrize("kwargs,flags", [({"joint": True}, ["--joint"]), ({"refine": "local"}, ["--refine", "local"]),
+                                          ({"initial_triangles": 3}, ["--initial-triangles", "3"])])
 def test_shard_options_equal_the_cli_shard(tmp_path, afala_bin, kwargs, flags):
     """`joint` and `refine` are the CLI's `--joint` and `--refine`: the same
     partial file, timing aside."""
@@ -121,7 +122,9 @@ def test_shard_options_equal_the_cli_shard(tmp_path, afala_bin, kwargs, flags):
     # The partial records the option (so shards run with and without it
     # cannot be merged).
     spec = json.loads(pathlib.Path(part).read_text())["spec"]
-    want = {"joint": True} if "joint" in kwargs else {"refinement": "local"}
+    want = {"refinement": "local"} if "refine" in kwargs else kwargs
     assert {k: spec[k] for k in want} == want
     with pytest.raises(ValueError, match="refine"):
         afala.sweep_shard(7, 0, 2, out=tmp_path, refine="later", **args)
+    with pytest.raises(ValueError, match="initial_triangles 0"):
+        afala.sweep_shard(7, 0, 2, out=tmp_path, initial_triangles=0, **args)

@@ -17,7 +17,8 @@
 //! (tolerance ε/N); `noaudit` (without the audit, for timing;
 //! every other variant runs it, [`LocalizerOptions::audit`]); `joint`
 //! (the joint criterion on, [`LocalizerOptions::joint`]), `jbudget-N` (N joint checks
-//! per node), `jw-N` (N joint neighbours per reference); the estimation:
+//! per node), `jw-N` (N joint neighbours per reference); `tri-N` (up to N
+//! initial triangles, [`LocalizerOptions::initial_triangles`]); the estimation:
 //! `local` / `none` ([`Refinement`]), `nosecond`, `nomds`, `nohop`,
 //! `noresolve` (the global solve's extra starts, hops and incremental
 //! re-solves off, [`GlobalOptions`](afala_core::solve::global::GlobalOptions)),
@@ -67,6 +68,7 @@ fn variant(name: &str) -> (Exact, LocalizerOptions) {
             "fine" => e.coarse = None,
             "tol" => e.tolerance = Tolerance::RelativeToEps(1.0 / count() as f64),
             "joint" => o.joint.enabled = true,
+            "tri" => o.initial_triangles = count(),
             "jbudget" => o.joint.max_checks_per_node = count(),
             "jw" => o.joint.max_neighbors = count(),
             "local" => o.refinement = Refinement::Local,

@@ -111,6 +111,9 @@ pub struct Instance {
     /// Whether `afala` runs the joint criterion where the single checks
     /// are ambiguous ([`afala_core::localizer::JointOptions`]).
     pub joint: bool,
+    /// `afala`'s initial triangles, at most
+    /// ([`LocalizerOptions::initial_triangles`]).
+    pub initial_triangles: usize,
 }
 
 /// One method run on one instance.
@@ -202,6 +205,7 @@ impl Instance {
             crlb_max_nodes: DEFAULT_CRLB_MAX_NODES,
             refinement: Refinement::default(),
             joint: JointOptions::default().enabled,
+            initial_triangles: LocalizerOptions::default().initial_triangles,
         }
     }
 
@@ -321,6 +325,7 @@ impl Instance {
                 enabled: self.joint,
                 ..JointOptions::default()
             },
+            initial_triangles: self.initial_triangles,
             ..LocalizerOptions::default()
         };
         let method = kind.build_options(self.config.radius(), options);

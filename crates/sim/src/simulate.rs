@@ -53,6 +53,10 @@ pub struct SimulateParams {
     pub side: f64,
     /// `afala`'s estimation after the certified decisions.
     pub refine: Refinement,
+    /// `afala`'s initial triangles, at most
+    /// ([`afala_core::localizer::LocalizerOptions::initial_triangles`]).
+    #[serde(default = "default_initial_triangles")]
+    pub initial_triangles: usize,
     /// Largest rigid subgraph whose Cramér–Rao bound is computed.
     pub crlb_max_nodes: usize,
     /// Per-node ranges uniform in `[radius_min, radius]`, told to the
@@ -63,6 +67,10 @@ pub struct SimulateParams {
     /// default is the paper's model).
     #[serde(default)]
     pub ranging: Ranging,
+}
+
+fn default_initial_triangles() -> usize {
+    afala_core::localizer::LocalizerOptions::default().initial_triangles
 }
 
 impl SimulateParams {
@@ -81,6 +89,7 @@ impl SimulateParams {
             seed: 0,
             side: DEFAULT_SIDE,
             refine: Refinement::default(),
+            initial_triangles: default_initial_triangles(),
             crlb_max_nodes: crate::instance::DEFAULT_CRLB_MAX_NODES,
             radius_min: None,
             ranging: Ranging::default(),
@@ -124,6 +133,7 @@ impl SimulateParams {
         }
         let mut instance = Instance::generate(&self.config(), self.seed)?;
         instance.refinement = self.refine;
+        instance.initial_triangles = self.initial_triangles;
         instance.crlb_max_nodes = self.crlb_max_nodes;
         let start = Instant::now();
         let run = instance.run(self.method, self.triangle, self.seed)?;
@@ -175,6 +185,8 @@ pub struct SimParamsReport {
     pub method: &'static str,
     /// `afala`'s estimation after the decisions.
     pub refine: Refinement,
+    /// `afala`'s initial triangles, at most.
+    pub initial_triangles: usize,
     /// Seed.
     pub seed: u64,
     /// Side.
@@ -266,6 +278,7 @@ impl Simulation {
                 triangle: p.triangle,
                 method: p.method.name(),
                 refine: p.refine,
+                initial_triangles: p.initial_triangles,
                 seed: p.seed,
                 side: p.side,
                 initial: self.run.outcome.initial,

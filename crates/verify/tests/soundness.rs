@@ -20,7 +20,7 @@ mod common;
 
 use afala_core::Verdict;
 use afala_core::criterion::{Criterion, Exact};
-use afala_core::localizer::Localizer;
+use afala_core::localizer::{Localizer, LocalizerOptions};
 use afala_core::methods::afala::Afala;
 use afala_core::methods::{InitialTriangle, Method, TriangleChoice};
 use afala_sim::instance::{Instance, InstanceConfig};
@@ -122,11 +122,11 @@ fn net_params() -> impl Strategy<Value = NetParams> {
 
 /// Checks one localization; `None` when the network has no usable
 /// triangle, else (localized nodes, nodes decided by Theorem 1, by
-/// Theorem 2).
+/// Theorem 2, further initial triangles tried).
 fn check_network(
     tn: &TrueNetwork,
     choice: TriangleChoice,
-) -> Result<Option<(usize, usize, usize)>, TestCaseError> {
+) -> Result<Option<(usize, usize, usize, u64)>, TestCaseError> {
     let net = &tn.network;
     // Every truth inside its stated interval, up to the rounding of d ± ε
     // (a few ulps of the scale, far inside the geometry's 1e-12·scale
@@ -139,18 +139,32 @@ fn check_network(
         seed: tn.params.seed,
         range: Some(tn.params.radius),
     };
-    let Ok(loc) = Localizer::default().localize(net, initial) else {
+    // The random rule also tries further initial triangles, so every case
+    // covers both the paper's single triangle and the kept run of several.
+    let options = LocalizerOptions {
+        initial_triangles: match choice {
+            TriangleChoice::Special => 1,
+            TriangleChoice::Random => 4,
+        },
+        ..LocalizerOptions::default()
+    };
+    let Ok(loc) = Localizer::new(options).localize(net, initial) else {
         return Ok(None);
     };
     let by = judge(&tn.positions, net, &loc, false)
         .map_err(|e| TestCaseError::fail(format!("{e} in {:?}", tn.params)))?;
     let outcome = loc.to_outcome();
     // The method wrapper gives the same outcome.
-    let via_method = Afala::default()
+    let via_method = Afala { options }
         .localize(net, initial)
         .map_err(|e| TestCaseError::fail(e.to_string()))?;
     prop_assert_eq!(&via_method, &outcome);
-    Ok(Some((outcome.localized(), by.one, by.two + by.three)))
+    Ok(Some((
+        outcome.localized(),
+        by.one,
+        by.two + by.three,
+        loc.stats.further_triangles,
+    )))
 }
 
 /// Totals over one run of [`afala_never_flips`], printed at its end (run
@@ -164,6 +178,7 @@ struct Totals {
     localized: u64,
     theorem1: u64,
     theorem2: u64,
+    further_triangles: u64,
     pinned_cases: u64,
     motion_cases: u64,
     interval_cases: u64,
@@ -171,7 +186,8 @@ struct Totals {
 }
 
 /// The main property: random bounded-error networks, from the special
-/// triangle and from a random one. Written with an explicit runner so the
+/// triangle and from random ones (up to 4 initial triangles,
+/// `LocalizerOptions::initial_triangles`). Written with an explicit runner so the
 /// totals (how many localized nodes were actually checked) are reported.
 #[test]
 fn afala_never_flips() {
@@ -209,7 +225,8 @@ fn afala_never_flips() {
             t.runs += 1;
             match stats {
                 None => t.no_triangle += 1,
-                Some((localized, t1, t2)) => {
+                Some((localized, t1, t2, further)) => {
+                    t.further_triangles += further;
                     t.nodes += tn.positions.len() as u64;
                     t.localized += localized as u64;
                     t.theorem1 += t1 as u64;
@@ -223,7 +240,7 @@ fn afala_never_flips() {
     eprintln!(
         "afala_never_flips: {} network cases ({} pinned, {} motion, {} per-edge intervals, {} at different heights), {} localizations \
          ({} without a triangle), {} of {} nodes localized; {} non-initial nodes checked \
-         ({} by Theorem 1, {} by Theorem 2); {:.1} s",
+         ({} by Theorem 1, {} by Theorem 2); {} further initial triangles tried; {:.1} s",
         t.cases,
         t.pinned_cases,
         t.motion_cases,
@@ -236,6 +253,7 @@ fn afala_never_flips() {
         t.theorem1 + t.theorem2,
         t.theorem1,
         t.theorem2,
+        t.further_triangles,
         start.elapsed().as_secs_f64()
     );
     if let Err(e) = result {

@@ -93,6 +93,11 @@ pub struct LocalizeStats {
     /// Nodes the joint criterion placed (absent from the JSON when 0).
     #[serde(default, skip_serializing_if = "is_zero")]
     pub joint_decided: u64,
+    /// Initial triangles tried after the first
+    /// ([`LocalizerOptions::initial_triangles`](super::LocalizerOptions::initial_triangles);
+    /// absent from the JSON when 0). The other counts are the kept run's.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub further_triangles: u64,
 }
 
 fn is_zero(v: &u64) -> bool {

@@ -129,7 +129,7 @@ use crate::network::{Network, NodeId};
 use crate::point::Point;
 use crate::solve::global::{GlobalStats, Start, sides_hold, solve_global};
 use crate::solve::mds::mds_start;
-use crate::triangle::{choose_triangle, frame};
+use crate::triangle::{choose_among, choose_triangle, frame};
 use crate::{InitialTriangle, MethodError};
 use run::Run;
 
@@ -179,6 +179,50 @@ impl<C: Criterion> Localizer<C> {
         let mut out = run.finish();
         out.stats.skipped_decidable = skipped;
         out
+    }
+
+    /// The decisions from the initial triangle and, where
+    /// [`LocalizerOptions::initial_triangles`] allows and nodes are left
+    /// unlocalized, from further triangles of the same rule among nodes no
+    /// run localized: the run with the most localized nodes (ties: the
+    /// earlier), with its triangle and frame.
+    fn first_run(
+        &self,
+        net: &Network,
+        initial: InitialTriangle,
+    ) -> Result<([NodeId; 3], [Point; 3], Localization), MethodError> {
+        let tri = choose_triangle(net, initial)?;
+        let placed = frame(net, tri).ok_or(MethodError::DegenerateTriangle(tri))?;
+        let mut best = (tri, placed, self.run(net, tri, placed, false));
+        let InitialTriangle::Choose { seed, .. } = initial else {
+            return Ok(best);
+        };
+        // Nodes no run has localized: where a further triangle may start.
+        let mut unreached: Vec<bool> = best.2.estimates.iter().map(Option::is_none).collect();
+        let mut further = 0;
+        for t in 1..self.options.initial_triangles as u64 {
+            if !unreached.contains(&true) {
+                break;
+            }
+            // A seed per try, spread over the u64s (SplitMix64's increment).
+            let rule = initial.with_seed(seed ^ t.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+            let Ok(tri) = choose_among(net, rule, Some(&unreached)) else {
+                break;
+            };
+            let Some(placed) = frame(net, tri) else {
+                break;
+            };
+            let run = self.run(net, tri, placed, false);
+            further += 1;
+            for (u, e) in unreached.iter_mut().zip(&run.estimates) {
+                *u &= e.is_none();
+            }
+            if run.localized() > best.2.localized() {
+                best = (tri, placed, run);
+            }
+        }
+        best.2.stats.further_triangles = further;
+        Ok(best)
     }
 
     /// The final global solve of a localization, in place.
@@ -268,18 +312,16 @@ impl<C: Criterion> Localizer<C> {
         net: &Network,
         initial: InitialTriangle,
     ) -> Result<Localization, MethodError> {
-        let tri = choose_triangle(net, initial)?;
-        let placed = frame(net, tri).ok_or(MethodError::DegenerateTriangle(tri))?;
+        let (tri, placed, mut out) = self.first_run(net, initial)?;
         let g = &self.options.global;
         if self.options.refinement != Refinement::Global {
-            return Ok(self.run(net, tri, placed, false));
+            return Ok(out);
         }
         // One solve from the decisions refined locally, and the costlier
         // search only where the network is sparse or that solve shows a
         // layout the measurements exclude (docs/accuracy.md measures
         // both). On large networks the search is the second start alone:
         // the MDS start and the hops stop at their own sizes.
-        let mut out = self.run(net, tri, placed, false);
         let mut stats = GlobalStats {
             start: Start::Local,
             ..self.solve(net, &mut out)
@@ -298,6 +340,7 @@ impl<C: Criterion> Localizer<C> {
                 if same_nodes {
                     let alt_stats = self.solve(net, &mut alt);
                     if alt_stats.final_cost < stats.final_cost {
+                        alt.stats.further_triangles = out.stats.further_triangles;
                         out = alt;
                         stats = GlobalStats {
                             start: Start::Incremental,

@@ -83,6 +83,16 @@ pub struct LocalizerOptions {
     /// The joint criterion ([`crate::criterion::Joint`]) where the single
     /// checks leave a node ambiguous ([`JointOptions`]).
     pub joint: JointOptions,
+    /// Initial triangles tried, at most, when the triangle is chosen by a
+    /// rule ([`InitialTriangle::Choose`](crate::InitialTriangle::Choose))
+    /// and a run leaves nodes unlocalized: each further one is drawn by the
+    /// same rule among the triangles of nodes that no run so far
+    /// localized, and the run that localizes the most nodes is kept (ties:
+    /// the earlier). Each run is a whole certified localization from its
+    /// own triangle, so the guarantee holds for the kept one as for any;
+    /// runs are never merged. 1: the paper's single triangle
+    /// (docs/coverage.md, "Several initial triangles").
+    pub initial_triangles: usize,
 }
 
 /// When and how much the localizer runs the joint criterion
@@ -144,6 +154,7 @@ impl Default for LocalizerOptions {
             refinement: Refinement::Global,
             global: GlobalOptions::default(),
             joint: JointOptions::default(),
+            initial_triangles: 1,
         }
     }
 }

@@ -594,7 +594,7 @@ mod tests {
             }
             // The same matrix ordered by blocks: n = 5 + 4·seed is odd, so
             // blocks of 1, and of 3 or 5 where they divide it.
-            for block in [1, 3, 5].into_iter().filter(|k| n % k == 0) {
+            for block in [1, 3, 5].into_iter().filter(|&k| n.is_multiple_of(k)) {
                 let mut x3 = b.clone();
                 let blocked = SpdPattern::new_blocked(n, block, &e).unwrap();
                 blocked.solve(&v, &mut x3).unwrap();

@@ -63,6 +63,7 @@ def localize(
     range: Optional[float] = None,
     refine: Optional[Refine] = None,
     joint: bool = False,
+    initial_triangles: Optional[int] = None,
     input: Optional[str] = None,
 ) -> Localization: ...
 @overload
@@ -74,6 +75,7 @@ def localize(
     range: Optional[float] = None,
     refine: Optional[Refine] = None,
     joint: bool = False,
+    initial_triangles: Optional[int] = None,
     input: Optional[str] = None,
 ) -> Localization: ...
 def localize(
@@ -91,6 +93,7 @@ def localize(
     range: Optional[float] = None,
     refine: Optional[Refine] = None,
     joint: bool = False,
+    initial_triangles: Optional[int] = None,
     input: Optional[str] = None,
 ) -> Localization:
     """Localize a measured network: arrays (edges m × 2 ids, distances m
@@ -99,7 +102,9 @@ def localize(
     ``bounds``: each edge's own interval [lo, hi] (m × 2), instead of ±eps.
     ``ranges``: per-node communication ranges (n values), when known.
     ``refine``: "global" (default; True), "local" or "none" (False), as the
-    CLI's ``--refine``; ``joint`` as its ``--joint``.
+    CLI's ``--refine``; ``joint`` as its ``--joint``; ``initial_triangles``
+    as its ``--initial-triangles`` (at least 1; 1 is the paper's single
+    triangle).
     """
 
 def check(
@@ -183,6 +188,7 @@ def simulate(
     seed: int = 0,
     side: float = 100.0,
     refine: Optional[Refine] = None,
+    initial_triangles: Optional[int] = None,
     crlb_max_nodes: int = 3000,
     radius_min: Optional[float] = None,
     error_model: ErrorModel = "constant",
@@ -207,6 +213,7 @@ def sweep_shard(
     threads: Optional[int] = None,
     refine: Optional[Refine] = None,
     joint: bool = False,
+    initial_triangles: Optional[int] = None,
 ) -> str:
     """Run shard ``shard`` of ``count`` of a figure; returns the partial file's path."""
 

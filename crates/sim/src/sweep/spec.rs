@@ -85,6 +85,8 @@ pub struct SweepSpec {
     pub refinement: Refinement,
     /// Whether `afala` runs the joint criterion ([`crate::instance::Instance::joint`]).
     pub joint: bool,
+    /// `afala`'s initial triangles, at most ([`crate::instance::Instance::initial_triangles`]).
+    pub initial_triangles: usize,
 }
 
 impl SweepSpec {
@@ -123,6 +125,8 @@ impl SweepSpec {
                     triangles: vec![TriangleChoice::Random, TriangleChoice::Special],
                     refinement: Refinement::default(),
                     joint: afala_core::localizer::JointOptions::default().enabled,
+                    initial_triangles: afala_core::localizer::LocalizerOptions::default()
+                        .initial_triangles,
                 }
             }
             Figure::Fig6 => {
@@ -141,6 +145,8 @@ impl SweepSpec {
                     triangles: special,
                     refinement: Refinement::default(),
                     joint: afala_core::localizer::JointOptions::default().enabled,
+                    initial_triangles: afala_core::localizer::LocalizerOptions::default()
+                        .initial_triangles,
                 }
             }
             Figure::Fig7 => {
@@ -157,6 +163,8 @@ impl SweepSpec {
                     triangles: special,
                     refinement: Refinement::default(),
                     joint: afala_core::localizer::JointOptions::default().enabled,
+                    initial_triangles: afala_core::localizer::LocalizerOptions::default()
+                        .initial_triangles,
                 }
             }
             Figure::Fig8 => {
@@ -175,6 +183,7 @@ impl SweepSpec {
                     triangles: special,
                     refinement: Refinement::default(),
                     joint: afala_core::localizer::JointOptions::default().enabled,
+                    initial_triangles: afala_core::localizer::LocalizerOptions::default().initial_triangles,
                 }
             }
         }
