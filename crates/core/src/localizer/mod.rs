@@ -4,7 +4,11 @@
 //! # What it does
 //!
 //! 1. Choose the initial triangle (o, p, q) ([`crate::triangle`]) and place
-//!    it: o at the origin, p on +x, q above.
+//!    it: o at the origin, p on +x, q above. With
+//!    [`LocalizerOptions::initial_triangles`] > 1 and a rule's triangle,
+//!    steps 1–4 run again from further triangles of the rule among nodes
+//!    no run localized, while nodes are left unlocalized; the run that
+//!    localizes the most is kept whole (runs are never merged).
 //! 2. Repeatedly take an unlocalized node `i` with at least two localized
 //!    neighbours and try references: every pair (o, p) of localized
 //!    neighbours of `i` that are themselves neighbours (with d̂_op > ε), and
