@@ -278,3 +278,72 @@ fn degenerate_input_is_reported_not_failed() {
     assert_eq!(e, s);
     assert_eq!(st.nodes, 0);
 }
+
+/// RMS distance to the truth after the best rigid fit of the placed nodes.
+fn rms_after_fit(truth: &[Point], est: &[Option<Point>]) -> f64 {
+    let (from, to): (Vec<Point>, Vec<Point>) = est
+        .iter()
+        .zip(truth)
+        .filter_map(|(e, t)| e.map(|e| (e, *t)))
+        .unzip();
+    let fit = afala_core::rigid::RigidMotion::fit(&from, &to).unwrap();
+    let sq: f64 = from
+        .iter()
+        .zip(&to)
+        .map(|(f, t)| {
+            let g = fit.apply(*f);
+            (g[0] - t[0]).powi(2) + (g[1] - t[1]).powi(2)
+        })
+        .sum();
+    (sq / from.len() as f64).sqrt()
+}
+
+/// The last solve within the intervals (`GlobalOptions::interval_weight`):
+/// it never raises its own cost, keeps every side, and, with every error
+/// within ±ε, brings the estimates closer to the truth than least squares
+/// alone on almost every one of these networks (docs/accuracy.md measures
+/// how much on the figures').
+#[test]
+fn holding_links_within_their_intervals_moves_towards_the_truth() {
+    let (mut plain_sum, mut held_sum, mut runs, mut improved) = (0.0, 0.0, 0, 0);
+    for seed in 0..12u64 {
+        let (truth, net) = scenario(80, 30.0, 1.0, seed);
+        let run = |w: f64| localize_with(&net, seed, |opts| opts.global.interval_weight = w);
+        let (Some(plain), Some(held)) = (run(0.0), run(1000.0)) else {
+            continue;
+        };
+        assert!(plain.global.as_ref().unwrap().bounded.is_none());
+        let [before, after] = held
+            .global
+            .as_ref()
+            .unwrap()
+            .bounded
+            .expect("links were outside");
+        assert!(after <= before && after.is_finite(), "{after} > {before}");
+        for i in 0..net.len() {
+            assert!(
+                side_holds(&held.estimates, i, held.provenance(i)),
+                "seed {seed} node {i}"
+            );
+        }
+        assert_eq!(plain.localized(), held.localized());
+        let (p, h) = (
+            rms_after_fit(&truth, &plain.estimates),
+            rms_after_fit(&truth, &held.estimates),
+        );
+        improved += usize::from(h < p);
+        plain_sum += p;
+        held_sum += h;
+        runs += 1;
+    }
+    assert!(runs >= 10, "{runs} runs");
+    // Uniform errors here: least squares leaves ≈ 3 % of the links
+    // outside their intervals, and holding them in gains 2–9 % per
+    // network (the paper's clipped errors, with their mass at ±δ: 10 % and
+    // 15–40 %, docs/accuracy.md).
+    assert!(improved + 2 >= runs, "{improved} of {runs} improved");
+    assert!(
+        held_sum < 0.98 * plain_sum,
+        "held {held_sum} vs plain {plain_sum}"
+    );
+}

@@ -69,6 +69,7 @@ fn variant(name: &str) -> (Exact, LocalizerOptions) {
             "tol" => e.tolerance = Tolerance::RelativeToEps(1.0 / count() as f64),
             "joint" => o.joint.enabled = true,
             "tri" => o.initial_triangles = count(),
+            "iw" => o.global.interval_weight = value.parse().expect("iw-WEIGHT"),
             "jbudget" => o.joint.max_checks_per_node = count(),
             "jw" => o.joint.max_neighbors = count(),
             "local" => o.refinement = Refinement::Local,

@@ -131,7 +131,8 @@ pub use options::{JointOptions, LocalizerOptions, Refinement};
 use crate::criterion::{Criterion, Exact};
 use crate::network::{Network, NodeId};
 use crate::point::Point;
-use crate::solve::global::{GlobalStats, Start, sides_hold, solve_global};
+use crate::solve::consistency::links_beyond;
+use crate::solve::global::{GlobalStats, Start, sides_hold, solve_bounded, solve_global};
 use crate::solve::mds::mds_start;
 use crate::triangle::{choose_among, choose_triangle, frame};
 use crate::{InitialTriangle, MethodError};
@@ -359,6 +360,21 @@ impl<C: Criterion> Localizer<C> {
             let (bases, iterations) =
                 (self.options.placement_bases, self.options.refine_iterations);
             hop::hop(net, &mut out, &mut stats, g, bases, iterations);
+        }
+        // The search compares least-squares costs; the result is then held
+        // within the measured intervals (docs/accuracy.md). Where no link
+        // is outside its interval the least-squares optimum is already the
+        // bounded one (the excess and its gradient vanish there).
+        if g.interval_weight > 0.0
+            && stats.nodes <= g.resolve_max_nodes
+            && links_beyond(net, &out.estimates, 0.0).beyond > 0
+        {
+            let provenance: Vec<_> = (0..out.status.len())
+                .map(|i| out.provenance(i).copied())
+                .collect();
+            let (est, bounded) = solve_bounded(net, &out.estimates, &provenance, out.initial, g);
+            out.estimates = est;
+            stats.bounded = Some([bounded.initial_cost, bounded.final_cost]);
         }
         out.global = Some(stats);
         Ok(out)

@@ -124,6 +124,14 @@ pub struct GlobalOptions {
     /// … on networks of at most this many nodes (each trial is a global
     /// solve).
     pub hop_max_nodes: usize,
+    /// The weight w of [`solve_bounded`]'s cost, Σ r² + w·Σ x², x a link
+    /// length's excess beyond its measured interval; the localizer's last
+    /// solve on networks of at most [`GlobalOptions::resolve_max_nodes`]
+    /// nodes (0: none). The measurements bound every error, and least
+    /// squares alone leaves a share of the links outside their intervals:
+    /// holding them in moves the estimate towards the truth, which lies
+    /// inside all of them (docs/accuracy.md, "Within the intervals").
+    pub interval_weight: f64,
     /// When the costlier search runs: the incremental re-solves
     /// ([`GlobalOptions::second_start`]) and, on networks of at most
     /// [`GlobalOptions::resolve_max_nodes`] and
@@ -245,6 +253,7 @@ impl Default for GlobalOptions {
             hop_starts: 3,
             hop_max_nodes: 500,
             escalation: Escalation::default(),
+            interval_weight: 1000.0,
         }
     }
 }
@@ -277,6 +286,12 @@ pub struct GlobalStats {
     /// Basin hops that lowered the cost ([`GlobalOptions::hop_nodes`]).
     #[serde(default)]
     pub hops: usize,
+    /// The localizer's last solve within the intervals ([`solve_bounded`],
+    /// [`GlobalOptions::interval_weight`]): its cost before and after.
+    /// `initial_cost` and `final_cost` are the least-squares search's,
+    /// before it. Absent when it did not run.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bounded: Option<[f64; 2]>,
 }
 
 /// The starts of the global solve (each result keeps every certified side;
@@ -305,6 +320,69 @@ pub fn solve_global(
     provenance: &[Option<Provenance>],
     initial: [NodeId; 3],
     options: &GlobalOptions,
+) -> (Vec<Option<Point>>, GlobalStats) {
+    solve(net, estimates, provenance, initial, options, 0.0)
+}
+
+/// [`solve_global`] with every link held within its measured interval:
+/// the cost is Σ r² + w·Σ x², x = the excess of a link's length beyond its
+/// interval (a reading ± ε, or the edge's own bounds) and w =
+/// [`GlobalOptions::interval_weight`]; the reported costs are this one.
+/// The same side-keeping steps, so every certified side holds.
+///
+/// ```
+/// use afala_core::network::{Edge, Network};
+/// use afala_core::solve::global::{GlobalOptions, solve_bounded, solve_global};
+/// // A 10 × 10 square whose one diagonal reads 0.3 long, ε = 0.05.
+/// let (s, d) = (10.0, 200f64.sqrt());
+/// let edges = [
+///     Edge { a: 0, b: 1, distance: s }, Edge { a: 1, b: 2, distance: s },
+///     Edge { a: 2, b: 3, distance: s }, Edge { a: 0, b: 3, distance: s },
+///     Edge { a: 0, b: 2, distance: d + 0.3 }, Edge { a: 1, b: 3, distance: d },
+/// ];
+/// let net = Network::new(4, 0.05, &edges)?;
+/// let start = [Some([0.0, 0.0]), Some([s, 0.0]), Some([s, s]), Some([0.0, s])];
+/// let none = [None; 4];
+/// let (plain, _) = solve_global(&net, &start, &none, [0, 1, 2], &GlobalOptions::default());
+/// let (held, stats) = solve_bounded(&net, &start, &none, [0, 1, 2], &GlobalOptions::default());
+/// // The largest excess of a link beyond its ± 0.05.
+/// let worst = |est: &[Option<[f64; 2]>]| {
+///     net.edges()
+///         .map(|e| {
+///             let (a, b) = (est[e.a].unwrap(), est[e.b].unwrap());
+///             ((a[0] - b[0]).hypot(a[1] - b[1]) - e.distance).abs() - 0.05
+///         })
+///         .fold(f64::MIN, f64::max)
+/// };
+/// // Least squares leaves the diagonal 0.026 beyond; no layout fits all
+/// // six intervals, and the bounded solve spreads the excess (0.015).
+/// assert!(worst(&plain) > 0.025 && worst(&held) < 0.016);
+/// assert!(stats.final_cost <= stats.initial_cost);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn solve_bounded(
+    net: &Network,
+    estimates: &[Option<Point>],
+    provenance: &[Option<Provenance>],
+    initial: [NodeId; 3],
+    options: &GlobalOptions,
+) -> (Vec<Option<Point>>, GlobalStats) {
+    let w = options.interval_weight;
+    // NaN and ≤ 0 give plain least squares; a huge weight is capped so
+    // that the damped matrix stays finite.
+    let w = if w > 0.0 { w.min(1e12) } else { 0.0 };
+    solve(net, estimates, provenance, initial, options, w)
+}
+
+/// The solve of [`solve_global`] and [`solve_bounded`], with interval
+/// weight `w` (0: plain least squares).
+fn solve(
+    net: &Network,
+    estimates: &[Option<Point>],
+    provenance: &[Option<Provenance>],
+    initial: [NodeId; 3],
+    options: &GlobalOptions,
+    w: f64,
 ) -> (Vec<Option<Point>>, GlobalStats) {
     let n = net.len().min(estimates.len());
     let mut est: Vec<Option<Point>> = estimates.to_vec();
@@ -340,6 +418,27 @@ pub fn solve_global(
                 .map(move |&(b, d)| (index[a], index[b], d))
         })
         .collect();
+    let eps = Some(net.eps());
+    let bands: Vec<(f64, f64)> = links
+        .iter()
+        .map(|&(a, b, _)| {
+            net.measurement(ids[a], ids[b])
+                .and_then(|m| m.band(eps).ok())
+                .map_or((f64::NEG_INFINITY, f64::INFINITY), |band| {
+                    (band.inner(), band.outer())
+                })
+        })
+        .collect();
+    let excess = |k: usize, len: f64| -> f64 {
+        let (lo, hi) = bands[k];
+        if len > hi {
+            len - hi
+        } else if len < lo {
+            len - lo
+        } else {
+            0.0
+        }
+    };
     let m = ids.len();
     stats.nodes = m;
     stats.links = links.len();
@@ -363,10 +462,13 @@ pub fn solve_global(
     let cost = |z: &[f64]| -> f64 {
         links
             .iter()
-            .map(|&(a, b, d)| {
+            .enumerate()
+            .map(|(k, &(a, b, d))| {
                 let (dx, dy) = (z[2 * a] - z[2 * b], z[2 * a + 1] - z[2 * b + 1]);
-                let r = (dx * dx + dy * dy).sqrt() - d;
-                r * r
+                let len = (dx * dx + dy * dy).sqrt();
+                let r = len - d;
+                let e = if w > 0.0 { excess(k, len) } else { 0.0 };
+                r * r + w * e * e
             })
             .sum()
     };
@@ -400,12 +502,15 @@ pub fn solve_global(
                 continue;
             }
             let u = [dx / len, dy / len];
-            dirs[k] = u;
-            let r = len - d;
+            let e = if w > 0.0 { excess(k, len) } else { 0.0 };
+            let r = len - d + w * e;
+            let weight = if e != 0.0 { (1.0 + w).sqrt() } else { 1.0 };
+            dirs[k] = [weight * u[0], weight * u[1]];
             for c in 0..2 {
                 grad[2 * a + c] += u[c] * r;
                 grad[2 * b + c] -= u[c] * r;
             }
+            let u = dirs[k];
             let (xx, yy) = (u[0] * u[0], u[1] * u[1]);
             for (v, w) in [(2 * a, xx), (2 * a + 1, yy), (2 * b, xx), (2 * b + 1, yy)] {
                 diag[v] += w;
