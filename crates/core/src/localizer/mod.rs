@@ -366,7 +366,7 @@ impl<C: Criterion> Localizer<C> {
         // is outside its interval the least-squares optimum is already the
         // bounded one (the excess and its gradient vanish there).
         if g.interval_weight > 0.0
-            && stats.nodes <= g.resolve_max_nodes
+            && stats.nodes <= g.hop_max_nodes
             && links_beyond(net, &out.estimates, 0.0).beyond > 0
         {
             let provenance: Vec<_> = (0..out.status.len())

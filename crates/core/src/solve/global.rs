@@ -126,8 +126,8 @@ pub struct GlobalOptions {
     pub hop_max_nodes: usize,
     /// The weight w of [`solve_bounded`]'s cost, Σ r² + w·Σ x², x a link
     /// length's excess beyond its measured interval; the localizer's last
-    /// solve on networks of at most [`GlobalOptions::resolve_max_nodes`]
-    /// nodes (0: none). The measurements bound every error, and least
+    /// solve on networks of at most [`GlobalOptions::hop_max_nodes`] rigid
+    /// nodes, like the hops (0: none). The measurements bound every error, and least
     /// squares alone leaves a share of the links outside their intervals:
     /// holding them in moves the estimate towards the truth, which lies
     /// inside all of them (docs/accuracy.md, "Within the intervals").
