@@ -18,7 +18,9 @@
 //! every other variant runs it, [`LocalizerOptions::audit`]); `joint`
 //! (the joint criterion on, [`LocalizerOptions::joint`]), `jbudget-N` (N joint checks
 //! per node), `jw-N` (N joint neighbours per reference); `tri-N` (up to N
-//! initial triangles, [`LocalizerOptions::initial_triangles`]); the estimation:
+//! initial triangles, [`LocalizerOptions::initial_triangles`]); `iw-W`
+//! (the bounded last solve's weight W, 0: none,
+//! [`GlobalOptions::interval_weight`](afala_core::solve::global::GlobalOptions::interval_weight)); the estimation:
 //! `local` / `none` ([`Refinement`]), `nosecond`, `nomds`, `nohop`,
 //! `noresolve` (the global solve's extra starts, hops and incremental
 //! re-solves off, [`GlobalOptions`](afala_core::solve::global::GlobalOptions)),

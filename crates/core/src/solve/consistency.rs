@@ -33,7 +33,9 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-use crate::network::Network;
+use afala_geom::Band;
+
+use crate::network::{Network, NodeId};
 use crate::point::{Point, dist};
 
 /// How many links between placed nodes there are, and how many of them
@@ -64,6 +66,25 @@ impl Beyond {
     }
 }
 
+/// The interval of true lengths the measurement of link a–b allows (its
+/// reading ± the network's ε, or the edge's own bounds); `None` without a
+/// link or when the measurement cannot be read as an interval. What both
+/// [`links_beyond`] and the bounded solve
+/// ([`crate::solve::global::solve_bounded`]) hold lengths to.
+///
+/// ```
+/// use afala_core::network::{Edge, Network};
+/// use afala_core::solve::consistency::link_band;
+/// let net = Network::new(2, 0.1, &[Edge { a: 0, b: 1, distance: 3.0 }])?;
+/// let band = link_band(&net, 0, 1).unwrap();
+/// assert!((band.inner() - 2.9).abs() < 1e-12 && (band.outer() - 3.1).abs() < 1e-12);
+/// assert!(link_band(&net, 0, 0).is_none());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn link_band(net: &Network, a: NodeId, b: NodeId) -> Option<Band> {
+    net.measurement(a, b)?.band(Some(net.eps())).ok()
+}
+
 /// The links between placed nodes of `est`, and those whose length is
 /// outside their measured interval widened by `slack` half-widths on each
 /// side (and by 10⁻⁹ of the link's length, so that an exact network
@@ -92,13 +113,12 @@ pub fn links_beyond_each<const K: usize>(
     est: &[Option<Point>],
     slacks: [f64; K],
 ) -> [Beyond; K] {
-    let eps = Some(net.eps());
     let mut out = [Beyond::default(); K];
     for e in net.edges() {
         let (Some(Some(a)), Some(Some(b))) = (est.get(e.a), est.get(e.b)) else {
             continue;
         };
-        let band = net.measurement(e.a, e.b).and_then(|m| m.band(eps).ok());
+        let band = link_band(net, e.a, e.b);
         let length = dist(*a, *b);
         for (count, &slack) in out.iter_mut().zip(&slacks) {
             count.links += 1;

@@ -54,6 +54,7 @@ use crate::methods::Point;
 use crate::network::{Network, NodeId};
 use crate::point::orient;
 use crate::provenance::Provenance;
+use crate::solve::consistency::link_band;
 use crate::solve::normal::NormalEquations;
 use crate::solve::rigidity::rigid_closure;
 
@@ -418,17 +419,20 @@ fn solve(
                 .map(move |&(b, d)| (index[a], index[b], d))
         })
         .collect();
-    let eps = Some(net.eps());
-    let bands: Vec<(f64, f64)> = links
-        .iter()
-        .map(|&(a, b, _)| {
-            net.measurement(ids[a], ids[b])
-                .and_then(|m| m.band(eps).ok())
-                .map_or((f64::NEG_INFINITY, f64::INFINITY), |band| {
+    // Only the bounded solve reads the intervals (a link without one is
+    // not held).
+    let bands: Vec<(f64, f64)> = if w > 0.0 {
+        links
+            .iter()
+            .map(|&(a, b, _)| {
+                link_band(net, ids[a], ids[b]).map_or((f64::NEG_INFINITY, f64::INFINITY), |band| {
                     (band.inner(), band.outer())
                 })
-        })
-        .collect();
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
     let excess = |k: usize, len: f64| -> f64 {
         let (lo, hi) = bands[k];
         if len > hi {
