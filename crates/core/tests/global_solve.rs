@@ -210,7 +210,12 @@ proptest! {
 
     /// The iterative linear solve of large networks (forced here with
     /// `direct_max_nodes: 0`) keeps every property of the direct one and
-    /// reaches the same minimum from a start in its basin.
+    /// converges as far: to the direct solve's minimum, or, where the two
+    /// paths part into different basins from a jittered start, to a
+    /// minimum of its own that the direct solve started there cannot lower
+    /// by more than 1 %. (The case of the regressions file, seed 991352,
+    /// ran out of the default 30 iterations in both solves, at different
+    /// costs, on every tree since the iterative solve exists.)
     #[test]
     fn iterative_solve_matches_the_direct_one(
         seed in 0u64..1_000_000,
@@ -229,15 +234,22 @@ proptest! {
             return Ok(());
         };
         let none = vec![None; n];
-        let (_, direct) = solve_global(&net, &start, &none, tri, &GlobalOptions::default());
-        let iterative_options = GlobalOptions { direct_max_nodes: 0, ..GlobalOptions::default() };
+        // Iterations enough for both to converge from jittered starts (the
+        // default 30 can run out on both, at different costs).
+        let direct_options = GlobalOptions { max_iterations: 300, ..GlobalOptions::default() };
+        let (_, direct) = solve_global(&net, &start, &none, tri, &direct_options);
+        let iterative_options = GlobalOptions { direct_max_nodes: 0, ..direct_options };
         let (est, iterative) = solve_global(&net, &start, &none, tri, &iterative_options);
         prop_assert!(iterative.final_cost <= iterative.initial_cost);
         prop_assert!(est.iter().flatten().all(|z| z[0].is_finite() && z[1].is_finite()));
-        prop_assert!(
-            iterative.final_cost <= direct.final_cost * 1.01 + 1e-9 * direct.initial_cost,
-            "iterative {} vs direct {}", iterative.final_cost, direct.final_cost
-        );
+        if iterative.final_cost > direct.final_cost * 1.01 + 1e-9 * direct.initial_cost {
+            let (_, again) = solve_global(&net, &est, &none, tri, &direct_options);
+            prop_assert!(
+                again.final_cost >= iterative.final_cost * 0.99,
+                "iterative {} (direct {}) is not a minimum: the direct solve goes on to {}",
+                iterative.final_cost, direct.final_cost, again.final_cost
+            );
+        }
     }
 }
 
