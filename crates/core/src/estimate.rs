@@ -190,6 +190,45 @@ pub fn on_side(reference: [Point; 3], side: f64, z: Point) -> bool {
     len > 0.0 && s * orient(o, p, z) / len >= side_margin(side_scale(reference, z))
 }
 
+/// `z` moved away from line ô–p̂, perpendicular to it and just far enough,
+/// onto side `side` by the margin of [`on_side`] (unchanged when it is
+/// there already, or when the base is degenerate). A bilateration of
+/// tangent circles puts a node on the line itself, within rounding, and
+/// [`place`]'s margin is measured without q̂; this is what makes a newly
+/// placed node pass [`side_holds`]. The move is of the order of
+/// 10⁻⁹ of the configuration.
+///
+/// ```
+/// use afala_core::estimate::{on_side, onto_side};
+/// let reference = [[0.0, 0.0], [10.0, 0.0], [5.0, 30.0]];
+/// let z = onto_side(reference, -1.0, [4.0, 1e-12]);
+/// assert!(on_side(reference, -1.0, z) && (z[1] + 1e-12).abs() < 1e-6);
+/// assert_eq!(onto_side(reference, 1.0, [4.0, 2.0]), [4.0, 2.0]);
+/// ```
+pub fn onto_side(reference: [Point; 3], side: f64, z: Point) -> Point {
+    let [o, p, _] = reference;
+    let len = norm(o, p);
+    if on_side(reference, side, z) || !(len > 0.0 && len.is_finite()) {
+        return z;
+    }
+    let s = if side < 0.0 { -1.0 } else { 1.0 };
+    let (ux, uy) = ((p[0] - o[0]) / len, (p[1] - o[1]) / len);
+    let (vx, vy) = (-s * uy, s * ux);
+    // The signed distance of z from the line on the wanted side, and a
+    // step that doubles until the margin is met.
+    let d = s * orient(o, p, z) / len;
+    let mut h = side_margin(side_scale(reference, z)).max(f64::MIN_POSITIVE);
+    for _ in 0..64 {
+        let lift = h - d;
+        let w = [z[0] + lift * vx, z[1] + lift * vy];
+        if on_side(reference, side, w) {
+            return w;
+        }
+        h *= 2.0;
+    }
+    z
+}
+
 /// Least-squares refinement of `start` against measured distances to placed
 /// neighbours, keeping the estimate on the given side of line `o`–`p`.
 ///

@@ -138,6 +138,15 @@ use crate::triangle::{choose_among, choose_triangle, frame};
 use crate::{InitialTriangle, MethodError};
 use run::Run;
 
+/// The signature of [`solve_global`] and [`solve_bounded`].
+type Solver = fn(
+    &Network,
+    &[Option<Point>],
+    &[Option<crate::provenance::Provenance>],
+    [NodeId; 3],
+    &crate::solve::global::GlobalOptions,
+) -> (Vec<Option<Point>>, GlobalStats);
+
 /// Network localization without flips (see the module documentation).
 ///
 /// Generic over the side-decision [`Criterion`] so that other criteria can be
@@ -230,12 +239,13 @@ impl<C: Criterion> Localizer<C> {
         Ok(best)
     }
 
-    /// The final global solve of a localization, in place.
-    fn solve(&self, net: &Network, out: &mut Localization) -> GlobalStats {
+    /// A global solve of a localization, in place: `solver` is
+    /// [`solve_global`] or [`solve_bounded`].
+    fn solve(&self, net: &Network, out: &mut Localization, solver: Solver) -> GlobalStats {
         let provenance: Vec<_> = (0..out.status.len())
             .map(|i| out.provenance(i).copied())
             .collect();
-        let (est, stats) = solve_global(
+        let (est, stats) = solver(
             net,
             &out.estimates,
             &provenance,
@@ -329,7 +339,7 @@ impl<C: Criterion> Localizer<C> {
         // the MDS start and the hops stop at their own sizes.
         let mut stats = GlobalStats {
             start: Start::Local,
-            ..self.solve(net, &mut out)
+            ..self.solve(net, &mut out, solve_global)
         };
         if g.escalation.wanted(net, &out.estimates) {
             if g.second_start {
@@ -343,7 +353,7 @@ impl<C: Criterion> Localizer<C> {
                     .zip(&alt.estimates)
                     .all(|(a, b)| a.is_some() == b.is_some());
                 if same_nodes {
-                    let alt_stats = self.solve(net, &mut alt);
+                    let alt_stats = self.solve(net, &mut alt, solve_global);
                     if alt_stats.final_cost < stats.final_cost {
                         alt.stats.further_triangles = out.stats.further_triangles;
                         out = alt;
@@ -369,11 +379,7 @@ impl<C: Criterion> Localizer<C> {
             && stats.nodes <= g.hop_max_nodes
             && links_beyond(net, &out.estimates, 0.0).beyond > 0
         {
-            let provenance: Vec<_> = (0..out.status.len())
-                .map(|i| out.provenance(i).copied())
-                .collect();
-            let (est, bounded) = solve_bounded(net, &out.estimates, &provenance, out.initial, g);
-            out.estimates = est;
+            let bounded = self.solve(net, &mut out, solve_bounded);
             stats.bounded = Some([bounded.initial_cost, bounded.final_cost]);
         }
         out.global = Some(stats);

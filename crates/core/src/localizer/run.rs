@@ -8,7 +8,7 @@ use super::screen::{Base, Candidate, Screen, norm, screen};
 use super::{Localization, LocalizeStats, Localizer, NodeStatus, Refinement, UnlocalizedReason};
 use crate::bi_boundary::range_lower;
 use crate::criterion::{CheckCache, Criterion, JointCache};
-use crate::estimate::{local_coordinates, place};
+use crate::estimate::{local_coordinates, onto_side, place};
 use crate::network::{Network, NodeId};
 use crate::point::{Point, orient};
 use crate::provenance::{JointUse, Provenance, Theorem};
@@ -496,7 +496,9 @@ impl<'a, C: Criterion> Run<'a, C> {
                 z = refined;
             }
         }
-        Some(z)
+        // On the certified side by the margin every later check uses.
+        let z = onto_side([oh, ph, qh], side, z);
+        (z[0].is_finite() && z[1].is_finite()).then_some(z)
     }
 
     fn accept(&mut self, i: NodeId, (cand, cfg, decision, z, via): Found) {
