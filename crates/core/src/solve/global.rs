@@ -128,10 +128,11 @@ pub struct GlobalOptions {
     /// The weight w of [`solve_bounded`]'s cost, Σ r² + w·Σ x², x a link
     /// length's excess beyond its measured interval; the localizer's last
     /// solve on networks of at most [`GlobalOptions::hop_max_nodes`] rigid
-    /// nodes, like the hops (0: none). The measurements bound every error, and least
-    /// squares alone leaves a share of the links outside their intervals:
-    /// holding them in moves the estimate towards the truth, which lies
-    /// inside all of them (docs/accuracy.md, "Within the intervals").
+    /// nodes, like the hops (0: none). The measurements bound every error,
+    /// and least squares alone leaves a share of the links outside their
+    /// intervals: holding them in moves the estimate towards the truth,
+    /// which lies inside all of them (docs/accuracy.md, "Within the
+    /// intervals").
     pub interval_weight: f64,
     /// When the costlier search runs: the incremental re-solves
     /// ([`GlobalOptions::second_start`]) and, on networks of at most
