@@ -5,10 +5,20 @@ mod common;
 use common::{afala, tmp};
 
 fn simulate(extra: &[&str]) -> serde_json::Value {
+    simulate_with(
+        &[
+            "--nodes", "60", "--radius", "30", "--delta", "0.2", "--seed", "3",
+        ],
+        extra,
+    )
+}
+
+/// `afala simulate` with `args` and then `extra`: its JSON, after checking
+/// it succeeded and wrote its summary line.
+fn simulate_with(args: &[&str], extra: &[&str]) -> serde_json::Value {
     let out = afala()
-        .args([
-            "simulate", "--nodes", "60", "--radius", "30", "--delta", "0.2", "--seed", "3",
-        ])
+        .arg("simulate")
+        .args(args)
         .args(extra)
         .output()
         .unwrap();
@@ -128,28 +138,12 @@ fn simulate_refuses_bad_input() {
 #[test]
 fn simulate_tries_further_initial_triangles() {
     let run = |k: &str| {
-        let out = afala()
-            .args([
-                "simulate",
-                "--nodes",
-                "100",
-                "--radius",
-                "20",
-                "--delta",
-                "3",
-                "--seed",
-                "1",
-                "--initial-triangles",
-                k,
-            ])
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
+        simulate_with(
+            &[
+                "--nodes", "100", "--radius", "20", "--delta", "3", "--seed", "1",
+            ],
+            &["--initial-triangles", k],
+        )
     };
     let (one, eight) = (run("1"), run("8"));
     assert_eq!(one["params"]["initial_triangles"], 1);

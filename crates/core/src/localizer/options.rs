@@ -90,8 +90,9 @@ pub struct LocalizerOptions {
     /// localized, and the run that localizes the most nodes is kept (ties:
     /// the earlier). Each run is a whole certified localization from its
     /// own triangle, so the guarantee holds for the kept one as for any;
-    /// runs are never merged. 1: the paper's single triangle
-    /// (docs/coverage.md, "Several initial triangles").
+    /// runs are never merged. 1 (and 0): the paper's single triangle
+    /// (docs/coverage.md, "Several initial triangles"); the CLI and Python
+    /// refuse 0 with a message.
     pub initial_triangles: usize,
 }
 
