@@ -2,9 +2,11 @@
 //! to stop in a local minimum of higher cost than the least-squares
 //! optimum near the truth (docs/accuracy.md, "Against the least-squares
 //! oracle"): both must now be within the issue 10 target (RMS/CRLB ≤ 2, no
-//! node more than r/2 off after the fit), the search at the oracle's cost. (That
-//! every certified side is kept is the property test of
-//! `crates/core/tests/global_solve.rs`.)
+//! node more than r/2 off after the fit), the search at the oracle's cost;
+//! and the r = 30 network where one node sat in a second minimum that
+//! least squares cannot tell from the right one, which the bounded solve's
+//! single-node hops must leave. (That every certified side is kept is the
+//! property test of `crates/core/tests/global_solve.rs`.)
 
 use afala_core::localizer::Localizer;
 use afala_core::methods::TriangleChoice;
@@ -33,6 +35,30 @@ fn check(delta: f64, seed: u64, oracle_cost: f64) {
         "delta {delta}: cost {}",
         stats.final_cost
     );
+}
+
+/// r = 30, δ = 2.5 (docs/accuracy.md, "Targets"): a corner node of degree
+/// 7 ended 13.4 units off at RMS/CRLB 1.396, in a basin of least-squares
+/// cost 2799.4 against 2800.3 near the truth but of higher bounded cost
+/// (3078.87 against 3074.68 for the bounded oracle from the truth).
+#[test]
+fn the_corner_node_in_a_second_minimum_is_moved() {
+    let seed = 7226660658529640151;
+    let inst = Instance::generate(&InstanceConfig::new(100, 30.0, 2.5), seed).unwrap();
+    let run = inst
+        .run(MethodKind::Afala, TriangleChoice::Special, seed)
+        .unwrap();
+    let acc = &run.metrics.accuracy;
+    let ratio = acc.ratio.expect("every localized node is rigid");
+    assert!(ratio <= 1.0, "RMS/CRLB {ratio}");
+    assert!(acc.max_fit < 3.0, "max error after the fit {}", acc.max_fit);
+    let res = Localizer::default()
+        .localize(&inst.network, inst.initial(TriangleChoice::Special, seed))
+        .unwrap();
+    let stats = res.global.expect("the global solve ran");
+    let [_, bounded] = stats.bounded.expect("links were outside their intervals");
+    assert!(bounded <= 3074.68, "bounded cost {bounded}");
+    assert!(stats.hops >= 1);
 }
 
 #[test]

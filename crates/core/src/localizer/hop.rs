@@ -24,13 +24,14 @@
 // Negated float comparisons are deliberate: they reject NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use super::Localization;
 use super::place::{Side, alternatives, anchors_of, local_cost, refine_best};
+use super::{Localization, Solver};
 use crate::Verdict;
 use crate::estimate::{local_coordinates, place, refine, side_holds};
 use crate::network::{Network, NodeId};
 use crate::point::{Point, dist, orient};
 use crate::provenance::Provenance;
+use crate::solve::consistency::link_band;
 use crate::solve::global::{GlobalOptions, GlobalStats, sides_hold, solve_global};
 
 /// The side node `i` must be on at `est`: its verdict against its recorded
@@ -142,6 +143,92 @@ pub(super) fn hop(
             }
         }
     }
+}
+
+/// The sum of the squared half-widths of the intervals of node `i`'s links
+/// to the placed nodes of `est`: its least-squares cost where every
+/// measurement is at an end of its interval.
+fn node_spread(net: &Network, est: &[Option<Point>], i: NodeId) -> f64 {
+    net.neighbors(i)
+        .iter()
+        .filter(|&&(j, _)| est[j].is_some())
+        .filter_map(|&(j, _)| link_band(net, i, j).map(|b| b.half_width().powi(2)))
+        .sum()
+}
+
+/// Hops of single nodes, for `solver`'s cost (the localizer's bounded
+/// solve): each node whose placement against all the other placed nodes
+/// of `out` has another local minimum on its certified side is moved there
+/// alone, and `solver` runs from there; the result is kept when its cost is
+/// below `cost` (the solver's cost at `out`) and every certified side
+/// holds. Returns the hops kept and the stats of the last solve kept.
+///
+/// Why: a node of few links can have two positions its own links fit
+/// about equally well (seed 7226660658529640151 of Fig. 6: a corner node
+/// of degree 7, 13 units apart, least-squares costs 2799.4 and 2800.3),
+/// while the measured intervals tell them apart. Its least-squares
+/// residual is small, so the ranked [`hop`] does not try it. A minimum
+/// whose own least-squares cost is above twice [`node_spread`] (each link
+/// beyond the end of its interval on average) is not tried: at r = 20–40
+/// no such trial lowered the cost (docs/accuracy.md).
+#[allow(clippy::too_many_arguments)]
+pub(super) fn hop_alone(
+    net: &Network,
+    out: &mut Localization,
+    not_rigid: &[NodeId],
+    mut cost: f64,
+    solver: Solver,
+    options: &GlobalOptions,
+    bases: usize,
+    iterations: usize,
+) -> (usize, Option<GlobalStats>) {
+    let n = out.estimates.len().min(net.len());
+    let mut kept = (0, None);
+    if options.hop_starts == 0 || net.len() > options.hop_max_nodes {
+        return kept;
+    }
+    let prov: Vec<Option<Provenance>> = (0..n).map(|i| out.provenance(i).copied()).collect();
+    let checked: Vec<NodeId> = (0..n).filter(|&i| prov[i].is_some()).collect();
+    let mut movable = vec![true; n];
+    for &i in not_rigid {
+        if i < n {
+            movable[i] = false;
+        }
+    }
+    for &v in checked.iter().filter(|&&v| movable[v]) {
+        let Some(now) = out.estimates[v] else {
+            continue;
+        };
+        let mut alone = out.estimates.clone();
+        alone[v] = None;
+        let Some((_, side, anchors)) = start_of(net, &alone, &prov, v) else {
+            continue;
+        };
+        let [o, p, _] = side.reference;
+        // The minimum of v's own cost in the basin it is in.
+        let here = refine(now, &anchors, o, p, side.side, iterations);
+        let reach = anchors.iter().fold(0.0f64, |m, &(_, d)| m.max(d));
+        let plausible = 2.0 * node_spread(net, &alone, v);
+        for z in minima(net, &alone, &prov, v, bases, iterations, options.hop_starts) {
+            if !(dist(z, here) > 1e-2 * reach) {
+                continue;
+            }
+            alone[v] = Some(z);
+            if !(node_cost(net, &alone, v) <= plausible)
+                || !sides_hold(&alone, &prov, &checked, out.initial, 1.0)
+            {
+                continue;
+            }
+            let (est, solved) = solver(net, &alone, &prov, out.initial, options);
+            if solved.final_cost < cost && sides_hold(&est, &prov, &checked, out.initial, 1.0) {
+                out.estimates = est;
+                cost = solved.final_cost;
+                kept = (kept.0 + 1, Some(solved));
+                break;
+            }
+        }
+    }
+    kept
 }
 
 /// Node `v` and the nodes whose reference depends on it (transitively),

@@ -139,7 +139,7 @@ use crate::{InitialTriangle, MethodError};
 use run::Run;
 
 /// The signature of [`solve_global`] and [`solve_bounded`].
-type Solver = fn(
+pub(super) type Solver = fn(
     &Network,
     &[Option<Point>],
     &[Option<crate::provenance::Provenance>],
@@ -380,7 +380,24 @@ impl<C: Criterion> Localizer<C> {
             && links_beyond(net, &out.estimates, 0.0).beyond > 0
         {
             let bounded = self.solve(net, &mut out, solve_bounded);
-            stats.bounded = Some([bounded.initial_cost, bounded.final_cost]);
+            // A node alone in another minimum of its own placement can be
+            // a basin of lower bounded cost that least squares cannot tell
+            // from the one it is in (docs/accuracy.md).
+            let (bases, iterations) =
+                (self.options.placement_bases, self.options.refine_iterations);
+            let (hops, held) = hop::hop_alone(
+                net,
+                &mut out,
+                &stats.not_rigid,
+                bounded.final_cost,
+                solve_bounded,
+                g,
+                bases,
+                iterations,
+            );
+            stats.hops += hops;
+            let last = held.map_or(bounded.final_cost, |h| h.final_cost);
+            stats.bounded = Some([bounded.initial_cost, last]);
         }
         out.global = Some(stats);
         Ok(out)
