@@ -44,7 +44,7 @@
 use thiserror::Error;
 
 use crate::methods::Point;
-use crate::network::NodeId;
+use crate::network::{Network, NodeId};
 use crate::solve::sparse::{SparseError, SpdPattern};
 
 /// Why the bound is absent.
@@ -382,6 +382,63 @@ fn weighted(
         rms,
         nodes: m,
     })
+}
+
+/// How much a localization's geometry amplifies its measurement errors:
+/// the RMS bound of [`crlb_per_link`] at the estimates `est` over their
+/// placed nodes and the links among them, each with the variance of its
+/// interval's half-width, over the RMS half-width (every link with unit
+/// variance where a half-width is 0). Dimensionless: 1 means positions
+/// can be known about as well as one distance. A graph held together by
+/// a nearly flexible part shows a large dilution; the localizer reads it
+/// to choose among runs from several initial triangles
+/// ([`LocalizerOptions::dilution_limit`](crate::localizer::LocalizerOptions::dilution_limit)).
+///
+/// ```
+/// use afala_core::crlb::dilution;
+/// use afala_core::network::{Edge, Network};
+/// let e = |a, b, distance| Edge { a, b, distance };
+/// let d = 2f64.sqrt();
+/// // A unit square with both diagonals, then with a fifth node hung on
+/// // two links that are nearly one line (an almost flat triangle).
+/// let square = [e(0, 1, 1.0), e(1, 2, 1.0), e(2, 3, 1.0), e(3, 0, 1.0), e(0, 2, d), e(1, 3, d)];
+/// let h = 0.2501f64.sqrt();
+/// let net = Network::new(5, 0.1, &[&square[..], &[e(0, 4, h), e(1, 4, h)]].concat())?;
+/// let mut est = vec![Some([0.0, 0.0]), Some([1.0, 0.0]), Some([1.0, 1.0]), Some([0.0, 1.0]), None];
+/// let firm = dilution(&net, &est)?;
+/// est[4] = Some([0.5, -0.01]);
+/// let weak = dilution(&net, &est)?;
+/// assert!(firm < 1.0 && weak > 10.0, "{firm} {weak}");
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+///
+/// # Errors
+/// As [`crlb`]: no number where the bound does not exist (for instance a
+/// placed set that is not rigid).
+pub fn dilution(net: &Network, est: &[Option<Point>]) -> Result<f64, CrlbError> {
+    let at: Vec<Point> = est.iter().map(|z| z.unwrap_or([0.0, 0.0])).collect();
+    let members: Vec<bool> = (0..at.len()).map(|i| est[i].is_some()).collect();
+    let mut links = Vec::new();
+    let mut widths = Vec::new();
+    for e in net.edges() {
+        if members.get(e.a) == Some(&true) && members.get(e.b) == Some(&true) {
+            let band = crate::solve::consistency::link_band(net, e.a, e.b);
+            links.push((e.a, e.b));
+            widths.push(band.map_or(0.0, |b| b.half_width()));
+        }
+    }
+    let all_wide = widths.iter().all(|&h| h > 0.0 && h.is_finite());
+    let variances: Vec<f64> = if all_wide {
+        widths.iter().map(|h| h * h).collect()
+    } else {
+        vec![1.0; widths.len()]
+    };
+    let scale = if all_wide {
+        (variances.iter().sum::<f64>() / variances.len() as f64).sqrt()
+    } else {
+        1.0
+    };
+    Ok(crlb_per_link(&at, &links, &variances, &members)?.rms / scale)
 }
 
 #[cfg(test)]

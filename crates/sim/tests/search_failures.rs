@@ -58,7 +58,7 @@ fn the_corner_node_in_a_second_minimum_is_moved() {
     let stats = res.global.expect("the global solve ran");
     let [_, bounded] = stats.bounded.expect("links were outside their intervals");
     assert!(bounded <= 3074.68, "bounded cost {bounded}");
-    assert!(stats.hops >= 1);
+    assert!(stats.bounded_hops >= 1);
 }
 
 #[test]

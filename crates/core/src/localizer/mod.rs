@@ -129,6 +129,7 @@ pub use localization::{Localization, LocalizeStats, NodeStatus, NodeView, Unloca
 pub use options::{JointOptions, LocalizerOptions, Refinement};
 
 use crate::criterion::{Criterion, Exact};
+use crate::crlb::dilution;
 use crate::network::{Network, NodeId};
 use crate::point::Point;
 use crate::solve::consistency::links_beyond;
@@ -199,7 +200,8 @@ impl<C: Criterion> Localizer<C> {
     /// [`LocalizerOptions::initial_triangles`] allows and nodes are left
     /// unlocalized, from further triangles of the same rule among nodes no
     /// run localized: the run with the most localized nodes (ties: the
-    /// earlier), with its triangle and frame.
+    /// earlier) among the first and those within
+    /// [`LocalizerOptions::dilution_limit`], with its triangle and frame.
     fn first_run(
         &self,
         net: &Network,
@@ -231,7 +233,12 @@ impl<C: Criterion> Localizer<C> {
             for (u, e) in unreached.iter_mut().zip(&run.estimates) {
                 *u &= e.is_none();
             }
-            if run.localized() > best.2.localized() {
+            // A run over a nearly flexible part of the graph may fit its
+            // measurements in a wrong fold (docs/coverage.md).
+            let limit = self.options.dilution_limit;
+            if run.localized() > best.2.localized()
+                && (!limit.is_finite() || dilution(net, &run.estimates).is_ok_and(|d| d <= limit))
+            {
                 best = (tri, placed, run);
             }
         }
@@ -395,7 +402,7 @@ impl<C: Criterion> Localizer<C> {
                 bases,
                 iterations,
             );
-            stats.hops += hops;
+            stats.bounded_hops = hops;
             let last = held.map_or(bounded.final_cost, |h| h.final_cost);
             stats.bounded = Some([bounded.initial_cost, last]);
         }

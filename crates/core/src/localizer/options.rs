@@ -88,12 +88,21 @@ pub struct LocalizerOptions {
     /// and a run leaves nodes unlocalized: each further one is drawn by the
     /// same rule among the triangles of nodes that no run so far
     /// localized, and the run that localizes the most nodes is kept (ties:
-    /// the earlier). Each run is a whole certified localization from its
-    /// own triangle, so the guarantee holds for the kept one as for any;
-    /// runs are never merged. 1 (and 0): the paper's single triangle
-    /// (docs/coverage.md, "Several initial triangles"); the CLI and Python
-    /// refuse 0 with a message.
+    /// the earlier) if its [`dilution`](crate::crlb::dilution) is at most
+    /// [`LocalizerOptions::dilution_limit`]. Each run is a whole certified
+    /// localization from its own triangle, so the guarantee holds for the
+    /// kept one as for any; runs are never merged. Default 8; 1 (and 0):
+    /// the paper's single triangle (docs/coverage.md, "Several initial
+    /// triangles"); the CLI and Python refuse 0 with a message.
     pub initial_triangles: usize,
+    /// The largest [`dilution`](crate::crlb::dilution) of a run from a
+    /// further initial triangle that may replace the first run: a run that
+    /// reaches more nodes over a nearly flexible part of the graph can fit
+    /// its measurements in a wrong fold (docs/coverage.md). Default 3 (on
+    /// the Fig. 6 networks the further runs that localize more have
+    /// dilutions 0.76–1.64 from the 10th to the 90th percentile; the fold
+    /// of docs/coverage.md has 5.2). NaN or ∞: no limit.
+    pub dilution_limit: f64,
 }
 
 /// When and how much the localizer runs the joint criterion
@@ -155,7 +164,8 @@ impl Default for LocalizerOptions {
             refinement: Refinement::Global,
             global: GlobalOptions::default(),
             joint: JointOptions::default(),
-            initial_triangles: 1,
+            initial_triangles: 8,
+            dilution_limit: 3.0,
         }
     }
 }

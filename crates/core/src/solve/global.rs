@@ -289,11 +289,15 @@ pub struct GlobalStats {
     #[serde(default)]
     pub hops: usize,
     /// The localizer's last solve within the intervals ([`solve_bounded`],
-    /// [`GlobalOptions::interval_weight`]): its cost before and after.
-    /// `initial_cost` and `final_cost` are the least-squares search's,
-    /// before it. Absent when it did not run.
+    /// [`GlobalOptions::interval_weight`]): its cost before and after
+    /// (after its single-node hops). `initial_cost` and `final_cost` are
+    /// the least-squares search's, before it. Absent when it did not run.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bounded: Option<[f64; 2]>,
+    /// Single-node hops that lowered the bounded cost after that solve
+    /// (docs/accuracy.md, "Targets").
+    #[serde(default)]
+    pub bounded_hops: usize,
 }
 
 /// The starts of the global solve (each result keeps every certified side;
