@@ -67,8 +67,9 @@ pub struct Args {
     pub joint: bool,
     /// Initial triangles `afala` tries, at most, when a run from the
     /// rule's triangle leaves nodes unlocalized: each further one among
-    /// nodes no run localized; the run localizing the most is kept (1: the
-    /// paper's single triangle; docs/coverage.md).
+    /// nodes no run localized; the run localizing the most is kept if its
+    /// dilution is within the limit (1: the paper's single triangle;
+    /// docs/coverage.md).
     #[arg(long, value_name = "N", default_value_t = LocalizerOptions::default().initial_triangles as u64,
           value_parser = clap::value_parser!(u64).range(1..))]
     pub initial_triangles: u64,

@@ -139,14 +139,16 @@ fn check_network(
         seed: tn.params.seed,
         range: Some(tn.params.radius),
     };
-    // The random rule also tries further initial triangles, so every case
-    // covers both the paper's single triangle and the kept run of several.
-    let options = LocalizerOptions {
-        initial_triangles: match choice {
-            TriangleChoice::Special => 1,
-            TriangleChoice::Random => 4,
+    // The special rule runs the default (up to 8 initial triangles, a
+    // further run kept within the dilution limit); the random rule up to 4
+    // with no limit, so that every run that localizes more can be kept.
+    let options = match choice {
+        TriangleChoice::Special => LocalizerOptions::default(),
+        TriangleChoice::Random => LocalizerOptions {
+            initial_triangles: 4,
+            dilution_limit: f64::INFINITY,
+            ..LocalizerOptions::default()
         },
-        ..LocalizerOptions::default()
     };
     let Ok(loc) = Localizer::new(options).localize(net, initial) else {
         return Ok(None);
@@ -186,7 +188,8 @@ struct Totals {
 }
 
 /// The main property: random bounded-error networks, from the special
-/// triangle and from random ones (up to 4 initial triangles,
+/// triangle (the default: up to 8 initial triangles within the dilution
+/// limit) and from random ones (up to 4, no limit;
 /// `LocalizerOptions::initial_triangles`). Written with an explicit runner so the
 /// totals (how many localized nodes were actually checked) are reported.
 #[test]

@@ -103,8 +103,8 @@ def localize(
     ``ranges``: per-node communication ranges (n values), when known.
     ``refine``: "global" (default; True), "local" or "none" (False), as the
     CLI's ``--refine``; ``joint`` as its ``--joint``; ``initial_triangles``
-    as its ``--initial-triangles`` (at least 1; 1 is the paper's single
-    triangle).
+    as its ``--initial-triangles`` (at least 1; default 8; 1 is the
+    paper's single triangle).
     """
 
 def check(
