@@ -9,7 +9,7 @@
 use afala_core::bi_boundary::BiBoundary;
 use afala_core::criterion::{Criterion, Exact};
 use afala_core::localizer::{
-    Localization, LocalizeStats, Localizer, LocalizerOptions, UnlocalizedReason,
+    Localization, LocalizeStats, Localizer, LocalizerOptions, Refinement, UnlocalizedReason,
 };
 use afala_core::methods::Method;
 use afala_core::methods::afala::Afala;
@@ -614,4 +614,48 @@ fn further_initial_triangles_localize_more_and_never_flip() {
     }
     assert!(tried >= 10, "{tried} networks tried further triangles");
     assert!(gained >= 3, "{gained} networks gained");
+}
+
+/// The dilution limit (`LocalizerOptions::dilution_limit`) only chooses
+/// among whole runs: with no limit the kept run localizes the most, with
+/// the default at most as many, with a limit no run meets it is the first
+/// run (the paper's triangle) whatever the further runs reached; every kept
+/// further run is within the limit, and every kept run keeps the promise.
+#[test]
+fn the_dilution_limit_chooses_among_whole_runs() {
+    use afala_core::crlb::dilution;
+    let (mut limited, mut tried) = (0, 0);
+    for seed in 0..24u64 {
+        let (truth, net) = random_network(100, 20.0, 2.0, ErrorModel::ClippedNormal, seed);
+        let with = |initial_triangles: usize, dilution_limit: f64| {
+            let options = LocalizerOptions {
+                initial_triangles,
+                dilution_limit,
+                // The limit reads the runs before any global solve.
+                refinement: Refinement::Local,
+                ..LocalizerOptions::default()
+            };
+            Localizer::new(options).localize(&net, special(seed, 20.0))
+        };
+        let Ok(one) = with(1, 3.0) else { continue };
+        let free = with(8, f64::INFINITY).unwrap();
+        let default = with(8, 3.0).unwrap();
+        let none = with(8, 0.0).unwrap();
+        assert_eq!(none.estimates, one.estimates, "seed {seed}");
+        assert!(free.localized() >= default.localized(), "seed {seed}");
+        assert!(default.localized() >= one.localized(), "seed {seed}");
+        if default.initial != one.initial {
+            let d = dilution(&net, &default.estimates).unwrap();
+            assert!(d <= 3.0, "seed {seed}: kept a run of dilution {d}");
+        }
+        tried += usize::from(free.stats.further_triangles > 0);
+        limited += usize::from(free.localized() > default.localized());
+        for run in [&free, &default] {
+            let flipped = flips(&truth, run);
+            assert!(flipped.is_empty(), "seed {seed}: flipped {flipped:?}");
+        }
+    }
+    assert!(tried >= 10, "{tried} networks tried further triangles");
+    // Informational: how often the limit chose fewer nodes here.
+    eprintln!("the limit kept fewer nodes on {limited} of {tried} networks");
 }
