@@ -132,7 +132,10 @@ pub struct GlobalOptions {
     /// and least squares alone leaves a share of the links outside their
     /// intervals: holding them in moves the estimate towards the truth,
     /// which lies inside all of them (docs/accuracy.md, "Within the
-    /// intervals").
+    /// intervals"). After it, each node with another local minimum of its
+    /// own placement (at most [`GlobalOptions::hop_starts`] tried) is
+    /// moved there alone and the bounded solve runs again, kept if its cost
+    /// is lower ([`GlobalStats::bounded_hops`]; 0 `hop_starts`: none).
     pub interval_weight: f64,
     /// When the costlier search runs: the incremental re-solves
     /// ([`GlobalOptions::second_start`]) and, on networks of at most
