@@ -619,7 +619,8 @@ fn further_initial_triangles_localize_more_and_never_flip() {
 /// The dilution limit (`LocalizerOptions::dilution_limit`) only chooses
 /// among whole runs: with no limit the kept run localizes the most, with
 /// the default at most as many, with a limit no run meets it is the first
-/// run (the paper's triangle) whatever the further runs reached; every kept
+/// run (the paper's triangle) whatever the further runs reached, unless the
+/// runs are above `dilution_max_nodes`, where it is not read; every kept
 /// further run is within the limit, and every kept run keeps the promise.
 #[test]
 fn the_dilution_limit_chooses_among_whole_runs() {
@@ -627,21 +628,26 @@ fn the_dilution_limit_chooses_among_whole_runs() {
     let (mut limited, mut tried) = (0, 0);
     for seed in 0..24u64 {
         let (truth, net) = random_network(100, 20.0, 2.0, ErrorModel::ClippedNormal, seed);
-        let with = |initial_triangles: usize, dilution_limit: f64| {
+        let with_cap = |initial_triangles: usize, dilution_limit: f64, dilution_max_nodes| {
             let options = LocalizerOptions {
                 initial_triangles,
                 dilution_limit,
+                dilution_max_nodes,
                 // The limit reads the runs before any global solve.
                 refinement: Refinement::Local,
                 ..LocalizerOptions::default()
             };
             Localizer::new(options).localize(&net, special(seed, 20.0))
         };
+        let with = |k, limit| with_cap(k, limit, 500);
         let Ok(one) = with(1, 3.0) else { continue };
         let free = with(8, f64::INFINITY).unwrap();
         let default = with(8, 3.0).unwrap();
         let none = with(8, 0.0).unwrap();
         assert_eq!(none.estimates, one.estimates, "seed {seed}");
+        // Above `dilution_max_nodes` the limit is not read.
+        let unread = with_cap(8, 0.0, 0).unwrap();
+        assert_eq!(unread.estimates, free.estimates, "seed {seed}");
         assert!(free.localized() >= default.localized(), "seed {seed}");
         assert!(default.localized() >= one.localized(), "seed {seed}");
         if default.initial != one.initial {

@@ -201,7 +201,9 @@ impl<C: Criterion> Localizer<C> {
     /// unlocalized, from further triangles of the same rule among nodes no
     /// run localized: the run with the most localized nodes (ties: the
     /// earlier) among the first and those within
-    /// [`LocalizerOptions::dilution_limit`], with its triangle and frame.
+    /// [`LocalizerOptions::dilution_limit`] (read up to
+    /// [`LocalizerOptions::dilution_max_nodes`]), with its triangle and
+    /// frame.
     fn first_run(
         &self,
         net: &Network,
@@ -236,8 +238,9 @@ impl<C: Criterion> Localizer<C> {
             // A run over a nearly flexible part of the graph may fit its
             // measurements in a wrong fold (docs/coverage.md).
             let limit = self.options.dilution_limit;
+            let unread = !limit.is_finite() || run.localized() > self.options.dilution_max_nodes;
             if run.localized() > best.2.localized()
-                && (!limit.is_finite() || dilution(net, &run.estimates).is_ok_and(|d| d <= limit))
+                && (unread || dilution(net, &run.estimates).is_ok_and(|d| d <= limit))
             {
                 best = (tri, placed, run);
             }

@@ -103,6 +103,13 @@ pub struct LocalizerOptions {
     /// dilutions 0.76–1.64 from the 10th to the 90th percentile; the fold
     /// of docs/coverage.md has 5.2). NaN or ∞: no limit.
     pub dilution_limit: f64,
+    /// The limit is read only for runs of at most this many localized
+    /// nodes; a larger run from a further triangle is kept by its count
+    /// alone. The dilution is a sparse Cramér–Rao bound, which costs far
+    /// more than the localization on large graphs (0.9 s at 1,000 nodes,
+    /// 7.9 s at 3,000, against 0.13 s and 0.37 s to localize them;
+    /// docs/performance.md). Default 500.
+    pub dilution_max_nodes: usize,
 }
 
 /// When and how much the localizer runs the joint criterion
@@ -166,6 +173,7 @@ impl Default for LocalizerOptions {
             joint: JointOptions::default(),
             initial_triangles: 8,
             dilution_limit: 3.0,
+            dilution_max_nodes: 500,
         }
     }
 }
