@@ -21,7 +21,7 @@
 //! initial triangles, [`LocalizerOptions::initial_triangles`]); `iw-W`
 //! (the bounded last solve's weight W, 0: none,
 //! [`GlobalOptions::interval_weight`](afala_core::solve::global::GlobalOptions::interval_weight)); the estimation:
-//! `local` / `none` ([`Refinement`]), `nosecond`, `nomds`, `nohop`,
+//! `local` / `none` ([`Refinement`]), `nosecond`, `nomds`, `nostress`, `stress-N` (N passes of stress majorization), `nohop`,
 //! `noresolve` (the global solve's extra starts, hops and incremental
 //! re-solves off, [`GlobalOptions`](afala_core::solve::global::GlobalOptions)),
 //! `always` / `never` (they run on every network / none), `gate-L-X-S-F`
@@ -78,6 +78,8 @@ fn variant(name: &str) -> (Exact, LocalizerOptions) {
             "none" => o.refinement = Refinement::None,
             "nosecond" => o.global.second_start = false,
             "nomds" => o.global.mds_start = false,
+            "nostress" => o.global.stress_sweeps = 0,
+            "stress" => o.global.stress_sweeps = count(),
             "nohop" => o.global.hop_nodes = 0,
             "noresolve" => o.global.resolve_max_nodes = 0,
             "always" => o.global.escalation = Escalation::ALWAYS,

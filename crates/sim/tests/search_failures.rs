@@ -3,9 +3,10 @@
 //! optimum near the truth (docs/accuracy.md, "Against the least-squares
 //! oracle"): both must now be within the issue 10 target (RMS/CRLB ≤ 2, no
 //! node more than r/2 off after the fit), the search at the oracle's cost;
-//! and the r = 30 network where one node sat in a second minimum that
-//! least squares cannot tell from the right one, which the bounded solve's
-//! single-node hops must leave. (That every certified side is kept is the
+//! the r = 30 network where one node sat in a second minimum that least
+//! squares cannot tell from the right one, which the bounded solve's
+//! single-node hops must leave; and the r = 20, δ = 2.5 network whose
+//! swung cluster the majorized MDS start must bring back. (That every certified side is kept is the
 //! property test of `crates/core/tests/global_solve.rs`.)
 
 use afala_core::localizer::Localizer;
@@ -59,6 +60,33 @@ fn the_corner_node_in_a_second_minimum_is_moved() {
     let [_, bounded] = stats.bounded.expect("links were outside their intervals");
     assert!(bounded <= 3074.68, "bounded cost {bounded}");
     assert!(stats.bounded_hops >= 1);
+}
+
+/// r = 20, δ = 2.5: with 8 initial triangles the kept run (73 nodes) has a
+/// cluster of eight nodes behind a thin bridge swung 40–56 units away
+/// (least-squares cost 1114.3 against 873.1 at the optimum near the
+/// truth, RMS/CRLB 7.55); the MDS start reaches the optimum once its layout
+/// is majorized (`GlobalOptions::stress_sweeps`, docs/accuracy.md).
+#[test]
+fn the_swung_cluster_is_brought_back_by_the_majorized_mds_start() {
+    let seed = 3610671957911843430;
+    let inst = Instance::generate(&InstanceConfig::new(100, 20.0, 2.5), seed).unwrap();
+    let run = inst
+        .run(MethodKind::Afala, TriangleChoice::Special, seed)
+        .unwrap();
+    let acc = &run.metrics.accuracy;
+    let ratio = acc.ratio.expect("every localized node is rigid");
+    assert!(ratio <= 1.3, "RMS/CRLB {ratio}");
+    assert_eq!(acc.gross_fit, 0);
+    let res = Localizer::default()
+        .localize(&inst.network, inst.initial(TriangleChoice::Special, seed))
+        .unwrap();
+    let stats = res.global.expect("the global solve ran");
+    assert!(
+        stats.final_cost <= 873.1 * 1.001,
+        "cost {}",
+        stats.final_cost
+    );
 }
 
 #[test]

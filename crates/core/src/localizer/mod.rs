@@ -272,7 +272,8 @@ impl<C: Criterion> Localizer<C> {
     /// determined keep their certified placement.
     fn solve_from_mds(&self, net: &Network, out: &mut Localization, stats: &mut GlobalStats) {
         let g = &self.options.global;
-        let Some(mut start) = mds_start(net, &out.estimates, g.resolve_max_nodes) else {
+        let Some(mut start) = mds_start(net, &out.estimates, g.resolve_max_nodes, g.stress_sweeps)
+        else {
             return;
         };
         for &i in &stats.not_rigid {

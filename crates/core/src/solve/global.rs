@@ -112,6 +112,9 @@ pub struct GlobalOptions {
     /// without the sides, and keep the result if every certified side holds
     /// there and its cost is lower.
     pub mds_start: bool,
+    /// Passes of stress majorization of the MDS layout before it is solved
+    /// ([`crate::solve::stress`]; 0: the MDS layout alone).
+    pub stress_sweeps: usize,
     /// On networks of at most [`GlobalOptions::hop_max_nodes`] nodes,
     /// after the starts: basin hops from this many nodes of largest
     /// residual cost and the nodes of their references (each, with the
@@ -254,6 +257,7 @@ impl Default for GlobalOptions {
             pcg_max_iterations: 100,
             second_start: true,
             mds_start: true,
+            stress_sweeps: 30,
             hop_nodes: 8,
             hop_starts: 3,
             hop_max_nodes: 500,

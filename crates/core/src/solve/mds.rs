@@ -19,7 +19,7 @@
 //! let net = Network::from_positions(&truth, 1.5, 0.0)?;
 //! let distorted: Vec<Option<[f64; 2]>> =
 //!     truth.iter().map(|p| Some([p[0] * 1.3, p[1] + 0.2 * p[0] * p[0]])).collect();
-//! let start = mds_start(&net, &distorted, 1000).expect("connected");
+//! let start = mds_start(&net, &distorted, 1000, 0).expect("connected");
 //! // Path distances overestimate the diagonal ones a little, but the
 //! // layout is the grid's, up to a rigid motion.
 //! let d = |a: usize, b: usize| {
@@ -39,15 +39,19 @@ use std::collections::BinaryHeap;
 use crate::network::Network;
 use crate::point::Point;
 use crate::rigid::RigidMotion;
+use crate::solve::stress::majorize;
 
 /// The MDS layout of the placed nodes of `estimates` (`None` elsewhere),
-/// fitted onto the estimates; `None` when there are more than `max_nodes`
+/// refined by `sweeps` passes of stress majorization towards the same
+/// shortest-path distances ([`crate::solve::stress`]; 0: none), fitted
+/// onto the estimates; `None` when there are more than `max_nodes`
 /// placed nodes (the dense distance matrix costs n² memory), fewer than 3,
 /// or they are not connected through links among themselves.
 pub fn mds_start(
     net: &Network,
     estimates: &[Option<Point>],
     max_nodes: usize,
+    sweeps: usize,
 ) -> Option<Vec<Option<Point>>> {
     let n = net.len().min(estimates.len());
     let ids: Vec<usize> = (0..n).filter(|&i| estimates[i].is_some()).collect();
@@ -90,6 +94,11 @@ pub fn mds_start(
             d2[s * m + t] = d * d;
         }
     }
+    let paths: Vec<f64> = if sweeps > 0 {
+        d2.iter().map(|v| v.sqrt()).collect()
+    } else {
+        Vec::new()
+    };
     // B = −½ J D² J (double centring), in place.
     let mean_row: Vec<f64> = (0..m)
         .map(|s| d2[s * m..(s + 1) * m].iter().sum::<f64>() / m as f64)
@@ -101,7 +110,7 @@ pub fn mds_start(
         }
     }
     let (vectors, values) = top_two(&d2, m)?;
-    let layout: Vec<Point> = (0..m)
+    let mut layout: Vec<Point> = (0..m)
         .map(|k| {
             [
                 vectors[0][k] * values[0].max(0.0).sqrt(),
@@ -109,6 +118,7 @@ pub fn mds_start(
             ]
         })
         .collect();
+    majorize(&mut layout, &paths, sweeps);
     let current: Vec<Point> = ids.iter().filter_map(|&i| estimates[i]).collect();
     let fit = RigidMotion::fit(&layout, &current)?;
     let mut out = vec![None; estimates.len()];
@@ -205,19 +215,22 @@ mod tests {
     use super::*;
 
     /// With every pair linked, the path distances are the distances, and
-    /// classical MDS recovers the layout exactly (up to the fit).
+    /// classical MDS recovers the layout exactly (up to the fit); the exact
+    /// layout is a fixed point of the majorization.
     #[test]
     fn a_complete_graph_is_recovered_exactly() {
         let truth = [[0.0, 0.0], [4.0, 1.0], [1.0, 5.0], [6.0, 6.0], [3.0, 2.5]];
         let net = Network::from_positions(&truth, 100.0, 0.0).unwrap();
         let start: Vec<Option<Point>> = truth.iter().map(|&p| Some(p)).collect();
-        let mds = mds_start(&net, &start, 10).unwrap();
-        for (z, t) in mds.iter().zip(&truth) {
-            let z = z.unwrap();
-            assert!(
-                (z[0] - t[0]).abs() < 1e-6 && (z[1] - t[1]).abs() < 1e-6,
-                "{z:?} {t:?}"
-            );
+        for sweeps in [0, 30] {
+            let mds = mds_start(&net, &start, 10, sweeps).unwrap();
+            for (z, t) in mds.iter().zip(&truth) {
+                let z = z.unwrap();
+                assert!(
+                    (z[0] - t[0]).abs() < 1e-6 && (z[1] - t[1]).abs() < 1e-6,
+                    "{sweeps} sweeps: {z:?} {t:?}"
+                );
+            }
         }
     }
 
@@ -226,10 +239,10 @@ mod tests {
         let truth = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [50.0, 50.0]];
         let net = Network::from_positions(&truth, 2.0, 0.0).unwrap();
         let all: Vec<Option<Point>> = truth.iter().map(|&p| Some(p)).collect();
-        assert!(mds_start(&net, &all, 10).is_none(), "node 3 is cut off");
+        assert!(mds_start(&net, &all, 10, 30).is_none(), "node 3 is cut off");
         let three = [all[0], all[1], all[2], None];
-        assert!(mds_start(&net, &three, 10).is_some());
-        assert!(mds_start(&net, &three, 2).is_none());
-        assert!(mds_start(&net, &[all[0], all[1], None, None], 10).is_none());
+        assert!(mds_start(&net, &three, 10, 30).is_some());
+        assert!(mds_start(&net, &three, 2, 30).is_none());
+        assert!(mds_start(&net, &[all[0], all[1], None, None], 10, 30).is_none());
     }
 }

@@ -2,7 +2,8 @@
 //! least-squares solve ([`global`]), the rigidity test that says which
 //! nodes it may move ([`rigidity`]), and the sparse symmetric positive
 //! definite algebra both it and the Cramér–Rao bound ([`crate::crlb`]) use
-//! ([`sparse`]).
+//! ([`sparse`]); the MDS start ([`mds`]) with its stress majorization
+//! ([`stress`]).
 
 pub mod consistency;
 pub mod global;
@@ -11,3 +12,4 @@ pub mod normal;
 pub mod pcg;
 pub mod rigidity;
 pub mod sparse;
+pub mod stress;
