@@ -238,7 +238,9 @@ impl<C: Criterion> Localizer<C> {
             // A run over a nearly flexible part of the graph may fit its
             // measurements in a wrong fold (docs/coverage.md).
             let limit = self.options.dilution_limit;
-            let unread = !limit.is_finite() || run.localized() > self.options.dilution_max_nodes;
+            let unread = limit.is_nan()
+                || limit == f64::INFINITY
+                || run.localized() > self.options.dilution_max_nodes;
             if run.localized() > best.2.localized()
                 && (unread || dilution(net, &run.estimates).is_ok_and(|d| d <= limit))
             {
