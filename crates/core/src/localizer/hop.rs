@@ -54,6 +54,17 @@ fn certified_side(est: &[Option<Point>], prov: &Provenance) -> Option<Side> {
     })
 }
 
+/// Which of the first `n` nodes a hop may move: all but those not rigidly
+/// determined ([`GlobalStats::not_rigid`]), which keep their certified
+/// placement.
+fn movable(n: usize, not_rigid: &[NodeId]) -> Vec<bool> {
+    let mut movable = vec![true; n];
+    for &i in not_rigid.iter().filter(|&&i| i < n) {
+        movable[i] = false;
+    }
+    movable
+}
+
 /// Node `i`'s share of the least-squares cost at `est`.
 fn node_cost(net: &Network, est: &[Option<Point>], i: NodeId) -> f64 {
     let Some(z) = est[i] else { return 0.0 };
@@ -84,12 +95,7 @@ pub(super) fn hop(
     let checked: Vec<NodeId> = (0..n).filter(|&i| prov[i].is_some()).collect();
     let mut order = checked.clone();
     order.sort_by_key(|&i| prov[i].map_or(0, |p| p.step));
-    let mut movable = vec![true; n];
-    for &i in &stats.not_rigid {
-        if i < n {
-            movable[i] = false;
-        }
-    }
+    let movable = movable(n, &stats.not_rigid);
     let mut worst: Vec<(f64, NodeId)> = checked
         .iter()
         .filter(|&&i| movable[i])
@@ -189,12 +195,7 @@ pub(super) fn hop_alone(
     }
     let prov: Vec<Option<Provenance>> = (0..n).map(|i| out.provenance(i).copied()).collect();
     let checked: Vec<NodeId> = (0..n).filter(|&i| prov[i].is_some()).collect();
-    let mut movable = vec![true; n];
-    for &i in not_rigid {
-        if i < n {
-            movable[i] = false;
-        }
-    }
+    let movable = movable(n, not_rigid);
     for &v in checked.iter().filter(|&&v| movable[v]) {
         let Some(now) = out.estimates[v] else {
             continue;
