@@ -6,31 +6,41 @@
 //! the r = 30 network where one node sat in a second minimum that least
 //! squares cannot tell from the right one, which the bounded solve's
 //! single-node hops must leave; and the r = 20, δ = 2.5 network whose
-//! swung cluster the majorized MDS start must bring back. (That every certified side is kept is the
-//! property test of `crates/core/tests/global_solve.rs`.)
+//! swung cluster the majorized MDS start must bring back. (That every
+//! certified side is kept is the property test of
+//! `crates/core/tests/global_solve.rs`.)
 
 use afala_core::localizer::Localizer;
 use afala_core::methods::TriangleChoice;
+use afala_core::solve::global::GlobalStats;
+use afala_sim::accuracy::Accuracy;
 use afala_sim::instance::{Instance, InstanceConfig};
 use afala_sim::methods::MethodKind;
 
-fn check(delta: f64, seed: u64, oracle_cost: f64) {
-    let inst = Instance::generate(&InstanceConfig::new(100, 20.0, delta), seed).unwrap();
+/// `afala` on the Fig. 6 network (n = 100, `radius`, `delta`, `seed`) as
+/// the sweep runs it: its accuracy, its RMS/CRLB, and the global solve's
+/// statistics from the library (the same estimates, checked).
+fn afala_on(radius: f64, delta: f64, seed: u64) -> (Accuracy, f64, GlobalStats) {
+    let inst = Instance::generate(&InstanceConfig::new(100, radius, delta), seed).unwrap();
     let run = inst
         .run(MethodKind::Afala, TriangleChoice::Special, seed)
         .unwrap();
-    let acc = &run.metrics.accuracy;
+    let acc = run.metrics.accuracy;
     let ratio = acc.ratio.expect("every localized node is rigid");
+    let res = Localizer::default()
+        .localize(&inst.network, inst.initial(TriangleChoice::Special, seed))
+        .unwrap();
+    assert_eq!(res.estimates, run.outcome.estimates);
+    (acc, ratio, res.global.expect("the global solve ran"))
+}
+
+fn check(delta: f64, seed: u64, oracle_cost: f64) {
+    let (acc, ratio, stats) = afala_on(20.0, delta, seed);
     assert!(ratio <= 2.0, "delta {delta}: RMS/CRLB {ratio}");
     assert_eq!(acc.gross_fit, 0, "delta {delta}");
     // The least-squares search ends at the cost of the optimum near the
     // truth (oracle_ratio), to 0.1 % (the last, bounded solve then trades
     // a little of that cost for links within their intervals).
-    let res = Localizer::default()
-        .localize(&inst.network, inst.initial(TriangleChoice::Special, seed))
-        .unwrap();
-    let stats = res.global.expect("the global solve ran");
-    assert_eq!(res.estimates, run.outcome.estimates);
     assert!(
         stats.final_cost <= oracle_cost * 1.001,
         "delta {delta}: cost {}",
@@ -44,19 +54,9 @@ fn check(delta: f64, seed: u64, oracle_cost: f64) {
 /// (3078.87 against 3074.68 for the bounded oracle from the truth).
 #[test]
 fn the_corner_node_in_a_second_minimum_is_moved() {
-    let seed = 7226660658529640151;
-    let inst = Instance::generate(&InstanceConfig::new(100, 30.0, 2.5), seed).unwrap();
-    let run = inst
-        .run(MethodKind::Afala, TriangleChoice::Special, seed)
-        .unwrap();
-    let acc = &run.metrics.accuracy;
-    let ratio = acc.ratio.expect("every localized node is rigid");
+    let (acc, ratio, stats) = afala_on(30.0, 2.5, 7226660658529640151);
     assert!(ratio <= 1.0, "RMS/CRLB {ratio}");
     assert!(acc.max_fit < 3.0, "max error after the fit {}", acc.max_fit);
-    let res = Localizer::default()
-        .localize(&inst.network, inst.initial(TriangleChoice::Special, seed))
-        .unwrap();
-    let stats = res.global.expect("the global solve ran");
     let [_, bounded] = stats.bounded.expect("links were outside their intervals");
     assert!(bounded <= 3074.68, "bounded cost {bounded}");
     assert!(stats.bounded_hops >= 1);
@@ -69,19 +69,9 @@ fn the_corner_node_in_a_second_minimum_is_moved() {
 /// is majorized (`GlobalOptions::stress_sweeps`, docs/accuracy.md).
 #[test]
 fn the_swung_cluster_is_brought_back_by_the_majorized_mds_start() {
-    let seed = 3610671957911843430;
-    let inst = Instance::generate(&InstanceConfig::new(100, 20.0, 2.5), seed).unwrap();
-    let run = inst
-        .run(MethodKind::Afala, TriangleChoice::Special, seed)
-        .unwrap();
-    let acc = &run.metrics.accuracy;
-    let ratio = acc.ratio.expect("every localized node is rigid");
+    let (acc, ratio, stats) = afala_on(20.0, 2.5, 3610671957911843430);
     assert!(ratio <= 1.3, "RMS/CRLB {ratio}");
     assert_eq!(acc.gross_fit, 0);
-    let res = Localizer::default()
-        .localize(&inst.network, inst.initial(TriangleChoice::Special, seed))
-        .unwrap();
-    let stats = res.global.expect("the global solve ran");
     assert!(
         stats.final_cost <= 873.1 * 1.001,
         "cost {}",
