@@ -24,15 +24,15 @@
 // Negated float comparisons are deliberate: they reject NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+use super::Localization;
 use super::place::{Side, alternatives, anchors_of, local_cost, refine_best};
-use super::{Localization, Solver};
 use crate::Verdict;
 use crate::estimate::{local_coordinates, place, refine, side_holds};
 use crate::network::{Network, NodeId};
 use crate::point::{Point, dist, orient};
 use crate::provenance::Provenance;
 use crate::solve::consistency::link_band;
-use crate::solve::global::{GlobalOptions, GlobalStats, sides_hold, solve_global};
+use crate::solve::global::{GlobalOptions, GlobalStats, sides_hold, solve_bounded, solve_global};
 
 /// The side node `i` must be on at `est`: its verdict against its recorded
 /// reference; `None` when a point of the reference is missing or q̂ is on
@@ -162,11 +162,11 @@ fn node_spread(net: &Network, est: &[Option<Point>], i: NodeId) -> f64 {
         .sum()
 }
 
-/// Hops of single nodes, for `solver`'s cost (the localizer's bounded
-/// solve): each node whose placement against all the other placed nodes
-/// of `out` has another local minimum on its certified side is moved there
-/// alone, and `solver` runs from there; the result is kept when its cost is
-/// below `cost` (the solver's cost at `out`) and every certified side
+/// Hops of single nodes after the localizer's bounded solve: each node
+/// whose placement against all the other placed nodes of `out` has another
+/// local minimum on its certified side is moved there alone, and
+/// [`solve_bounded`] runs from there; the result is kept when its cost is
+/// below `cost` (the bounded cost at `out`) and every certified side
 /// holds. Returns the hops kept and the stats of the last solve kept.
 ///
 /// Why: a node of few links can have two positions its own links fit
@@ -177,13 +177,11 @@ fn node_spread(net: &Network, est: &[Option<Point>], i: NodeId) -> f64 {
 /// whose own least-squares cost is above twice [`node_spread`] (each link
 /// beyond the end of its interval on average) is not tried: at r = 20–40
 /// no such trial lowered the cost (docs/accuracy.md).
-#[allow(clippy::too_many_arguments)]
 pub(super) fn hop_alone(
     net: &Network,
     out: &mut Localization,
     not_rigid: &[NodeId],
     mut cost: f64,
-    solver: Solver,
     options: &GlobalOptions,
     bases: usize,
     iterations: usize,
@@ -220,7 +218,7 @@ pub(super) fn hop_alone(
             {
                 continue;
             }
-            let (est, solved) = solver(net, &alone, &prov, out.initial, options);
+            let (est, solved) = solve_bounded(net, &alone, &prov, out.initial, options);
             if solved.final_cost < cost && sides_hold(&est, &prov, &checked, out.initial, 1.0) {
                 out.estimates = est;
                 cost = solved.final_cost;

@@ -140,7 +140,7 @@ use crate::{InitialTriangle, MethodError};
 use run::Run;
 
 /// The signature of [`solve_global`] and [`solve_bounded`].
-pub(super) type Solver = fn(
+type Solver = fn(
     &Network,
     &[Option<Point>],
     &[Option<crate::provenance::Provenance>],
@@ -345,6 +345,8 @@ impl<C: Criterion> Localizer<C> {
         if self.options.refinement != Refinement::Global {
             return Ok(out);
         }
+        // Placement as in the run, for the hops' re-placements.
+        let (bases, iterations) = (self.options.placement_bases, self.options.refine_iterations);
         // One solve from the decisions refined locally, and the costlier
         // search only where the network is sparse or that solve shows a
         // layout the measurements exclude (docs/accuracy.md measures
@@ -380,8 +382,6 @@ impl<C: Criterion> Localizer<C> {
             if g.mds_start {
                 self.solve_from_mds(net, &mut out, &mut stats);
             }
-            let (bases, iterations) =
-                (self.options.placement_bases, self.options.refine_iterations);
             hop::hop(net, &mut out, &mut stats, g, bases, iterations);
         }
         // The search compares least-squares costs; the result is then held
@@ -396,14 +396,11 @@ impl<C: Criterion> Localizer<C> {
             // A node alone in another minimum of its own placement can be
             // a basin of lower bounded cost that least squares cannot tell
             // from the one it is in (docs/accuracy.md).
-            let (bases, iterations) =
-                (self.options.placement_bases, self.options.refine_iterations);
             let (hops, held) = hop::hop_alone(
                 net,
                 &mut out,
                 &stats.not_rigid,
                 bounded.final_cost,
-                solve_bounded,
                 g,
                 bases,
                 iterations,
