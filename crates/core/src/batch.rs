@@ -35,7 +35,10 @@ pub fn localize_all<M: Method + ?Sized>(
     method: &M,
     jobs: &[(Network, InitialTriangle)],
 ) -> Vec<Result<Outcome, MethodError>> {
+    // One job per split: networks differ widely in cost, and a run of
+    // costly ones left in one worker's unsplit range is not stolen.
     jobs.par_iter()
+        .with_max_len(1)
         .map(|(network, initial)| method.localize(network, *initial))
         .collect()
 }

@@ -93,8 +93,12 @@ pub fn run_tasks(
     tasks: &[usize],
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<Vec<Cell>>, SimError> {
+    // One task per job: a task's cost varies 100-fold across a sweep's
+    // points, and rayon's adaptive split otherwise left one worker a run
+    // of heavy tasks no other could steal (docs/performance.md).
     let results: Vec<Result<Vec<Cell>, SimError>> = tasks
         .par_iter()
+        .with_max_len(1)
         .map(|&t| {
             let cells = run_task(spec, methods, instances, base_seed, t);
             progress();
