@@ -18,12 +18,12 @@ use std::io::{Read, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use afala_core::localizer::{JointOptions, Localization, Localizer, LocalizerOptions};
+use afala_core::localizer::{JointMode, JointOptions, Localization, Localizer, LocalizerOptions};
 use afala_core::methods::{InitialTriangle, TriangleChoice};
 use afala_core::network::{Network, NetworkSpec};
 use afala_core::report::{LocalizeReport, ReportSettings, TriangleRule};
 
-use crate::refine::RefineArg;
+use crate::refine::{RefineArg, parse_joint};
 
 /// Arguments of `afala localize`.
 #[derive(Debug, clap::Args)]
@@ -61,10 +61,13 @@ pub struct Args {
     /// Same as `--refine none` (kept for old scripts).
     #[arg(long)]
     pub no_refine: bool,
-    /// Run the joint criterion where the single checks leave a node
-    /// ambiguous (decisions by it carry theorem 3 and the neighbour used).
-    #[arg(long)]
-    pub joint: bool,
+    /// Where it runs the joint criterion after the single checks
+    /// leave a node ambiguous: `kept` (default: the run kept among the
+    /// initial triangles, once more), `every` (every run; a bare `--joint`)
+    /// or `off` (decisions by it carry theorem 3 and the neighbour used).
+    #[arg(long, value_name = "MODE", default_value = "kept", default_missing_value = "every",
+          num_args = 0..=1, require_equals = true, value_parser = parse_joint)]
+    pub joint: JointMode,
     /// Initial triangles `afala` tries, at most, when a run from the
     /// rule's triangle leaves nodes unlocalized: each further one among
     /// nodes no run localized; the run localizing the most is kept if its
@@ -113,7 +116,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         refine: args.refinement() != RefineArg::None,
         refinement: args.refinement().mode(),
         joint: JointOptions {
-            enabled: args.joint,
+            mode: args.joint,
             ..JointOptions::default()
         },
         initial_triangles: args.initial_triangles as usize,

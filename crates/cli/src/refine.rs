@@ -1,7 +1,12 @@
 //! `--refine global|local|none`, shared by `simulate`, `localize` and
-//! `sweep`.
+//! `sweep`, and `--joint off|kept|every`, shared by `localize` and `sweep`.
 
-use afala_core::localizer::Refinement;
+use afala_core::localizer::{JointMode, Refinement};
+
+/// `--joint`'s value ([`JointMode`]'s names; a bare `--joint` is `every`).
+pub fn parse_joint(s: &str) -> Result<JointMode, String> {
+    s.parse()
+}
 
 /// `--refine` values ([`Refinement`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]

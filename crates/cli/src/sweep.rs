@@ -19,11 +19,11 @@ use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use afala_core::localizer::LocalizerOptions;
+use afala_core::localizer::{JointMode, LocalizerOptions};
 use afala_sim::methods::MethodKind;
 use afala_sim::sweep::{self, Figure, Partial, Row, Shard, SweepSpec};
 
-use crate::refine::RefineArg;
+use crate::refine::{RefineArg, parse_joint};
 
 /// Arguments of `afala sweep`.
 #[derive(Debug, clap::Args)]
@@ -63,10 +63,13 @@ pub struct Args {
     /// `afala`'s estimation after the certified decisions.
     #[arg(long, value_enum, default_value = "global")]
     pub refine: RefineArg,
-    /// Run `afala`'s joint criterion where the single checks leave a node
-    /// ambiguous (docs/coverage.md "Joint criterion").
-    #[arg(long)]
-    pub joint: bool,
+    /// Where `afala` runs the joint criterion after the single checks
+    /// leave a node ambiguous: `kept` (default: the run kept among the
+    /// initial triangles, once more), `every` (every run; a bare `--joint`)
+    /// or `off` (docs/coverage.md "Joint criterion").
+    #[arg(long, value_name = "MODE", default_value = "kept", default_missing_value = "every",
+          num_args = 0..=1, require_equals = true, value_parser = parse_joint)]
+    pub joint: JointMode,
     /// Initial triangles `afala` tries, at most, when a run from the
     /// rule's triangle leaves nodes unlocalized: each further one among
     /// nodes no run localized; the run localizing the most is kept if its

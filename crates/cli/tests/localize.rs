@@ -153,3 +153,32 @@ fn ranges_and_altitudes_are_accepted_and_checked() {
         assert!(err.contains(needle), "{needle}: {err}");
     }
 }
+
+/// `--joint` takes `off`, `kept` (the default) or `every` (also bare);
+/// `kept` localizes no fewer nodes than `off` (its joint run replaces the
+/// kept run only when it localizes more), and a bad mode is refused with
+/// the accepted ones named.
+#[test]
+fn joint_modes_are_accepted_and_a_bad_one_is_named() {
+    let localized = |extra: &[&str]| {
+        let out = localize(&example(), extra);
+        assert!(
+            out.status.success(),
+            "{extra:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        v["metrics"]["localized"].as_u64().unwrap()
+    };
+    let off = localized(&["--joint=off"]);
+    let kept = localized(&[]);
+    assert_eq!(kept, localized(&["--joint=kept"]));
+    let every = localized(&["--joint"]);
+    assert_eq!(every, localized(&["--joint=every"]));
+    assert!(off <= kept, "{off} {kept}");
+    assert!(every > 3);
+    let out = localize(&example(), &["--joint=sometimes"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("expected off, kept or every"), "{err}");
+}

@@ -9,7 +9,8 @@
 use afala_core::bi_boundary::BiBoundary;
 use afala_core::criterion::{Criterion, Exact};
 use afala_core::localizer::{
-    Localization, LocalizeStats, Localizer, LocalizerOptions, Refinement, UnlocalizedReason,
+    JointMode, JointOptions, Localization, LocalizeStats, Localizer, LocalizerOptions, Refinement,
+    UnlocalizedReason,
 };
 use afala_core::methods::Method;
 use afala_core::methods::afala::Afala;
@@ -573,9 +574,15 @@ fn further_initial_triangles_localize_more_and_never_flip() {
     for seed in 0..24u64 {
         let (truth, net) = random_network(100, 20.0, 3.0, ErrorModel::ClippedNormal, seed);
         let bb = BiBoundary::new(&net);
+        // The triangles alone: the joint run of the kept run (tested
+        // below) may gain more from one triangle than from another.
         let with = |k: usize| {
             Localizer::new(LocalizerOptions {
                 initial_triangles: k,
+                joint: JointOptions {
+                    mode: JointMode::Off,
+                    ..JointOptions::default()
+                },
                 ..LocalizerOptions::default()
             })
         };
@@ -635,6 +642,12 @@ fn the_dilution_limit_chooses_among_whole_runs() {
                 dilution_max_nodes,
                 // The limit reads the runs before any global solve.
                 refinement: Refinement::Local,
+                // The runs from the triangles alone (the joint run of the
+                // kept one has its own test below).
+                joint: JointOptions {
+                    mode: JointMode::Off,
+                    ..JointOptions::default()
+                },
                 ..LocalizerOptions::default()
             };
             Localizer::new(options).localize(&net, special(seed, 20.0))
@@ -664,4 +677,52 @@ fn the_dilution_limit_chooses_among_whole_runs() {
     assert!(tried >= 10, "{tried} networks tried further triangles");
     // Informational: how often the limit chose fewer nodes here.
     eprintln!("the limit kept fewer nodes on {limited} of {tried} networks");
+}
+
+/// [`JointMode::Kept`] (the default) runs the kept run again with the joint
+/// criterion: it localizes at least as many nodes as [`JointMode::Off`],
+/// more on some sparse noisy networks, only through joint decisions that
+/// re-check, with no flip; with a dilution limit no run meets, it is `Off`.
+#[test]
+fn the_joint_run_of_the_kept_run_adds_nodes_and_keeps_the_promise() {
+    let (mut gained, mut joint_nodes) = (0, 0);
+    for seed in 0..16u64 {
+        let (truth, net) = random_network(100, 20.0, 3.0, ErrorModel::ClippedNormal, seed);
+        let with = |mode, dilution_limit| {
+            let options = LocalizerOptions {
+                joint: JointOptions {
+                    mode,
+                    ..JointOptions::default()
+                },
+                dilution_limit,
+                refinement: Refinement::Local,
+                ..LocalizerOptions::default()
+            };
+            Localizer::new(options).localize(&net, special(seed, 20.0))
+        };
+        let Ok(off) = with(JointMode::Off, 3.0) else {
+            continue;
+        };
+        let kept = with(JointMode::Kept, 3.0).unwrap();
+        assert!(kept.localized() >= off.localized(), "seed {seed}");
+        assert_eq!(
+            with(JointMode::Kept, 0.0).unwrap().estimates,
+            with(JointMode::Off, 0.0).unwrap().estimates,
+            "seed {seed}"
+        );
+        let flipped = flips(&truth, &kept);
+        assert!(flipped.is_empty(), "seed {seed}: flipped {flipped:?}");
+        for i in 0..net.len() {
+            if let Some(p) = kept.provenance(i) {
+                joint_nodes += usize::from(p.joint.is_some());
+                assert!(p.recheck().unwrap(), "seed {seed}, node {i}: {p:?}");
+            }
+        }
+        gained += usize::from(kept.localized() > off.localized());
+    }
+    assert!(
+        gained >= 3,
+        "the joint run added nodes on {gained} networks"
+    );
+    assert!(joint_nodes > 0);
 }

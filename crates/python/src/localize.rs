@@ -164,8 +164,10 @@ fn initial_triangle(
 /// `triangle` is "special" (acute, edges > 4/5 of `range`, by default the
 /// largest distance), "random" (drawn with `seed`) or (o, p, q).
 /// `refine`: "global" (default; also True), "local" or "none" (also False),
-/// as the CLI's `--refine`. `joint`: run the joint criterion where the
-/// single checks leave a node ambiguous, as the CLI's `--joint`.
+/// as the CLI's `--refine`. `joint`: where the joint criterion runs after the
+/// single checks leave a node ambiguous, as the CLI's `--joint`: "kept"
+/// (default: the run kept among the initial triangles, once more),
+/// "every" (also True) or "off" (also False).
 /// `initial_triangles`: at most this many initial triangles of the rule
 /// when nodes are left unlocalized, as the CLI's `--initial-triangles`.
 ///
@@ -183,7 +185,7 @@ fn initial_triangle(
 #[pyfunction]
 #[pyo3(signature = (n, edges=None, distances=None, eps=None, *, e_max=None, d_max=None,
                     bounds=None, ranges=None, triangle=None, seed=0, range=None, refine=None,
-                    joint=false, initial_triangles=None, input=None))]
+                    joint=None, initial_triangles=None, input=None))]
 #[allow(clippy::too_many_arguments)] // mirrors the Python keyword arguments
 pub fn localize(
     py: Python<'_>,
@@ -199,7 +201,7 @@ pub fn localize(
     seed: u64,
     range: Option<f64>,
     refine: Option<&Bound<'_, PyAny>>,
-    joint: bool,
+    joint: Option<&Bound<'_, PyAny>>,
     initial_triangles: Option<usize>,
     input: Option<String>,
 ) -> PyResult<Localization> {
@@ -260,7 +262,7 @@ pub fn localize(
         refine: refine != Refinement::None,
         refinement: refine,
         joint: JointOptions {
-            enabled: joint,
+            mode: crate::options::joint_mode(joint)?,
             ..JointOptions::default()
         },
         initial_triangles: crate::options::initial_triangles(initial_triangles)?,

@@ -3,7 +3,7 @@
 use pyo3::prelude::*;
 use pyo3::types::PyBool;
 
-use afala_core::localizer::{LocalizerOptions, Refinement};
+use afala_core::localizer::{JointMode, JointOptions, LocalizerOptions, Refinement};
 
 use crate::errors::value_error;
 
@@ -42,4 +42,31 @@ pub fn refine_mode(refine: Option<&Bound<'_, PyAny>>) -> PyResult<Refinement> {
             refine.repr()?
         ))),
     }
+}
+
+/// The joint argument, as the CLI's `--joint`: "kept" (the default),
+/// "every" (also True) or "off" (also False); `None` is the default.
+pub fn joint_mode(joint: Option<&Bound<'_, PyAny>>) -> PyResult<JointMode> {
+    let Some(joint) = joint.filter(|j| !j.is_none()) else {
+        return Ok(JointOptions::default().mode);
+    };
+    if let Ok(b) = joint.cast::<PyBool>() {
+        return Ok(if b.is_true() {
+            JointMode::Every
+        } else {
+            JointMode::Off
+        });
+    }
+    joint
+        .extract::<String>()
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .ok_or_else(|| {
+            value_error(format!(
+                "joint {}: expected \"kept\", \"every\", \"off\", True or False",
+                joint
+                    .repr()
+                    .map_or_else(|_| "?".to_string(), |r| r.to_string())
+            ))
+        })
 }

@@ -28,7 +28,7 @@ use crate::options::refine_mode;
 /// >>> afala.sweep_merge(parts, out=d).endswith("fig7.csv")
 /// True
 #[pyfunction]
-#[pyo3(signature = (figure, shard, count, *, instances=100, seed=1, methods=None, out=PathBuf::from("."), threads=None, refine=None, joint=false, initial_triangles=None))]
+#[pyo3(signature = (figure, shard, count, *, instances=100, seed=1, methods=None, out=PathBuf::from("."), threads=None, refine=None, joint=None, initial_triangles=None))]
 #[allow(clippy::too_many_arguments)] // mirrors `afala sweep`'s options
 pub fn sweep_shard(
     py: Python<'_>,
@@ -41,7 +41,7 @@ pub fn sweep_shard(
     out: PathBuf,
     threads: Option<usize>,
     refine: Option<&Bound<'_, PyAny>>,
-    joint: bool,
+    joint: Option<&Bound<'_, PyAny>>,
     initial_triangles: Option<usize>,
 ) -> PyResult<String> {
     let figure = Figure::from_number(figure)
@@ -57,7 +57,7 @@ pub fn sweep_shard(
     };
     let mut spec = SweepSpec::paper(figure);
     spec.refinement = refine_mode(refine)?;
-    spec.joint = joint;
+    spec.joint = crate::options::joint_mode(joint)?;
     spec.initial_triangles = crate::options::initial_triangles(initial_triangles)?;
     py.detach(|| {
         std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;

@@ -127,6 +127,8 @@ def test_bad_options_raise():
         afala.localize(n, edges, dist, eps=eps, triangle=1.5)
     with pytest.raises(ValueError, match="refine"):
         afala.localize(n, edges, dist, eps=eps, refine="sometimes")
+    with pytest.raises(ValueError, match="expected \"kept\", \"every\", \"off\""):
+        afala.localize(n, edges, dist, eps=eps, joint="all")
     with pytest.raises(ValueError):
         afala.localize(n, edges, dist, eps=eps, triangle=(0, 1, 99))
 
@@ -169,6 +171,7 @@ def test_network_dict_equals_arrays_and_cli(run_cli, tmp_path):
 
 
 @pytest.mark.parametrize("flags,kwargs", [([], {}), (["--joint"], {"joint": True}),
+                                          (["--joint=off"], {"joint": False}), (["--joint=kept"], {"joint": "kept"}),
                                           (["--initial-triangles", "3"], {"initial_triangles": 3}),
                                           (["--refine", "local", "--seed", "3"], {"refine": "local", "seed": 3})])
 def test_per_edge_bounds_equal_cli_json(run_cli, tmp_path, flags, kwargs):

@@ -91,7 +91,8 @@ def test_dask_driver_on_a_local_cluster(tmp_path, single):
     assert_same_outputs(tmp_path, single)
 
 
-@pytest.mark.parametrize("kwargs,flags", [({"joint": True}, ["--joint"]), ({"refine": "local"}, ["--refine", "local"]),
+@pytest.mark.parametrize("kwargs,flags", [({"joint": True}, ["--joint"]), ({"joint": "off"}, ["--joint=off"]),
+                                          ({"refine": "local"}, ["--refine", "local"]),
                                           ({"initial_triangles": 3}, ["--initial-triangles", "3"])])
 def test_shard_options_equal_the_cli_shard(tmp_path, afala_bin, kwargs, flags):
     """`joint` and `refine` are the CLI's `--joint` and `--refine`: the same
@@ -122,9 +123,14 @@ def test_shard_options_equal_the_cli_shard(tmp_path, afala_bin, kwargs, flags):
     # The partial records the option (so shards run with and without it
     # cannot be merged).
     spec = json.loads(pathlib.Path(part).read_text())["spec"]
-    want = {"refinement": "local"} if "refine" in kwargs else kwargs
+    # A bool joint is recorded as its mode.
+    mode = {True: "every", False: "off"}
+    want = ({"refinement": "local"} if "refine" in kwargs else
+            {k: mode[v] if k == "joint" and isinstance(v, bool) else v for k, v in kwargs.items()})
     assert {k: spec[k] for k in want} == want
     with pytest.raises(ValueError, match="refine"):
         afala.sweep_shard(7, 0, 2, out=tmp_path, refine="later", **args)
+    with pytest.raises(ValueError, match="joint 'sometimes'"):
+        afala.sweep_shard(7, 0, 2, out=tmp_path, joint="sometimes", **args)
     with pytest.raises(ValueError, match="initial_triangles 0"):
         afala.sweep_shard(7, 0, 2, out=tmp_path, initial_triangles=0, **args)

@@ -15,8 +15,9 @@
 //! enumeration order, `early_score = −∞`); `slice-N` (S bisected up to N
 //! times, [`Exact::sliced`]); `fine` (no coarse first pass); `tol-N`
 //! (tolerance ε/N); `noaudit` (without the audit, for timing;
-//! every other variant runs it, [`LocalizerOptions::audit`]); `joint`
-//! (the joint criterion on, [`LocalizerOptions::joint`]), `jbudget-N` (N joint checks
+//! every other variant runs it, [`LocalizerOptions::audit`]); `joint` /
+//! `nojoint` (the joint criterion on every run / on none; the default is
+//! the kept run, [`LocalizerOptions::joint`]), `jbudget-N` (N joint checks
 //! per node), `jw-N` (N joint neighbours per reference); `tri-N` (up to N
 //! initial triangles, [`LocalizerOptions::initial_triangles`]); `iw-W`
 //! (the bounded last solve's weight W, 0: none,
@@ -37,7 +38,7 @@ use std::time::Instant;
 
 use afala_core::criterion::Exact;
 use afala_core::localizer::UnlocalizedReason;
-use afala_core::localizer::{Localizer, LocalizerOptions, Refinement};
+use afala_core::localizer::{JointMode, Localizer, LocalizerOptions, Refinement};
 use afala_core::methods::TriangleChoice;
 use afala_core::solve::global::Escalation;
 use afala_geom::Tolerance;
@@ -69,7 +70,8 @@ fn variant(name: &str) -> (Exact, LocalizerOptions) {
             "slice" => e = e.sliced(count() as u32),
             "fine" => e.coarse = None,
             "tol" => e.tolerance = Tolerance::RelativeToEps(1.0 / count() as f64),
-            "joint" => o.joint.enabled = true,
+            "joint" => o.joint.mode = JointMode::Every,
+            "nojoint" => o.joint.mode = JointMode::Off,
             "tri" => o.initial_triangles = count(),
             "iw" => o.global.interval_weight = value.parse().expect("iw-WEIGHT"),
             "jbudget" => o.joint.max_checks_per_node = count(),

@@ -17,7 +17,7 @@ use afala_core::network::{Edge, EdgeSpec, ErrorBound, Network, NetworkSpec};
 
 use crate::SimError;
 use afala_core::crlb::ErrorVariance;
-use afala_core::localizer::{JointOptions, LocalizerOptions, Refinement};
+use afala_core::localizer::{JointMode, JointOptions, LocalizerOptions, Refinement};
 
 use crate::accuracy::{CrlbAbsent, Noise, accuracy_with};
 use crate::align::RigidMotion;
@@ -108,9 +108,9 @@ pub struct Instance {
     pub crlb_max_nodes: usize,
     /// `afala`'s estimation after the decisions (default: global).
     pub refinement: Refinement,
-    /// Whether `afala` runs the joint criterion where the single checks
-    /// are ambiguous ([`afala_core::localizer::JointOptions`]).
-    pub joint: bool,
+    /// On which runs `afala` uses the joint criterion where the single
+    /// checks are ambiguous ([`JointMode`]; default `Kept`).
+    pub joint: JointMode,
     /// `afala`'s initial triangles, at most
     /// ([`LocalizerOptions::initial_triangles`]).
     pub initial_triangles: usize,
@@ -204,7 +204,7 @@ impl Instance {
             heights,
             crlb_max_nodes: DEFAULT_CRLB_MAX_NODES,
             refinement: Refinement::default(),
-            joint: JointOptions::default().enabled,
+            joint: JointOptions::default().mode,
             initial_triangles: LocalizerOptions::default().initial_triangles,
         }
     }
@@ -322,7 +322,7 @@ impl Instance {
             refine: self.refinement != Refinement::None,
             refinement: self.refinement,
             joint: JointOptions {
-                enabled: self.joint,
+                mode: self.joint,
                 ..JointOptions::default()
             },
             initial_triangles: self.initial_triangles,

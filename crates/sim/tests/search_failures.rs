@@ -10,7 +10,7 @@
 //! certified side is kept is the property test of
 //! `crates/core/tests/global_solve.rs`.)
 
-use afala_core::localizer::Localizer;
+use afala_core::localizer::{JointMode, JointOptions, Localizer, LocalizerOptions};
 use afala_core::methods::TriangleChoice;
 use afala_core::solve::global::GlobalStats;
 use afala_sim::accuracy::Accuracy;
@@ -21,13 +21,31 @@ use afala_sim::methods::MethodKind;
 /// the sweep runs it: its accuracy, its RMS/CRLB, and the global solve's
 /// statistics from the library (the same estimates, checked).
 fn afala_on(radius: f64, delta: f64, seed: u64) -> (Accuracy, f64, GlobalStats) {
-    let inst = Instance::generate(&InstanceConfig::new(100, radius, delta), seed).unwrap();
+    afala_with(radius, delta, seed, JointOptions::default().mode)
+}
+
+/// [`afala_on`] with the joint criterion on the runs `joint` names.
+fn afala_with(
+    radius: f64,
+    delta: f64,
+    seed: u64,
+    joint: JointMode,
+) -> (Accuracy, f64, GlobalStats) {
+    let mut inst = Instance::generate(&InstanceConfig::new(100, radius, delta), seed).unwrap();
+    inst.joint = joint;
     let run = inst
         .run(MethodKind::Afala, TriangleChoice::Special, seed)
         .unwrap();
     let acc = run.metrics.accuracy;
     let ratio = acc.ratio.expect("every localized node is rigid");
-    let res = Localizer::default()
+    let options = LocalizerOptions {
+        joint: JointOptions {
+            mode: joint,
+            ..JointOptions::default()
+        },
+        ..LocalizerOptions::default()
+    };
+    let res = Localizer::new(options)
         .localize(&inst.network, inst.initial(TriangleChoice::Special, seed))
         .unwrap();
     assert_eq!(res.estimates, run.outcome.estimates);
@@ -62,14 +80,16 @@ fn the_corner_node_in_a_second_minimum_is_moved() {
     assert!(stats.bounded_hops >= 1);
 }
 
-/// r = 20, δ = 2.5: with 8 initial triangles the kept run (73 nodes) has a
-/// cluster of eight nodes behind a thin bridge swung 40–56 units away
-/// (least-squares cost 1114.3 against 873.1 at the optimum near the
-/// truth, RMS/CRLB 7.55); the MDS start reaches the optimum once its layout
-/// is majorized (`GlobalOptions::stress_sweeps`, docs/accuracy.md).
+/// r = 20, δ = 2.5: with 8 initial triangles the kept run (73 nodes,
+/// without the joint criterion) has a cluster of eight nodes behind a thin
+/// bridge swung 40–56 units away (least-squares cost 1114.3 against 873.1
+/// at the optimum near the truth, RMS/CRLB 7.55); the MDS start reaches
+/// the optimum once its layout is majorized
+/// (`GlobalOptions::stress_sweeps`, docs/accuracy.md). (With the default
+/// joint run of the kept run, 77 nodes are localized, RMS/CRLB 0.70.)
 #[test]
 fn the_swung_cluster_is_brought_back_by_the_majorized_mds_start() {
-    let (acc, ratio, stats) = afala_on(20.0, 2.5, 3610671957911843430);
+    let (acc, ratio, stats) = afala_with(20.0, 2.5, 3610671957911843430, JointMode::Off);
     assert!(ratio <= 1.3, "RMS/CRLB {ratio}");
     assert_eq!(acc.gross_fit, 0);
     assert!(

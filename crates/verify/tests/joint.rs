@@ -2,13 +2,13 @@
 //! its bound (readings ± ε, the affine model with NLOS links, UAVs at
 //! different heights, and the per-edge intervals of
 //! [`TrueNetwork::with_edge_bounds`]), `afala` with
-//! [`JointOptions::enabled`] flips no node, every recorded verdict is the
+//! [`JointOptions::mode`] flips no node, every recorded verdict is the
 //! truth, no decision is `Inconsistent`, and every joint decision
 //! (theorem 3) re-checks and reads only the network's measurements.
 //! Sparse networks (mean degree 5–9), where the single tests leave nodes
 //! ambiguous, so the joint test runs; the totals show it decided nodes.
 
-use afala_core::localizer::{JointOptions, Localizer, LocalizerOptions};
+use afala_core::localizer::{JointMode, JointOptions, Localizer, LocalizerOptions};
 use afala_core::methods::{InitialTriangle, TriangleChoice};
 use afala_core::network::Network;
 use afala_verify::cases::cases;
@@ -62,11 +62,14 @@ fn params() -> impl Strategy<Value = NetParams> {
         )
 }
 
-/// Localizes `net` with joint on; the number of theorem-3 decisions.
+/// Localizes `net` with joint on every run and a large budget (the
+/// default, the kept run only, is the soundness suite's); the number of
+/// theorem-3 decisions.
 fn check(tn: &TrueNetwork, net: &Network) -> Result<usize, TestCaseError> {
     let options = LocalizerOptions {
         joint: JointOptions {
-            enabled: true,
+            mode: JointMode::Every,
+            max_checks_per_node: 128,
             ..JointOptions::default()
         },
         ..LocalizerOptions::default()

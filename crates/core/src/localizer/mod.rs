@@ -8,7 +8,9 @@
 //!    [`LocalizerOptions::initial_triangles`] > 1 and a rule's triangle,
 //!    steps 1–4 run again from further triangles of the rule among nodes
 //!    no run localized, while nodes are left unlocalized; the run that
-//!    localizes the most is kept whole (runs are never merged).
+//!    localizes the most is kept whole (runs are never merged). With
+//!    [`JointMode::Kept`] (the default) the kept run, if it left nodes
+//!    unlocalized, is run once more with the joint criterion in step 2.
 //! 2. Repeatedly take an unlocalized node `i` with at least two localized
 //!    neighbours and try references: every pair (o, p) of localized
 //!    neighbours of `i` that are themselves neighbours (with d̂_op > ε), and
@@ -126,7 +128,7 @@ mod run;
 pub mod screen;
 
 pub use localization::{Localization, LocalizeStats, NodeStatus, NodeView, UnlocalizedReason};
-pub use options::{JointOptions, LocalizerOptions, Refinement};
+pub use options::{JointMode, JointOptions, LocalizerOptions, Refinement};
 
 use crate::criterion::{Criterion, Exact};
 use crate::crlb::dilution;
@@ -159,6 +161,16 @@ pub struct Localizer<C = Exact> {
     options: LocalizerOptions,
 }
 
+/// The run [`Localizer::first_run`] keeps: its initial triangle, frame,
+/// result, and whether it ran the joint criterion (the second start runs
+/// the same decisions again, so it must too).
+struct Kept {
+    tri: [NodeId; 3],
+    placed: [Point; 3],
+    out: Localization,
+    joint: bool,
+}
+
 impl Default for Localizer<Exact> {
     /// [`Exact`] with [`LocalizerOptions::default`].
     fn default() -> Self {
@@ -185,9 +197,11 @@ impl<C: Criterion> Localizer<C> {
         tri: [NodeId; 3],
         placed: [Point; 3],
         incremental: bool,
+        joint: bool,
     ) -> Localization {
         let mut run = Run::new(self, net, tri, placed);
         run.incremental &= incremental;
+        run.joint |= joint;
         run.run();
         let skipped = self.options.audit.then(|| run.skipped_decidable());
         run.polish();
@@ -200,55 +214,75 @@ impl<C: Criterion> Localizer<C> {
     /// [`LocalizerOptions::initial_triangles`] allows and nodes are left
     /// unlocalized, from further triangles of the same rule among nodes no
     /// run localized: the run with the most localized nodes (ties: the
-    /// earlier) among the first and those within
-    /// [`LocalizerOptions::dilution_limit`] (read up to
-    /// [`LocalizerOptions::dilution_max_nodes`]), with its triangle and
-    /// frame.
-    fn first_run(
-        &self,
-        net: &Network,
-        initial: InitialTriangle,
-    ) -> Result<([NodeId; 3], [Point; 3], Localization), MethodError> {
+    /// earlier) among the first and those within the dilution limit, with
+    /// its triangle and frame. With [`JointMode::Kept`] that run is then
+    /// run again with the joint criterion, and replaced by it if the joint
+    /// run localizes more within the limit.
+    fn first_run(&self, net: &Network, initial: InitialTriangle) -> Result<Kept, MethodError> {
         let tri = choose_triangle(net, initial)?;
         let placed = frame(net, tri).ok_or(MethodError::DegenerateTriangle(tri))?;
-        let mut best = (tri, placed, self.run(net, tri, placed, false));
-        let InitialTriangle::Choose { seed, .. } = initial else {
-            return Ok(best);
+        let every = self.options.joint.mode == JointMode::Every;
+        let mut best = Kept {
+            tri,
+            placed,
+            out: self.run(net, tri, placed, false, every),
+            joint: every,
         };
-        // Nodes no run has localized: where a further triangle may start.
-        let mut unreached: Vec<bool> = best.2.estimates.iter().map(Option::is_none).collect();
         let mut further = 0;
-        for t in 1..self.options.initial_triangles as u64 {
-            if !unreached.contains(&true) {
-                break;
-            }
-            // A seed per try, spread over the u64s (SplitMix64's increment).
-            let rule = initial.with_seed(seed ^ t.wrapping_mul(0x9E37_79B9_7F4A_7C15));
-            let Ok(tri) = choose_among(net, rule, Some(&unreached)) else {
-                break;
-            };
-            let Some(placed) = frame(net, tri) else {
-                break;
-            };
-            let run = self.run(net, tri, placed, false);
-            further += 1;
-            for (u, e) in unreached.iter_mut().zip(&run.estimates) {
-                *u &= e.is_none();
-            }
-            // A run over a nearly flexible part of the graph may fit its
-            // measurements in a wrong fold (docs/coverage.md).
-            let limit = self.options.dilution_limit;
-            let unread = limit.is_nan()
-                || limit == f64::INFINITY
-                || run.localized() > self.options.dilution_max_nodes;
-            if run.localized() > best.2.localized()
-                && (unread || dilution(net, &run.estimates).is_ok_and(|d| d <= limit))
-            {
-                best = (tri, placed, run);
+        if let InitialTriangle::Choose { seed, .. } = initial {
+            // Nodes no run has localized: where a further triangle may start.
+            let mut unreached: Vec<bool> = best.out.estimates.iter().map(Option::is_none).collect();
+            for t in 1..self.options.initial_triangles as u64 {
+                if !unreached.contains(&true) {
+                    break;
+                }
+                // A seed per try, spread over the u64s (SplitMix64's increment).
+                let rule = initial.with_seed(seed ^ t.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+                let Ok(tri) = choose_among(net, rule, Some(&unreached)) else {
+                    break;
+                };
+                let Some(placed) = frame(net, tri) else {
+                    break;
+                };
+                let out = self.run(net, tri, placed, false, every);
+                further += 1;
+                for (u, e) in unreached.iter_mut().zip(&out.estimates) {
+                    *u &= e.is_none();
+                }
+                if self.replaces(net, &out, &best.out) {
+                    best = Kept {
+                        tri,
+                        placed,
+                        out,
+                        joint: every,
+                    };
+                }
             }
         }
-        best.2.stats.further_triangles = further;
+        if self.options.joint.mode == JointMode::Kept && best.out.localized() < net.len() {
+            let out = self.run(net, best.tri, best.placed, false, true);
+            if self.replaces(net, &out, &best.out) {
+                best.out = out;
+                best.joint = true;
+            }
+        }
+        best.out.stats.further_triangles = further;
         Ok(best)
+    }
+
+    /// Whether `run`, other than the first, replaces the run kept so far:
+    /// it localizes more, and its dilution is within
+    /// [`LocalizerOptions::dilution_limit`] (read up to
+    /// [`LocalizerOptions::dilution_max_nodes`]). A run over a nearly
+    /// flexible part of the graph may fit its measurements in a wrong fold
+    /// (docs/coverage.md).
+    fn replaces(&self, net: &Network, run: &Localization, kept: &Localization) -> bool {
+        let limit = self.options.dilution_limit;
+        let unread = limit.is_nan()
+            || limit == f64::INFINITY
+            || run.localized() > self.options.dilution_max_nodes;
+        run.localized() > kept.localized()
+            && (unread || dilution(net, &run.estimates).is_ok_and(|d| d <= limit))
     }
 
     /// A global solve of a localization, in place: `solver` is
@@ -340,7 +374,12 @@ impl<C: Criterion> Localizer<C> {
         net: &Network,
         initial: InitialTriangle,
     ) -> Result<Localization, MethodError> {
-        let (tri, placed, mut out) = self.first_run(net, initial)?;
+        let Kept {
+            tri,
+            placed,
+            mut out,
+            joint,
+        } = self.first_run(net, initial)?;
         let g = &self.options.global;
         if self.options.refinement != Refinement::Global {
             return Ok(out);
@@ -361,7 +400,7 @@ impl<C: Criterion> Localizer<C> {
                 // The incremental re-solves often undo a fold early, but
                 // can also lock one in (docs/accuracy.md). Over the same
                 // placed nodes the two costs sum the same links.
-                let mut alt = self.run(net, tri, placed, true);
+                let mut alt = self.run(net, tri, placed, true, joint);
                 let same_nodes = out
                     .estimates
                     .iter()

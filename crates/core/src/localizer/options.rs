@@ -112,17 +112,73 @@ pub struct LocalizerOptions {
     pub dilution_max_nodes: usize,
 }
 
+/// On which runs the localizer uses the joint criterion
+/// ([`crate::criterion::Joint`]). Every run is a complete certified run,
+/// so the mode only sets the work (docs/coverage.md, "The joint criterion
+/// on the kept run").
+///
+/// ```
+/// use afala_core::localizer::{JointMode, JointOptions};
+///
+/// assert_eq!(JointOptions::default().mode, JointMode::Kept);
+/// assert_eq!("every".parse::<JointMode>(), Ok(JointMode::Every));
+/// assert_eq!(JointMode::Off.as_str(), "off");
+/// assert!("all".parse::<JointMode>().is_err());
+/// ```
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum JointMode {
+    /// Single checks only.
+    Off,
+    /// The run kept among the initial triangles is run once more with the
+    /// joint criterion, and replaces it if it localizes more (within
+    /// [`LocalizerOptions::dilution_limit`]): the joint checks' cost once
+    /// per network, where the single checks left a node unlocalized.
+    #[default]
+    Kept,
+    /// Every run, from every initial triangle, uses it: a little more
+    /// coverage at several times the cost of `Kept` on sparse networks.
+    Every,
+}
+
+impl JointMode {
+    /// The name the CLI and Python take: `off`, `kept`, `every`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            JointMode::Off => "off",
+            JointMode::Kept => "kept",
+            JointMode::Every => "every",
+        }
+    }
+}
+
+impl std::str::FromStr for JointMode {
+    type Err = String;
+
+    /// Parses `off`, `kept` or `every`; the error says what is accepted.
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "off" => Ok(JointMode::Off),
+            "kept" => Ok(JointMode::Kept),
+            "every" => Ok(JointMode::Every),
+            _ => Err(format!("joint mode {s:?}: expected off, kept or every")),
+        }
+    }
+}
+
 /// When and how much the localizer runs the joint criterion
-/// ([`crate::criterion::Joint`]): after a visit's single checks decide
-/// nothing, on the node's references whose neighbourhood changed since
-/// its last visit, within a per-node budget. Sound whatever the numbers:
-/// they only bound the work.
+/// ([`crate::criterion::Joint`]): on the runs [`JointOptions::mode`]
+/// names, after a visit's single checks decide nothing, on the node's
+/// references whose neighbourhood changed since its last visit, within a
+/// per-node budget. Sound whatever the numbers: they only bound the work.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct JointOptions {
-    /// Run it at all.
-    pub enabled: bool,
-    /// Joint checks per node over the whole run, at most.
+    /// On which runs (default [`JointMode::Kept`]).
+    pub mode: JointMode,
+    /// Joint checks per node over one run, at most. Default 16: on the
+    /// Fig. 6 sweep 32 adds 0.8 points at r = 20, δ = 3 for 9 % more
+    /// sweep time (docs/coverage.md).
     pub max_checks_per_node: usize,
     /// Joint neighbours w tried per reference, at most (those linked to
     /// the node first).
@@ -132,8 +188,8 @@ pub struct JointOptions {
 impl Default for JointOptions {
     fn default() -> Self {
         Self {
-            enabled: false,
-            max_checks_per_node: 128,
+            mode: JointMode::default(),
+            max_checks_per_node: 16,
             max_neighbors: 16,
         }
     }

@@ -5,7 +5,9 @@ use std::collections::BinaryHeap;
 
 use super::place::Side;
 use super::screen::{Base, Candidate, Screen, norm, screen};
-use super::{Localization, LocalizeStats, Localizer, NodeStatus, Refinement, UnlocalizedReason};
+use super::{
+    JointMode, Localization, LocalizeStats, Localizer, NodeStatus, Refinement, UnlocalizedReason,
+};
 use crate::bi_boundary::range_lower;
 use crate::criterion::{CheckCache, Criterion, JointCache};
 use crate::estimate::{local_coordinates, onto_side, place};
@@ -109,6 +111,8 @@ pub(super) struct Run<'a, C: Criterion> {
     /// Whether the incremental re-solves run (with [`Refinement::Global`],
     /// except in the second start of [`Localizer::localize`](super::Localizer::localize)).
     pub(super) incremental: bool,
+    /// Whether the joint hook runs after undecided visits.
+    pub(super) joint: bool,
 }
 
 impl<'a, C: Criterion> Run<'a, C> {
@@ -140,6 +144,7 @@ impl<'a, C: Criterion> Run<'a, C> {
             cache: C::Cache::default(),
             joint_cache: JointCache::default(),
             incremental: loc.options.refinement == Refinement::Global,
+            joint: loc.options.joint.mode == JointMode::Every,
             placed: 3,
             next_resolve: 8,
         };
@@ -221,7 +226,7 @@ impl<'a, C: Criterion> Run<'a, C> {
             None => self.decide_ranked(i, &mut cands),
         };
         let found = match found {
-            None if self.loc.options.joint.enabled => self.decide_joint(i, t),
+            None if self.joint => self.decide_joint(i, t),
             found => found,
         };
         self.cands = cands;

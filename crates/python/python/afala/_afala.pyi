@@ -62,7 +62,7 @@ def localize(
     seed: int = 0,
     range: Optional[float] = None,
     refine: Optional[Refine] = None,
-    joint: bool = False,
+    joint: Optional[Union[bool, str]] = None,
     initial_triangles: Optional[int] = None,
     input: Optional[str] = None,
 ) -> Localization: ...
@@ -74,7 +74,7 @@ def localize(
     seed: int = 0,
     range: Optional[float] = None,
     refine: Optional[Refine] = None,
-    joint: bool = False,
+    joint: Optional[Union[bool, str]] = None,
     initial_triangles: Optional[int] = None,
     input: Optional[str] = None,
 ) -> Localization: ...
@@ -92,7 +92,7 @@ def localize(
     seed: int = 0,
     range: Optional[float] = None,
     refine: Optional[Refine] = None,
-    joint: bool = False,
+    joint: Optional[Union[bool, str]] = None,
     initial_triangles: Optional[int] = None,
     input: Optional[str] = None,
 ) -> Localization:
@@ -102,7 +102,8 @@ def localize(
     ``bounds``: each edge's own interval [lo, hi] (m × 2), instead of ±eps.
     ``ranges``: per-node communication ranges (n values), when known.
     ``refine``: "global" (default; True), "local" or "none" (False), as the
-    CLI's ``--refine``; ``joint`` as its ``--joint``; ``initial_triangles``
+    CLI's ``--refine``; ``joint``: "kept" (default), "every" (True) or "off"
+    (False), as its ``--joint``; ``initial_triangles``
     as its ``--initial-triangles`` (at least 1; default 8; 1 is the
     paper's single triangle).
     """
@@ -212,7 +213,7 @@ def sweep_shard(
     out: Union[str, PathLike[str]] = ".",
     threads: Optional[int] = None,
     refine: Optional[Refine] = None,
-    joint: bool = False,
+    joint: Optional[Union[bool, str]] = None,
     initial_triangles: Optional[int] = None,
 ) -> str:
     """Run shard ``shard`` of ``count`` of a figure; returns the partial file's path."""

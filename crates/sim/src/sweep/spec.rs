@@ -83,8 +83,8 @@ pub struct SweepSpec {
     pub triangles: Vec<TriangleChoice>,
     /// `afala`'s estimation after the decisions.
     pub refinement: Refinement,
-    /// Whether `afala` runs the joint criterion ([`crate::instance::Instance::joint`]).
-    pub joint: bool,
+    /// On which runs `afala` uses the joint criterion ([`crate::instance::Instance::joint`]).
+    pub joint: afala_core::localizer::JointMode,
     /// `afala`'s initial triangles, at most ([`crate::instance::Instance::initial_triangles`]).
     pub initial_triangles: usize,
 }
@@ -124,7 +124,7 @@ impl SweepSpec {
                     points,
                     triangles: vec![TriangleChoice::Random, TriangleChoice::Special],
                     refinement: Refinement::default(),
-                    joint: afala_core::localizer::JointOptions::default().enabled,
+                    joint: afala_core::localizer::JointOptions::default().mode,
                     initial_triangles: afala_core::localizer::LocalizerOptions::default()
                         .initial_triangles,
                 }
@@ -144,7 +144,7 @@ impl SweepSpec {
                     points,
                     triangles: special,
                     refinement: Refinement::default(),
-                    joint: afala_core::localizer::JointOptions::default().enabled,
+                    joint: afala_core::localizer::JointOptions::default().mode,
                     initial_triangles: afala_core::localizer::LocalizerOptions::default()
                         .initial_triangles,
                 }
@@ -162,7 +162,7 @@ impl SweepSpec {
                     points,
                     triangles: special,
                     refinement: Refinement::default(),
-                    joint: afala_core::localizer::JointOptions::default().enabled,
+                    joint: afala_core::localizer::JointOptions::default().mode,
                     initial_triangles: afala_core::localizer::LocalizerOptions::default()
                         .initial_triangles,
                 }
@@ -182,7 +182,7 @@ impl SweepSpec {
                     points,
                     triangles: special,
                     refinement: Refinement::default(),
-                    joint: afala_core::localizer::JointOptions::default().enabled,
+                    joint: afala_core::localizer::JointOptions::default().mode,
                     initial_triangles: afala_core::localizer::LocalizerOptions::default().initial_triangles,
                 }
             }
