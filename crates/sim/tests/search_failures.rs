@@ -12,7 +12,7 @@
 
 use afala_core::localizer::{JointMode, JointOptions, Localizer, LocalizerOptions};
 use afala_core::methods::TriangleChoice;
-use afala_core::solve::global::GlobalStats;
+use afala_core::solve::global::{GlobalStats, Start};
 use afala_sim::accuracy::Accuracy;
 use afala_sim::instance::{Instance, InstanceConfig};
 use afala_sim::methods::MethodKind;
@@ -107,4 +107,25 @@ fn the_arm_on_a_thin_hinge_is_placed_right() {
 #[test]
 fn the_ill_conditioned_late_placement_is_undone() {
     check(1.0, 18253865198628676220, 73.363);
+}
+
+/// Folds the MDS start reached in the mirror image: r = 30, δ = 3 (the
+/// worst network of sweep seed 10, a region of ~20 nodes folded, RMS/CRLB
+/// 15.56 at least-squares cost 5575.9 against 3287.7 for the optimum near
+/// the truth) and r = 20, δ = 1.5 (sweep seed 1, RMS/CRLB 19.92). The
+/// MDS layout, fitted to the folded estimates with reflection allowed,
+/// solved to the right optimum reflected, breaking every side at once; its
+/// mirror image is now tried too (docs/accuracy.md, "The MDS start's
+/// mirror image").
+#[test]
+fn the_mirrored_mds_start_unfolds_the_network() {
+    for (radius, delta, seed) in [
+        (30.0, 3.0, 5058464027414406279),
+        (20.0, 1.5, 14853269390258915411),
+    ] {
+        let (acc, ratio, stats) = afala_on(radius, delta, seed);
+        assert!(ratio <= 1.0, "r {radius} δ {delta}: RMS/CRLB {ratio}");
+        assert_eq!(acc.gross_fit, 0, "r {radius} δ {delta}");
+        assert_eq!(stats.start, Start::Mds, "r {radius} δ {delta}");
+    }
 }

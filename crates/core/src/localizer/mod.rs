@@ -323,9 +323,16 @@ impl<C: Criterion> Localizer<C> {
             .collect();
         let free = vec![None; provenance.len()];
         let (start, _) = solve_global(net, &start, &free, out.initial, g);
-        if !sides_hold(&start, &provenance, &checked, out.initial, 1.0) {
+        // The layout was fitted to the current estimates with reflection
+        // allowed; where they are folded the fit can pick the mirror image,
+        // which breaks every side at once. Its reflection has the same cost.
+        let mirrored: Vec<Option<Point>> = start.iter().map(|z| z.map(|[x, y]| [x, -y])).collect();
+        let start = [start, mirrored]
+            .into_iter()
+            .find(|s| sides_hold(s, &provenance, &checked, out.initial, 1.0));
+        let Some(start) = start else {
             return;
-        }
+        };
         let (est, mds) = solve_global(net, &start, &provenance, out.initial, g);
         if mds.final_cost < stats.final_cost
             && sides_hold(&est, &provenance, &checked, out.initial, 1.0)
