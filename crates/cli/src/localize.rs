@@ -61,11 +61,12 @@ pub struct Args {
     /// Same as `--refine none` (kept for old scripts).
     #[arg(long)]
     pub no_refine: bool,
-    /// Where it runs the joint criterion after the single checks
-    /// leave a node ambiguous: `kept` (default: the run kept among the
-    /// initial triangles, once more), `every` (every run; a bare `--joint`)
-    /// or `off` (decisions by it carry theorem 3 and the neighbour used).
-    #[arg(long, value_name = "MODE", default_value = "kept", default_missing_value = "every",
+    /// Where the joint criterion runs after the single checks leave a
+    /// node ambiguous: `kept` (default: the run kept among the initial
+    /// triangles, once more), `every` (every run; a bare `--joint`) or
+    /// `off`. Its decisions carry theorem 3 and the neighbour used.
+    #[arg(long, value_name = "MODE", default_value = JointOptions::default().mode.as_str(),
+          default_missing_value = JointMode::Every.as_str(),
           num_args = 0..=1, require_equals = true, value_parser = parse_joint)]
     pub joint: JointMode,
     /// Initial triangles `afala` tries, at most, when a run from the

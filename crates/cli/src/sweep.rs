@@ -19,7 +19,7 @@ use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use afala_core::localizer::{JointMode, LocalizerOptions};
+use afala_core::localizer::{JointMode, JointOptions, LocalizerOptions};
 use afala_sim::methods::MethodKind;
 use afala_sim::sweep::{self, Figure, Partial, Row, Shard, SweepSpec};
 
@@ -67,7 +67,8 @@ pub struct Args {
     /// leave a node ambiguous: `kept` (default: the run kept among the
     /// initial triangles, once more), `every` (every run; a bare `--joint`)
     /// or `off` (docs/coverage.md "Joint criterion").
-    #[arg(long, value_name = "MODE", default_value = "kept", default_missing_value = "every",
+    #[arg(long, value_name = "MODE", default_value = JointOptions::default().mode.as_str(),
+          default_missing_value = JointMode::Every.as_str(),
           num_args = 0..=1, require_equals = true, value_parser = parse_joint)]
     pub joint: JointMode,
     /// Initial triangles `afala` tries, at most, when a run from the
