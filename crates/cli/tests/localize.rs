@@ -177,7 +177,14 @@ fn joint_modes_are_accepted_and_a_bad_one_is_named() {
     assert_eq!(every, localized(&["--joint=every"]));
     assert!(off <= kept, "{off} {kept}");
     assert!(every > 3);
-    let out = localize(&example(), &["--joint=sometimes"]);
+    // The mode is refused before the input is read: no stdin to write.
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/network.json");
+    let out = run(
+        afala()
+            .args(["localize", "--joint=sometimes", "--input"])
+            .arg(&path),
+        None,
+    );
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("expected off, kept or every"), "{err}");
