@@ -122,11 +122,12 @@ fn net_params() -> impl Strategy<Value = NetParams> {
 
 /// Checks one localization; `None` when the network has no usable
 /// triangle, else (localized nodes, nodes decided by Theorem 1, by
-/// Theorem 2, further initial triangles tried).
+/// Theorem 2, by the joint criterion (theorem 3), further initial
+/// triangles tried).
 fn check_network(
     tn: &TrueNetwork,
     choice: TriangleChoice,
-) -> Result<Option<(usize, usize, usize, u64)>, TestCaseError> {
+) -> Result<Option<(usize, usize, usize, usize, u64)>, TestCaseError> {
     let net = &tn.network;
     // Every truth inside its stated interval, up to the rounding of d ± ε
     // (a few ulps of the scale, far inside the geometry's 1e-12·scale
@@ -140,8 +141,9 @@ fn check_network(
         range: Some(tn.params.radius),
     };
     // The special rule runs the default (up to 8 initial triangles, a
-    // further run kept within the dilution limit); the random rule up to 4
-    // with no limit, so that every run that localizes more can be kept.
+    // further run kept within the dilution limit, the kept run run again
+    // with the joint criterion); the random rule up to 4 with no limit, so
+    // that every run that localizes more can be kept.
     let options = match choice {
         TriangleChoice::Special => LocalizerOptions::default(),
         TriangleChoice::Random => LocalizerOptions {
@@ -164,7 +166,8 @@ fn check_network(
     Ok(Some((
         outcome.localized(),
         by.one,
-        by.two + by.three,
+        by.two,
+        by.three,
         loc.stats.further_triangles,
     )))
 }
@@ -180,6 +183,7 @@ struct Totals {
     localized: u64,
     theorem1: u64,
     theorem2: u64,
+    theorem3: u64,
     further_triangles: u64,
     pinned_cases: u64,
     motion_cases: u64,
@@ -189,7 +193,7 @@ struct Totals {
 
 /// The main property: random bounded-error networks, from the special
 /// triangle (the default: up to 8 initial triangles within the dilution
-/// limit) and from random ones (up to 4, no limit;
+/// limit, and the kept run's joint run) and from random ones (up to 4, no limit;
 /// `LocalizerOptions::initial_triangles`). Written with an explicit runner so the
 /// totals (how many localized nodes were actually checked) are reported.
 #[test]
@@ -228,12 +232,13 @@ fn afala_never_flips() {
             t.runs += 1;
             match stats {
                 None => t.no_triangle += 1,
-                Some((localized, t1, t2, further)) => {
+                Some((localized, t1, t2, t3, further)) => {
                     t.further_triangles += further;
                     t.nodes += tn.positions.len() as u64;
                     t.localized += localized as u64;
                     t.theorem1 += t1 as u64;
                     t.theorem2 += t2 as u64;
+                    t.theorem3 += t3 as u64;
                 }
             }
         }
@@ -243,7 +248,7 @@ fn afala_never_flips() {
     eprintln!(
         "afala_never_flips: {} network cases ({} pinned, {} motion, {} per-edge intervals, {} at different heights), {} localizations \
          ({} without a triangle), {} of {} nodes localized; {} non-initial nodes checked \
-         ({} by Theorem 1, {} by Theorem 2); {} further initial triangles tried; {:.1} s",
+         ({} by Theorem 1, {} by Theorem 2, {} by the joint criterion); {} further initial triangles tried; {:.1} s",
         t.cases,
         t.pinned_cases,
         t.motion_cases,
@@ -253,9 +258,10 @@ fn afala_never_flips() {
         t.no_triangle,
         t.localized,
         t.nodes,
-        t.theorem1 + t.theorem2,
+        t.theorem1 + t.theorem2 + t.theorem3,
         t.theorem1,
         t.theorem2,
+        t.theorem3,
         t.further_triangles,
         start.elapsed().as_secs_f64()
     );
@@ -263,7 +269,7 @@ fn afala_never_flips() {
         panic!("{e}");
     }
     assert!(
-        t.theorem1 + t.theorem2 > 0,
+        t.theorem1 + t.theorem2 + t.theorem3 > 0,
         "vacuous: no node was localized"
     );
 }
