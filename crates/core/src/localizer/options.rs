@@ -176,9 +176,10 @@ impl std::str::FromStr for JointMode {
 pub struct JointOptions {
     /// On which runs (default [`JointMode::Kept`]).
     pub mode: JointMode,
-    /// Joint checks per node over one run, at most. Default 16: on the
-    /// Fig. 6 sweep 32 adds 0.8 points at r = 20, δ = 3 for 9 % more
-    /// sweep time (docs/coverage.md).
+    /// Joint checks per node over one run, at most. Default 16, the
+    /// smallest budget measured that meets the coverage targets within the
+    /// sweep's time budget (docs/coverage.md, "The joint criterion on the
+    /// kept run").
     pub max_checks_per_node: usize,
     /// Joint neighbours w tried per reference, at most (those linked to
     /// the node first).
