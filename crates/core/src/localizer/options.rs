@@ -178,9 +178,8 @@ pub struct JointOptions {
     pub mode: JointMode,
     /// Joint checks per node over one run, at most. Default 16, the
     /// smallest budget measured that meets the δ = 2 and δ = 3 coverage
-    /// targets of issue 11 within the
-    /// sweep's time budget (docs/coverage.md, "The joint criterion on the
-    /// kept run").
+    /// targets of issue 11 within the sweep's time budget (docs/coverage.md,
+    /// "The joint criterion on the kept run").
     pub max_checks_per_node: usize,
     /// Joint neighbours w tried per reference, at most (those linked to
     /// the node first).
