@@ -26,7 +26,7 @@ use afala_core::methods::{InitialTriangle, Method, TriangleChoice};
 use afala_sim::instance::{Instance, InstanceConfig};
 use afala_verify::cases::{cases, cases_div};
 use afala_verify::flip::{flips, true_relation};
-use afala_verify::judge::judge;
+use afala_verify::judge::{ByTheorem, judge};
 use afala_verify::netgen::{ErrorModel, Heights, NetParams, TrueNetwork};
 use common::truth_case;
 use proptest::prelude::*;
@@ -121,13 +121,12 @@ fn net_params() -> impl Strategy<Value = NetParams> {
 }
 
 /// Checks one localization; `None` when the network has no usable
-/// triangle, else (localized nodes, nodes decided by Theorem 1, by
-/// Theorem 2, by the joint criterion (theorem 3), further initial
-/// triangles tried).
+/// triangle, else (localized nodes, the non-initial ones by the theorem
+/// that decided them, further initial triangles tried).
 fn check_network(
     tn: &TrueNetwork,
     choice: TriangleChoice,
-) -> Result<Option<(usize, usize, usize, usize, u64)>, TestCaseError> {
+) -> Result<Option<(usize, ByTheorem, u64)>, TestCaseError> {
     let net = &tn.network;
     // Every truth inside its stated interval, up to the rounding of d ± ε
     // (a few ulps of the scale, far inside the geometry's 1e-12·scale
@@ -163,13 +162,7 @@ fn check_network(
         .localize(net, initial)
         .map_err(|e| TestCaseError::fail(e.to_string()))?;
     prop_assert_eq!(&via_method, &outcome);
-    Ok(Some((
-        outcome.localized(),
-        by.one,
-        by.two,
-        by.three,
-        loc.stats.further_triangles,
-    )))
+    Ok(Some((outcome.localized(), by, loc.stats.further_triangles)))
 }
 
 /// Totals over one run of [`afala_never_flips`], printed at its end (run
@@ -232,13 +225,13 @@ fn afala_never_flips() {
             t.runs += 1;
             match stats {
                 None => t.no_triangle += 1,
-                Some((localized, t1, t2, t3, further)) => {
+                Some((localized, by, further)) => {
                     t.further_triangles += further;
                     t.nodes += tn.positions.len() as u64;
                     t.localized += localized as u64;
-                    t.theorem1 += t1 as u64;
-                    t.theorem2 += t2 as u64;
-                    t.theorem3 += t3 as u64;
+                    t.theorem1 += by.one as u64;
+                    t.theorem2 += by.two as u64;
+                    t.theorem3 += by.three as u64;
                 }
             }
         }
