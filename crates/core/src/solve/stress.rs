@@ -15,22 +15,20 @@
 //! start").
 //!
 //! ```
+//! use afala_core::point::dist;
 //! use afala_core::solve::stress::majorize;
 //! // Three points that should form a 3-4-5 triangle, laid out on a line.
 //! let target = [0.0, 3.0, 4.0, 3.0, 0.0, 5.0, 4.0, 5.0, 0.0];
 //! let mut layout = [[0.0, 0.0], [3.0, 0.1], [0.0, -4.0]];
 //! majorize(&mut layout, &target, 200);
-//! let d = |a: usize, b: usize| {
-//!     let (p, q) = (layout[a], layout[b]);
-//!     (p[0] - q[0]).hypot(p[1] - q[1])
-//! };
+//! let d = |a: usize, b: usize| dist(layout[a], layout[b]);
 //! assert!((d(0, 1) - 3.0).abs() < 1e-6 && (d(1, 2) - 5.0).abs() < 1e-6);
 //! ```
 
 // Negated float comparisons are deliberate: they reject NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use crate::point::Point;
+use crate::point::{Point, dist};
 
 /// `sweeps` passes of the node-by-node update over `layout`, towards the
 /// distances `target` (row major, `layout.len()`², symmetric; pairs at a
@@ -52,7 +50,7 @@ pub fn majorize(layout: &mut [Point], target: &[f64], sweeps: usize) {
                 }
                 let w = 1.0 / (goal * goal);
                 let (dx, dy) = (zs[0] - zt[0], zs[1] - zt[1]);
-                let len = dx.hypot(dy);
+                let len = dist(zs, zt);
                 // Coincident points: no direction, the pair pulls to t.
                 let (ux, uy) = if len > 0.0 {
                     (dx / len, dy / len)
@@ -81,8 +79,7 @@ mod tests {
         for s in 0..m {
             for t in s + 1..m {
                 let goal = target[s * m + t];
-                let (p, q) = (layout[s], layout[t]);
-                sum += ((p[0] - q[0]).hypot(p[1] - q[1]) - goal).powi(2) / (goal * goal);
+                sum += (dist(layout[s], layout[t]) - goal).powi(2) / (goal * goal);
             }
         }
         sum
@@ -96,8 +93,7 @@ mod tests {
         let m = truth.len();
         let target: Vec<f64> = (0..m * m)
             .map(|k| {
-                let (p, q) = (truth[k / m], truth[k % m]);
-                (p[0] - q[0]).hypot(p[1] - q[1])
+                dist(truth[k / m], truth[k % m])
             })
             .collect();
         for seed in 0..5u64 {
