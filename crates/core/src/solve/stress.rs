@@ -92,9 +92,7 @@ mod tests {
         let truth: Vec<Point> = (0..25).map(|k| [(k % 5) as f64, (k / 5) as f64]).collect();
         let m = truth.len();
         let target: Vec<f64> = (0..m * m)
-            .map(|k| {
-                dist(truth[k / m], truth[k % m])
-            })
+            .map(|k| dist(truth[k / m], truth[k % m]))
             .collect();
         for seed in 0..5u64 {
             let mut layout: Vec<Point> = (0..m as u64)
