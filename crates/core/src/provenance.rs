@@ -18,8 +18,8 @@ pub enum Theorem {
     One,
     /// Theorem 2 (trilateration): d̂_qi was measured. Serialized as `2`.
     Two,
-    /// The joint criterion ([`Joint`]): q and another localized node w
-    /// together excluded the side ([`Provenance::joint`]). Serialized as `3`.
+    /// The joint criterion ([`Joint`]): q and another node w (localized
+    /// or not) together excluded the side ([`Provenance::joint`]). Serialized as `3`.
     Three,
 }
 
@@ -106,7 +106,7 @@ pub struct Provenance {
     /// order nodes were placed (a node's references were all placed at
     /// earlier steps).
     pub step: u32,
-    /// With [`Theorem::Three`]: the localized node w whose measurements,
+    /// With [`Theorem::Three`]: the node w (localized or not) whose measurements,
     /// with `config`, excluded the side ([`Joint`]); absent otherwise, and
     /// when i's region cut by q alone was empty.
     #[serde(default, skip_serializing_if = "Option::is_none")]

@@ -726,3 +726,47 @@ fn the_joint_run_of_the_kept_run_adds_nodes_and_keeps_the_promise() {
     );
     assert!(joint_nodes > 0);
 }
+
+/// The joint criterion reads only w's measurements, so a w still waiting
+/// constrains i as well as a localized one: with waiting neighbours allowed
+/// (the default) some decisions use a w placed after the node or never,
+/// the networks gain nodes in all, and every decision re-checks.
+#[test]
+fn waiting_joint_neighbors_decide_nodes_and_keep_the_promise() {
+    let (mut with_waiting, mut localized_only, mut waiting_used) = (0, 0, 0);
+    for seed in 0..16u64 {
+        let (truth, net) = random_network(100, 20.0, 2.0, ErrorModel::ClippedNormal, seed);
+        let with = |unlocalized_neighbors| {
+            let options = LocalizerOptions {
+                joint: JointOptions {
+                    unlocalized_neighbors,
+                    ..JointOptions::default()
+                },
+                refinement: Refinement::Local,
+                ..LocalizerOptions::default()
+            };
+            Localizer::new(options).localize(&net, special(seed, 20.0))
+        };
+        let (Ok(all), Ok(only)) = (with(true), with(false)) else {
+            continue;
+        };
+        with_waiting += all.localized();
+        localized_only += only.localized();
+        let flipped = flips(&truth, &all);
+        assert!(flipped.is_empty(), "seed {seed}: flipped {flipped:?}");
+        for i in 0..net.len() {
+            let Some(p) = all.provenance(i) else { continue };
+            assert!(p.recheck().unwrap(), "seed {seed}, node {i}: {p:?}");
+            if let Some(used) = p.joint {
+                let w_step = all.provenance(used.node).map(|w| w.step);
+                let initial = all.initial.contains(&used.node);
+                waiting_used += usize::from(!initial && w_step.is_none_or(|s| s > p.step));
+            }
+        }
+    }
+    assert!(waiting_used > 0, "no decision used a waiting w");
+    assert!(
+        with_waiting > localized_only,
+        "{with_waiting} nodes with waiting neighbours, {localized_only} without"
+    );
+}

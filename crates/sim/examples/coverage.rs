@@ -18,7 +18,8 @@
 //! every other variant runs it, [`LocalizerOptions::audit`]); `joint` /
 //! `nojoint` (the joint criterion on every run / on none; the default is
 //! the kept run, [`LocalizerOptions::joint`]), `jbudget-N` (N joint checks
-//! per node), `jw-N` (N joint neighbours per reference); `tri-N` (up to N
+//! per node), `jw-N` (N joint neighbours per reference), `jlocal` (joint
+//! neighbours localized ones only); `tri-N` (up to N
 //! initial triangles, [`LocalizerOptions::initial_triangles`]); `iw-W`
 //! (the bounded last solve's weight W, 0: none,
 //! [`GlobalOptions::interval_weight`](afala_core::solve::global::GlobalOptions::interval_weight)); the estimation:
@@ -76,6 +77,7 @@ fn variant(name: &str) -> (Exact, LocalizerOptions) {
             "iw" => o.global.interval_weight = value.parse().expect("iw-WEIGHT"),
             "jbudget" => o.joint.max_checks_per_node = count(),
             "jw" => o.joint.max_neighbors = count(),
+            "jlocal" => o.joint.unlocalized_neighbors = false,
             "local" => o.refinement = Refinement::Local,
             "none" => o.refinement = Refinement::None,
             "nosecond" => o.global.second_start = false,

@@ -1,8 +1,8 @@
-//! [`Joint`]: Theorems 1–2 extended to other localized nodes w at once
+//! [`Joint`]: Theorems 1–2 extended to other nodes w at once
 //! (issue #11, docs/geometry.md §9).
 //!
-//! In the frame of (o, p) with q above, each localized w linked to o and p
-//! lies in `R_w^± = Ring(o, b_ow) ∩ SR(S, b_pw) ∩ H^±`; its measurement to
+//! In the frame of (o, p) with q above, each w linked to o and p (localized
+//! or not: nothing here reads an estimate of w) lies in `R_w^± = Ring(o, b_ow) ∩ SR(S, b_pw) ∩ H^±`; its measurement to
 //! q (a band, or `D_qw` when they are not linked) cuts each half
 //! ([`Region::within_reach`]), and the two cut halves constrain i through
 //! its own measurement to w. A side s of i is excluded when
@@ -20,7 +20,7 @@ use super::joint_cache::{HalvesKey, SidesKey, reach_bits, tolerance_bits};
 use super::{Exact, JointCache, RegionCache};
 use crate::{ConfigError, LocalConfig, Measurement, MeasurementError, ThirdConstraint, Verdict};
 
-/// What is known of one localized node w linked to o and p: its measured
+/// What is known of one node w linked to o and p: its measured
 /// distances to o and p, and to q and to i (each measured, or the
 /// bi-boundary lower bound D when the pair is not linked).
 ///

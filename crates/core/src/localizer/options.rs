@@ -182,8 +182,14 @@ pub struct JointOptions {
     /// "The joint criterion on the kept run").
     pub max_checks_per_node: usize,
     /// Joint neighbours w tried per reference, at most (those linked to
-    /// the node first).
+    /// the node first, then the localized ones, the most recent first).
     pub max_neighbors: usize,
+    /// Whether a joint neighbour w may be a node not yet localized. The
+    /// criterion reads only w's measurements to o, p, q and i, never its
+    /// estimate, so any w linked to o and p constrains i; at the frontier
+    /// most of them are still waiting. Default true (docs/coverage.md,
+    /// "Waiting nodes as joint neighbours").
+    pub unlocalized_neighbors: bool,
 }
 
 impl Default for JointOptions {
@@ -192,6 +198,7 @@ impl Default for JointOptions {
             mode: JointMode::default(),
             max_checks_per_node: 16,
             max_neighbors: 16,
+            unlocalized_neighbors: true,
         }
     }
 }

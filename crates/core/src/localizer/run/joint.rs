@@ -1,7 +1,9 @@
 //! The localizer's hook for the joint criterion ([`Joint`]): where a
 //! visit's single checks decided nothing, the node's references whose
-//! neighbourhood changed since its last visit are tried with every
-//! localized w linked to o and p (docs/coverage.md "Joint criterion").
+//! neighbourhood changed since its last visit are tried with every w
+//! linked to o and p, localized or not
+//! ([`JointOptions::unlocalized_neighbors`](crate::localizer::JointOptions::unlocalized_neighbors);
+//! docs/coverage.md "Joint criterion").
 
 use super::{Found, Run, Via};
 use crate::bi_boundary::range_lower;
@@ -53,11 +55,18 @@ impl<C: Criterion> Run<'_, C> {
                     continue;
                 };
                 let base_len = norm(ph[0] - oh[0], ph[1] - oh[1]);
+                // Every w the criterion may use; q must be localized too,
+                // since i is placed on a side of q's estimate.
                 let common: Vec<(NodeId, f64, f64)> = net
                     .common_neighbors(o, p)
-                    .filter(|&(v, _, _)| v != i && self.nodes[v].step() != 0)
+                    .filter(|&(v, _, _)| {
+                        v != i && (opts.joint.unlocalized_neighbors || self.nodes[v].step() != 0)
+                    })
                     .collect();
                 for &(q, oq, pq) in &common {
+                    if self.nodes[q].step() == 0 {
+                        continue;
+                    }
                     let Some(qh) = self.est(q) else { continue };
                     let oq_len = norm(qh[0] - oh[0], qh[1] - oh[1]);
                     if !(orient(oh, ph, qh).abs() > 1e-9 * base_len * oq_len) {
@@ -87,7 +96,8 @@ impl<C: Criterion> Run<'_, C> {
                         continue;
                     }
                     // Neighbours linked to i first (a band constrains more
-                    // than a lower bound), then the most recently localized.
+                    // than a lower bound), then the most recently localized,
+                    // then the waiting ones (step 0).
                     ws.sort_by_key(|&(w, n, s)| {
                         (
                             !matches!(n.wi, ThirdConstraint::Measured(_)),
