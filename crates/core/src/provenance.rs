@@ -7,7 +7,8 @@ use serde::{Deserialize, Serialize};
 use crate::bi_boundary::{BiBoundary, range_lower};
 use crate::criterion::{Criterion, Exact, Joint, JointNeighbor};
 use crate::network::{Network, NodeId};
-use crate::{ConfigError, LocalConfig, ThirdConstraint, Verdict};
+use crate::solve::consistency::link_band;
+use crate::{ConfigError, LocalConfig, Measurement, ThirdConstraint, Verdict};
 
 /// Which theorem decided the side (Guo et al., §IV).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -126,8 +127,10 @@ pub struct JointUse {
 impl JointUse {
     /// What node `w` gives as a joint neighbour of `i` for `reference`
     /// in `net`: its measurements to o and p, and to q and i (measured, or
-    /// the bound of [`range_lower`]). `None` when o–w or p–w is missing or
-    /// a bound is unavailable.
+    /// the bound of [`range_lower`]). When only one of o–w and p–w is
+    /// measured, the other is the interval the measured pairs imply
+    /// ([`JointUse::implied_band`]). `None` when neither is measured or a
+    /// bound is unavailable.
     pub fn from_network(
         net: &Network,
         bb: &BiBoundary,
@@ -135,7 +138,20 @@ impl JointUse {
         i: NodeId,
         w: NodeId,
     ) -> Option<JointNeighbor> {
-        let [o, p, q] = reference;
+        Self::neighbor_with(net, |v| bb.max_lower(v), reference, i, w)
+    }
+
+    /// [`JointUse::from_network`] with L (the largest lower end of a
+    /// node's links, [`BiBoundary::max_lower`]) from `max_lower`: the one
+    /// home of a joint neighbour's constraints, for the localizer (which
+    /// keeps L per node) and for the check of a provenance.
+    pub fn neighbor_with(
+        net: &Network,
+        max_lower: impl Fn(NodeId) -> Option<f64>,
+        [o, p, q]: [NodeId; 3],
+        i: NodeId,
+        w: NodeId,
+    ) -> Option<JointNeighbor> {
         if [o, p, q, i, w].iter().any(|&v| v >= net.len()) {
             return None;
         }
@@ -144,16 +160,70 @@ impl JointUse {
                 Some(m) => ThirdConstraint::Measured(m),
                 None => ThirdConstraint::RangeLower(range_lower(
                     (net.range(a), net.range(b)),
-                    (bb.max_lower(a), bb.max_lower(b)),
+                    (max_lower(a), max_lower(b)),
                 )?),
             })
         };
+        let (ow, pw) = match (net.measurement(o, w), net.measurement(p, w)) {
+            (Some(ow), Some(pw)) => (ow, pw),
+            (Some(ow), None) => (ow, Self::implied_band(net, &max_lower, [p, o, q], w)?),
+            (None, Some(pw)) => (Self::implied_band(net, &max_lower, [o, p, q], w)?, pw),
+            (None, None) => return None,
+        };
         Some(JointNeighbor {
-            ow: net.measurement(o, w)?,
-            pw: net.measurement(p, w)?,
+            ow,
+            pw,
             qw: pair(q, w)?,
             wi: pair(w, i)?,
         })
+    }
+
+    /// The interval of |a − w| that the measurements imply when a–w is not
+    /// measured but b–w is (`[a, b, c]`: a, the other base end b, and q as
+    /// c): by the triangle inequality through b, and through c when c–w is
+    /// measured, every true distance within its interval puts |a − w| in
+    /// `[max(lo_bw − hi_ab, lo_ab − hi_bw, D_aw), hi_ab + hi_bw]`, D_aw the
+    /// bound of an absent link ([`range_lower`], as Theorem 1 uses it).
+    /// The ends are rounded outward. `None` when the interval is empty
+    /// (the measurements contradict each other) or a needed pair is not
+    /// measured.
+    ///
+    /// ```
+    /// use afala_core::network::{Edge, Network};
+    /// use afala_core::provenance::JointUse;
+    /// use afala_core::Measurement;
+    /// // o = 0, p = 1, q = 2, w = 3: w is linked to p only (and to q).
+    /// let edges = [
+    ///     Edge { a: 0, b: 1, distance: 10.0 },
+    ///     Edge { a: 1, b: 3, distance: 6.0 },
+    ///     Edge { a: 0, b: 2, distance: 7.0 },
+    ///     Edge { a: 2, b: 3, distance: 5.0 },
+    /// ];
+    /// let net = Network::new(4, 0.1, &edges)?;
+    /// let band = JointUse::implied_band(&net, |_| None, [0, 1, 2], 3).unwrap();
+    /// let Measurement::Interval([lo, hi]) = band else { panic!() };
+    /// // Through p: [3.8, 16.2]; through q: [ -, 12.2].
+    /// assert!(lo <= 3.8 && (lo - 3.8).abs() < 1e-9 && hi >= 12.2 && (hi - 12.2).abs() < 1e-9);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn implied_band(
+        net: &Network,
+        max_lower: impl Fn(NodeId) -> Option<f64>,
+        [a, b, c]: [NodeId; 3],
+        w: NodeId,
+    ) -> Option<Measurement> {
+        let band = |x: NodeId, y: NodeId| link_band(net, x, y).map(|m| (m.inner(), m.outer()));
+        let (ab, bw) = (band(a, b)?, band(b, w)?);
+        let mut lo = (bw.0 - ab.1).max(ab.0 - bw.1).next_down().max(0.0);
+        let mut hi = (ab.1 + bw.1).next_up();
+        if let (Some(ac), Some(cw)) = (band(a, c), band(c, w)) {
+            lo = lo.max((cw.0 - ac.1).max(ac.0 - cw.1).next_down());
+            hi = hi.min((ac.1 + cw.1).next_up());
+        }
+        if let Some(d) = range_lower((net.range(a), net.range(w)), (max_lower(a), max_lower(w))) {
+            lo = lo.max(d);
+        }
+        (lo <= hi && hi.is_finite()).then_some(Measurement::Interval([lo, hi]))
     }
 }
 
@@ -260,5 +330,48 @@ mod tests {
         )
         .unwrap();
         assert_eq!(Theorem::of(&cfg), Theorem::One);
+    }
+
+    use crate::network::Edge;
+    use proptest::prelude::*;
+
+    proptest! {
+        /// The implied interval of an unmeasured o–w holds the true
+        /// distance whenever every reading is within ε of the truth and
+        /// links are exactly the pairs closer than the range.
+        #[test]
+        fn the_implied_band_holds_the_true_distance(
+            pts in proptest::collection::vec((0.0f64..40.0, 0.0f64..40.0), 4),
+            errs in proptest::collection::vec(-1.0f64..=1.0, 6),
+            eps in 0.0f64..2.0,
+            range in 15.0f64..60.0,
+        ) {
+            let pts: Vec<[f64; 2]> = pts.into_iter().map(|(x, y)| [x, y]).collect();
+            let mut edges = Vec::new();
+            let mut k = 0;
+            for a in 0..4 {
+                for b in a + 1..4 {
+                    let d = crate::point::dist(pts[a], pts[b]);
+                    if d < range {
+                        edges.push(Edge { a, b, distance: (d + eps * errs[k]).max(0.0) });
+                    }
+                    k += 1;
+                }
+            }
+            let Ok(net) = Network::new(4, eps, &edges) else { return Ok(()) };
+            let bb = BiBoundary::new(&net);
+            // o = 0, p = 1, q = 2, w = 3; either base end unmeasured.
+            for (a, b) in [(0, 1), (1, 0)] {
+                if net.distance(a, 3).is_some() {
+                    continue;
+                }
+                if let Some(Measurement::Interval([lo, hi])) =
+                    JointUse::implied_band(&net, |v| bb.max_lower(v), [a, b, 2], 3)
+                {
+                    let truth = crate::point::dist(pts[a], pts[3]);
+                    prop_assert!(lo <= truth && truth <= hi, "{lo} <= {truth} <= {hi}");
+                }
+            }
+        }
     }
 }

@@ -770,3 +770,55 @@ fn waiting_joint_neighbors_decide_nodes_and_keep_the_promise() {
         "{with_waiting} nodes with waiting neighbours, {localized_only} without"
     );
 }
+
+/// A w linked to only one of o and p constrains i through the interval
+/// the triangle inequality implies for the other: with
+/// `half_linked_neighbors` some decisions use such a w, each records the
+/// implied interval the network gives (`matches_network`), re-checks, and
+/// no node is flipped.
+#[test]
+fn half_linked_joint_neighbors_decide_nodes_and_keep_the_promise() {
+    let (mut with_half, mut without, mut half_used) = (0, 0, 0);
+    for seed in 0..16u64 {
+        let (truth, net) = random_network(100, 20.0, 2.5, ErrorModel::ClippedNormal, seed);
+        let bb = BiBoundary::new(&net);
+        let with = |half_linked_neighbors| {
+            let options = LocalizerOptions {
+                joint: JointOptions {
+                    half_linked_neighbors,
+                    ..JointOptions::default()
+                },
+                refinement: Refinement::Local,
+                ..LocalizerOptions::default()
+            };
+            Localizer::new(options).localize(&net, special(seed, 20.0))
+        };
+        let (Ok(half), Ok(base)) = (with(true), with(false)) else {
+            continue;
+        };
+        with_half += half.localized();
+        without += base.localized();
+        let flipped = flips(&truth, &half);
+        assert!(flipped.is_empty(), "seed {seed}: flipped {flipped:?}");
+        for i in 0..net.len() {
+            let Some(p) = half.provenance(i) else {
+                continue;
+            };
+            assert!(p.recheck().unwrap(), "seed {seed}, node {i}: {p:?}");
+            assert!(
+                p.matches_network(&net, &bb, i),
+                "seed {seed}, node {i}: {p:?}"
+            );
+            if let Some(used) = p.joint {
+                let [o, b, _] = p.reference;
+                let linked = |a| net.distance(a, used.node).is_some();
+                half_used += usize::from(!linked(o) || !linked(b));
+            }
+        }
+    }
+    assert!(half_used > 0, "no decision used a half-linked w");
+    assert!(
+        with_half > without,
+        "{with_half} nodes with half-linked neighbours, {without} without"
+    );
+}

@@ -57,12 +57,24 @@ impl<C: Criterion> Run<'_, C> {
                 let base_len = norm(ph[0] - oh[0], ph[1] - oh[1]);
                 // Every w the criterion may use; q must be localized too,
                 // since i is placed on a side of q's estimate.
+                let allowed =
+                    |v: NodeId| opts.joint.unlocalized_neighbors || self.nodes[v].step() != 0;
                 let common: Vec<(NodeId, f64, f64)> = net
                     .common_neighbors(o, p)
-                    .filter(|&(v, _, _)| {
-                        v != i && (opts.joint.unlocalized_neighbors || self.nodes[v].step() != 0)
-                    })
+                    .filter(|&(v, _, _)| v != i && allowed(v))
                     .collect();
+                // With half-linked neighbours, w may be linked to o or p
+                // alone (its other distance implied, `JointUse::implied_band`).
+                let mut candidates: Vec<NodeId> = common.iter().map(|&(v, _, _)| v).collect();
+                if opts.joint.half_linked_neighbors {
+                    for &(v, _) in net.neighbors(o).iter().chain(net.neighbors(p)) {
+                        if v != i && v != o && v != p && allowed(v) {
+                            candidates.push(v);
+                        }
+                    }
+                    candidates.sort_unstable();
+                    candidates.dedup();
+                }
                 for &(q, oq, pq) in &common {
                     if self.nodes[q].step() == 0 {
                         continue;
@@ -77,20 +89,14 @@ impl<C: Criterion> Run<'_, C> {
                     };
                     let newest = step_o.max(step_p).max(self.nodes[q].step());
                     ws.clear();
-                    for &(w, _, _) in &common {
+                    for &w in &candidates {
                         if w == q {
                             continue;
                         }
-                        let (Some(qw), Some(wi)) =
-                            (self.pair_constraint(q, w), self.pair_constraint(w, i))
-                        else {
-                            continue;
-                        };
-                        let (Some(ow), Some(pw)) = (net.measurement(o, w), net.measurement(p, w))
-                        else {
-                            continue;
-                        };
-                        ws.push((w, JointNeighbor { ow, pw, qw, wi }, self.nodes[w].step()));
+                        let n = JointUse::neighbor_with(net, |v| self.max_d1[v], [o, p, q], i, w);
+                        if let Some(n) = n {
+                            ws.push((w, n, self.nodes[w].step()));
+                        }
                     }
                     if ws.is_empty() || (newest <= t && ws.iter().all(|&(_, _, s)| s <= t)) {
                         continue;
@@ -98,9 +104,11 @@ impl<C: Criterion> Run<'_, C> {
                     // Neighbours linked to i first (a band constrains more
                     // than a lower bound), then the most recently localized,
                     // then the waiting ones (step 0).
+                    // Half-linked ones after those linked to both o and p.
                     ws.sort_by_key(|&(w, n, s)| {
                         (
                             !matches!(n.wi, ThirdConstraint::Measured(_)),
+                            net.distance(o, w).is_none() || net.distance(p, w).is_none(),
                             std::cmp::Reverse(s),
                             w,
                         )
