@@ -130,7 +130,7 @@ pub mod screen;
 pub use localization::{Localization, LocalizeStats, NodeStatus, NodeView, UnlocalizedReason};
 pub use options::{JointMode, JointOptions, LocalizerOptions, Refinement};
 
-use crate::criterion::{Criterion, Exact};
+use crate::criterion::{Criterion, Exact, JointCache};
 use crate::crlb::dilution;
 use crate::network::{Network, NodeId};
 use crate::point::Point;
@@ -191,6 +191,11 @@ impl Localizer<Exact> {
 impl<C: Criterion> Localizer<C> {
     /// The decisions, with the incremental re-solves when `incremental`
     /// (and the options ask for them), the local refinement and polish.
+    ///
+    /// `cache` holds the joint criterion's sets between runs: they are
+    /// functions of measurements alone, so the runs of one network share
+    /// them bit for bit (the kept run's joint run and its second start
+    /// check the same references).
     fn run(
         &self,
         net: &Network,
@@ -198,11 +203,14 @@ impl<C: Criterion> Localizer<C> {
         placed: [Point; 3],
         incremental: bool,
         joint: bool,
+        cache: &mut JointCache,
     ) -> Localization {
         let mut run = Run::new(self, net, tri, placed);
         run.incremental &= incremental;
         run.joint |= joint;
+        run.joint_cache = std::mem::take(cache);
         run.run();
+        *cache = std::mem::take(&mut run.joint_cache);
         let skipped = self.options.audit.then(|| run.skipped_decidable());
         run.polish();
         let mut out = run.finish();
@@ -218,14 +226,19 @@ impl<C: Criterion> Localizer<C> {
     /// its triangle and frame. With [`JointMode::Kept`] that run is then
     /// run again with the joint criterion, and replaced by it if the joint
     /// run localizes more within the limit.
-    fn first_run(&self, net: &Network, initial: InitialTriangle) -> Result<Kept, MethodError> {
+    fn first_run(
+        &self,
+        net: &Network,
+        initial: InitialTriangle,
+        cache: &mut JointCache,
+    ) -> Result<Kept, MethodError> {
         let tri = choose_triangle(net, initial)?;
         let placed = frame(net, tri).ok_or(MethodError::DegenerateTriangle(tri))?;
         let every = self.options.joint.mode == JointMode::Every;
         let mut best = Kept {
             tri,
             placed,
-            out: self.run(net, tri, placed, false, every),
+            out: self.run(net, tri, placed, false, every, cache),
             joint: every,
         };
         let mut further = 0;
@@ -244,7 +257,7 @@ impl<C: Criterion> Localizer<C> {
                 let Some(placed) = frame(net, tri) else {
                     break;
                 };
-                let out = self.run(net, tri, placed, false, every);
+                let out = self.run(net, tri, placed, false, every, cache);
                 further += 1;
                 for (u, e) in unreached.iter_mut().zip(&out.estimates) {
                     *u &= e.is_none();
@@ -260,7 +273,7 @@ impl<C: Criterion> Localizer<C> {
             }
         }
         if self.options.joint.mode == JointMode::Kept && best.out.localized() < net.len() {
-            let out = self.run(net, best.tri, best.placed, false, true);
+            let out = self.run(net, best.tri, best.placed, false, true, cache);
             if self.replaces(net, &out, &best.out) {
                 best.out = out;
                 best.joint = true;
@@ -381,12 +394,13 @@ impl<C: Criterion> Localizer<C> {
         net: &Network,
         initial: InitialTriangle,
     ) -> Result<Localization, MethodError> {
+        let mut cache = JointCache::default();
         let Kept {
             tri,
             placed,
             mut out,
             joint,
-        } = self.first_run(net, initial)?;
+        } = self.first_run(net, initial, &mut cache)?;
         let g = &self.options.global;
         if self.options.refinement != Refinement::Global {
             return Ok(out);
@@ -407,7 +421,7 @@ impl<C: Criterion> Localizer<C> {
                 // The incremental re-solves often undo a fold early, but
                 // can also lock one in (docs/accuracy.md). Over the same
                 // placed nodes the two costs sum the same links.
-                let mut alt = self.run(net, tri, placed, true, joint);
+                let mut alt = self.run(net, tri, placed, true, joint, &mut cache);
                 let same_nodes = out
                     .estimates
                     .iter()

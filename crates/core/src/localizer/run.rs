@@ -103,7 +103,7 @@ pub(super) struct Run<'a, C: Criterion> {
     /// The joint criterion's sets that do not depend on the node decided
     /// (w's cut halves per (o, p, q, w), i's cut regions per
     /// configuration), built once per localization.
-    joint_cache: JointCache,
+    pub(super) joint_cache: JointCache,
     /// Placed nodes, and the count at which the next incremental global
     /// re-solve runs ([`Refinement::Global`]).
     placed: usize,
