@@ -190,11 +190,11 @@ pub struct JointOptions {
     /// most of them are still waiting. Default true (docs/coverage.md,
     /// "Waiting nodes as joint neighbours").
     pub unlocalized_neighbors: bool,
-    /// Whether a joint neighbour w may be linked to only one of o and p:
-    /// its distance to the other is then the interval the triangle
-    /// inequality and the absent link imply
+    /// Whether a joint neighbour w linked to i may be linked to only one
+    /// of o and p: its distance to the other is then the interval the
+    /// triangle inequality and the absent link imply
     /// ([`JointUse::implied_band`](crate::provenance::JointUse::implied_band)),
-    /// wide but true. Default false (docs/coverage.md, "Half-linked joint
+    /// wide but true. Default true (docs/coverage.md, "Half-linked joint
     /// neighbours").
     pub half_linked_neighbors: bool,
 }
@@ -206,7 +206,7 @@ impl Default for JointOptions {
             max_checks_per_node: 16,
             max_neighbors: 16,
             unlocalized_neighbors: true,
-            half_linked_neighbors: false,
+            half_linked_neighbors: true,
         }
     }
 }

@@ -63,17 +63,16 @@ impl<C: Criterion> Run<'_, C> {
                     .common_neighbors(o, p)
                     .filter(|&(v, _, _)| v != i && allowed(v))
                     .collect();
-                // With half-linked neighbours, w may be linked to o or p
-                // alone (its other distance implied, `JointUse::implied_band`).
+                // With half-linked neighbours, a w linked to i and to one of
+                // o and p only (its other distance implied,
+                // `JointUse::implied_band`); a half-linked w not linked to i
+                // adds too little to pay for its sets (docs/coverage.md).
                 let mut candidates: Vec<NodeId> = common.iter().map(|&(v, _, _)| v).collect();
                 if opts.joint.half_linked_neighbors {
-                    for &(v, _) in net.neighbors(o).iter().chain(net.neighbors(p)) {
-                        if v != i && v != o && v != p && allowed(v) {
-                            candidates.push(v);
-                        }
-                    }
-                    candidates.sort_unstable();
-                    candidates.dedup();
+                    let linked = |a: NodeId, v: NodeId| net.distance(a, v).is_some();
+                    candidates.extend(net.neighbors(i).iter().map(|&(v, _)| v).filter(|&v| {
+                        v != o && v != p && allowed(v) && (linked(o, v) != linked(p, v))
+                    }));
                 }
                 for &(q, oq, pq) in &common {
                     if self.nodes[q].step() == 0 {
