@@ -203,7 +203,7 @@ impl JointUse {
     /// let band = JointUse::implied_band(&net, |_| None, [0, 1, 2], 3).unwrap();
     /// let Measurement::Interval([lo, hi]) = band else { panic!() };
     /// // Through p: [3.8, 16.2]; through q: [ -, 12.2].
-    /// assert!(lo <= 3.8 && (lo - 3.8).abs() < 1e-9 && hi >= 12.2 && (hi - 12.2).abs() < 1e-9);
+    /// assert!((lo - 3.8).abs() < 1e-9 && (hi - 12.2).abs() < 1e-9);
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn implied_band(
