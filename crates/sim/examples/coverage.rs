@@ -19,8 +19,8 @@
 //! `nojoint` (the joint criterion on every run / on none; the default is
 //! the kept run, [`LocalizerOptions::joint`]), `jbudget-N` (N joint checks
 //! per node), `jw-N` (N joint neighbours per reference), `jlocal` (joint
-//! neighbours localized ones only), `jhalf` (joint neighbours linked to
-//! one of o and p too); `tri-N` (up to N
+//! neighbours localized ones only), `jnohalf` (no joint neighbour
+//! linked to one of o and p only); `tri-N` (up to N
 //! initial triangles, [`LocalizerOptions::initial_triangles`]); `iw-W`
 //! (the bounded last solve's weight W, 0: none,
 //! [`GlobalOptions::interval_weight`](afala_core::solve::global::GlobalOptions::interval_weight)); the estimation:
@@ -79,7 +79,7 @@ fn variant(name: &str) -> (Exact, LocalizerOptions) {
             "jbudget" => o.joint.max_checks_per_node = count(),
             "jw" => o.joint.max_neighbors = count(),
             "jlocal" => o.joint.unlocalized_neighbors = false,
-            "jhalf" => o.joint.half_linked_neighbors = true,
+            "jnohalf" => o.joint.half_linked_neighbors = false,
             "local" => o.refinement = Refinement::Local,
             "none" => o.refinement = Refinement::None,
             "nosecond" => o.global.second_start = false,
