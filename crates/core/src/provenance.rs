@@ -155,15 +155,7 @@ impl JointUse {
         if [o, p, q, i, w].iter().any(|&v| v >= net.len()) {
             return None;
         }
-        let pair = |a: NodeId, b: NodeId| -> Option<ThirdConstraint> {
-            Some(match net.measurement(a, b) {
-                Some(m) => ThirdConstraint::Measured(m),
-                None => ThirdConstraint::RangeLower(range_lower(
-                    (net.range(a), net.range(b)),
-                    (max_lower(a), max_lower(b)),
-                )?),
-            })
-        };
+        let pair = |a, b| Self::pair_constraint(net, &max_lower, a, b);
         let (ow, pw) = match (net.measurement(o, w), net.measurement(p, w)) {
             (Some(ow), Some(pw)) => (ow, pw),
             (Some(ow), None) => (ow, Self::implied_band(net, &max_lower, [p, o, q], w)?),
@@ -175,6 +167,23 @@ impl JointUse {
             pw,
             qw: pair(q, w)?,
             wi: pair(w, i)?,
+        })
+    }
+
+    /// What is known of the pair a–b: its measurement, or the bound D of
+    /// an absent link ([`range_lower`]); `None` when neither is available.
+    pub fn pair_constraint(
+        net: &Network,
+        max_lower: impl Fn(NodeId) -> Option<f64>,
+        a: NodeId,
+        b: NodeId,
+    ) -> Option<ThirdConstraint> {
+        Some(match net.measurement(a, b) {
+            Some(m) => ThirdConstraint::Measured(m),
+            None => ThirdConstraint::RangeLower(range_lower(
+                (net.range(a), net.range(b)),
+                (max_lower(a), max_lower(b)),
+            )?),
         })
     }
 

@@ -6,7 +6,6 @@
 //! docs/coverage.md "Joint criterion").
 
 use super::{Found, Run, Via};
-use crate::bi_boundary::range_lower;
 use crate::criterion::{Criterion, Exact, Joint, JointNeighbor};
 use crate::localizer::screen::{Candidate, norm};
 use crate::network::NodeId;
@@ -15,20 +14,6 @@ use crate::provenance::JointUse;
 use crate::{Decision, ThirdConstraint, Verdict};
 
 impl<C: Criterion> Run<'_, C> {
-    /// What is known of the pair a–b: the measurement (its own band), or
-    /// the bi-boundary bound D of the single check ([`range_lower`]);
-    /// `None` when neither constrains anything.
-    fn pair_constraint(&self, a: NodeId, b: NodeId) -> Option<ThirdConstraint> {
-        if let Some(m) = self.net.measurement(a, b) {
-            return Some(ThirdConstraint::Measured(m));
-        }
-        let ranges = (self.net.range(a), self.net.range(b));
-        match range_lower(ranges, (self.max_d1[a], self.max_d1[b])) {
-            Some(d) if d > 0.0 => Some(ThirdConstraint::RangeLower(d)),
-            _ => None,
-        }
-    }
-
     /// Tries the joint criterion on `i`'s references (base pairs of its
     /// localized neighbours, q a localized common neighbour of the base
     /// clearly off line ô–p̂) where o, p, q or some w was localized after
@@ -83,7 +68,10 @@ impl<C: Criterion> Run<'_, C> {
                     if !(orient(oh, ph, qh).abs() > 1e-9 * base_len * oq_len) {
                         continue;
                     }
-                    let Some(third) = self.pair_constraint(q, i) else {
+                    // D ≤ 0 excludes nothing.
+                    let third = JointUse::pair_constraint(net, |v| self.max_d1[v], q, i)
+                        .filter(|t| !matches!(t, ThirdConstraint::RangeLower(d) if !(*d > 0.0)));
+                    let Some(third) = third else {
                         continue;
                     };
                     let newest = step_o.max(step_p).max(self.nodes[q].step());
@@ -101,9 +89,9 @@ impl<C: Criterion> Run<'_, C> {
                         continue;
                     }
                     // Neighbours linked to i first (a band constrains more
-                    // than a lower bound), then the most recently localized,
-                    // then the waiting ones (step 0).
-                    // Half-linked ones after those linked to both o and p.
+                    // than a lower bound), those linked to both o and p
+                    // before half-linked ones, then the most recently
+                    // localized, the waiting ones (step 0) last.
                     ws.sort_by_key(|&(w, n, s)| {
                         (
                             !matches!(n.wi, ThirdConstraint::Measured(_)),
