@@ -193,9 +193,10 @@ impl JointUse {
     /// measured, every true distance within its interval puts |a − w| in
     /// `[max(lo_bw − hi_ab, lo_ab − hi_bw, D_aw), hi_ab + hi_bw]`, D_aw the
     /// bound of an absent link ([`range_lower`], as Theorem 1 uses it).
-    /// The ends are rounded outward. `None` when the interval is empty
-    /// (the measurements contradict each other) or a needed pair is not
-    /// measured.
+    /// The ends are rounded outward. `None` when a–w is measured (its
+    /// measurement is what is known, and D would not apply), when the
+    /// interval is empty (the measurements contradict each other), when a
+    /// needed pair is not measured, or when a node is not in `net`.
     ///
     /// ```
     /// use afala_core::network::{Edge, Network};
@@ -213,6 +214,8 @@ impl JointUse {
     /// let Measurement::Interval([lo, hi]) = band else { panic!() };
     /// // Through p: [3.8, 16.2]; through q: [ -, 12.2].
     /// assert!((lo - 3.8).abs() < 1e-9 && (hi - 12.2).abs() < 1e-9);
+    /// // p–w is measured: nothing to imply.
+    /// assert!(JointUse::implied_band(&net, |_| None, [1, 0, 2], 3).is_none());
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn implied_band(
@@ -221,6 +224,9 @@ impl JointUse {
         [a, b, c]: [NodeId; 3],
         w: NodeId,
     ) -> Option<Measurement> {
+        if [a, b, c, w].iter().any(|&v| v >= net.len()) || net.distance(a, w).is_some() {
+            return None;
+        }
         let band = |x: NodeId, y: NodeId| link_band(net, x, y).map(|m| (m.inner(), m.outer()));
         let (ab, bw) = (band(a, b)?, band(b, w)?);
         let mut lo = (bw.0 - ab.1).max(ab.0 - bw.1).next_down().max(0.0);

@@ -15,6 +15,7 @@ use afala_core::localizer::{
 use afala_core::methods::Method;
 use afala_core::methods::afala::Afala;
 use afala_core::network::{Edge, Network, NetworkError, NetworkSpec};
+use afala_core::provenance::Provenance;
 use afala_core::{
     ConfigError, Decision, InitialTriangle, LocalConfig, MethodError, Point, TriangleChoice,
 };
@@ -727,6 +728,46 @@ fn the_joint_run_of_the_kept_run_adds_nodes_and_keeps_the_promise() {
     assert!(joint_nodes > 0);
 }
 
+/// A localization of one test network with `joint` and local refinement.
+fn localize_with_joint(
+    net: &Network,
+    seed: u64,
+    joint: JointOptions,
+) -> Result<Localization, MethodError> {
+    let options = LocalizerOptions {
+        joint,
+        refinement: Refinement::Local,
+        ..LocalizerOptions::default()
+    };
+    Localizer::new(options).localize(net, special(seed, 20.0))
+}
+
+/// No node of `loc` is flipped, and every provenance re-checks and reads
+/// only what `net` measured; the theorem-3 decisions, to be counted.
+fn joint_decisions_keep_the_promise<'a>(
+    truth: &[Point],
+    net: &Network,
+    loc: &'a Localization,
+    seed: u64,
+) -> Vec<&'a Provenance> {
+    let flipped = flips(truth, loc);
+    assert!(flipped.is_empty(), "seed {seed}: flipped {flipped:?}");
+    let bb = BiBoundary::new(net);
+    let mut joint = Vec::new();
+    for i in 0..net.len() {
+        let Some(p) = loc.provenance(i) else { continue };
+        assert!(p.recheck().unwrap(), "seed {seed}, node {i}: {p:?}");
+        assert!(
+            p.matches_network(net, &bb, i),
+            "seed {seed}, node {i}: {p:?}"
+        );
+        if p.joint.is_some() {
+            joint.push(p);
+        }
+    }
+    joint
+}
+
 /// The joint criterion reads only w's measurements, so a w still waiting
 /// constrains i as well as a localized one: with waiting neighbours allowed
 /// (the default) some decisions use a w placed after the node or never,
@@ -737,31 +778,22 @@ fn waiting_joint_neighbors_decide_nodes_and_keep_the_promise() {
     for seed in 0..16u64 {
         let (truth, net) = random_network(100, 20.0, 2.0, ErrorModel::ClippedNormal, seed);
         let with = |unlocalized_neighbors| {
-            let options = LocalizerOptions {
-                joint: JointOptions {
-                    unlocalized_neighbors,
-                    ..JointOptions::default()
-                },
-                refinement: Refinement::Local,
-                ..LocalizerOptions::default()
+            let joint = JointOptions {
+                unlocalized_neighbors,
+                ..JointOptions::default()
             };
-            Localizer::new(options).localize(&net, special(seed, 20.0))
+            localize_with_joint(&net, seed, joint)
         };
         let (Ok(all), Ok(only)) = (with(true), with(false)) else {
             continue;
         };
         with_waiting += all.localized();
         localized_only += only.localized();
-        let flipped = flips(&truth, &all);
-        assert!(flipped.is_empty(), "seed {seed}: flipped {flipped:?}");
-        for i in 0..net.len() {
-            let Some(p) = all.provenance(i) else { continue };
-            assert!(p.recheck().unwrap(), "seed {seed}, node {i}: {p:?}");
-            if let Some(used) = p.joint {
-                let w_step = all.provenance(used.node).map(|w| w.step);
-                let initial = all.initial.contains(&used.node);
-                waiting_used += usize::from(!initial && w_step.is_none_or(|s| s > p.step));
-            }
+        for p in joint_decisions_keep_the_promise(&truth, &net, &all, seed) {
+            let used = p.joint.expect("a theorem-3 decision");
+            let w_step = all.provenance(used.node).map(|w| w.step);
+            let initial = all.initial.contains(&used.node);
+            waiting_used += usize::from(!initial && w_step.is_none_or(|s| s > p.step));
         }
     }
     assert!(waiting_used > 0, "no decision used a waiting w");
@@ -781,39 +813,23 @@ fn half_linked_joint_neighbors_decide_nodes_and_keep_the_promise() {
     let (mut with_half, mut without, mut half_used) = (0, 0, 0);
     for seed in 0..16u64 {
         let (truth, net) = random_network(100, 20.0, 2.5, ErrorModel::ClippedNormal, seed);
-        let bb = BiBoundary::new(&net);
         let with = |half_linked_neighbors| {
-            let options = LocalizerOptions {
-                joint: JointOptions {
-                    half_linked_neighbors,
-                    ..JointOptions::default()
-                },
-                refinement: Refinement::Local,
-                ..LocalizerOptions::default()
+            let joint = JointOptions {
+                half_linked_neighbors,
+                ..JointOptions::default()
             };
-            Localizer::new(options).localize(&net, special(seed, 20.0))
+            localize_with_joint(&net, seed, joint)
         };
         let (Ok(half), Ok(base)) = (with(true), with(false)) else {
             continue;
         };
         with_half += half.localized();
         without += base.localized();
-        let flipped = flips(&truth, &half);
-        assert!(flipped.is_empty(), "seed {seed}: flipped {flipped:?}");
-        for i in 0..net.len() {
-            let Some(p) = half.provenance(i) else {
-                continue;
-            };
-            assert!(p.recheck().unwrap(), "seed {seed}, node {i}: {p:?}");
-            assert!(
-                p.matches_network(&net, &bb, i),
-                "seed {seed}, node {i}: {p:?}"
-            );
-            if let Some(used) = p.joint {
-                let [o, b, _] = p.reference;
-                let linked = |a| net.distance(a, used.node).is_some();
-                half_used += usize::from(!linked(o) || !linked(b));
-            }
+        for p in joint_decisions_keep_the_promise(&truth, &net, &half, seed) {
+            let used = p.joint.expect("a theorem-3 decision");
+            let [o, b, _] = p.reference;
+            let linked = |a| net.distance(a, used.node).is_some();
+            half_used += usize::from(!linked(o) || !linked(b));
         }
     }
     assert!(half_used > 0, "no decision used a half-linked w");
