@@ -145,6 +145,21 @@ impl JointUse {
     /// node's links, [`BiBoundary::max_lower`]) from `max_lower`: the one
     /// home of a joint neighbour's constraints, for the localizer (which
     /// keeps L per node) and for the check of a provenance.
+    ///
+    /// ```
+    /// use afala_core::network::{Edge, Network};
+    /// use afala_core::provenance::JointUse;
+    /// // o = 0, p = 1, q = 2, i = 3, w = 4; w is linked to o, p and q.
+    /// let e = |a, b, distance| Edge { a, b, distance };
+    /// let edges = [e(0, 1, 10.0), e(0, 2, 7.0), e(1, 2, 6.0), e(0, 3, 5.0),
+    ///              e(1, 3, 8.0), e(0, 4, 6.0), e(1, 4, 7.0), e(2, 4, 4.0), e(3, 4, 3.0)];
+    /// let net = Network::new(5, 0.1, &edges)?;
+    /// let w = JointUse::neighbor_with(&net, |_| None, [0, 1, 2], 3, 4).unwrap();
+    /// assert_eq!(w.ow, 6.0.into());
+    /// // w = 3 and i = 2 are not linked, and without L there is no bound for them.
+    /// assert!(JointUse::neighbor_with(&net, |_| None, [0, 1, 4], 2, 3).is_none());
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
     pub fn neighbor_with(
         net: &Network,
         max_lower: impl Fn(NodeId) -> Option<f64>,
@@ -172,6 +187,20 @@ impl JointUse {
 
     /// What is known of the pair a–b: its measurement, or the bound D of
     /// an absent link ([`range_lower`]); `None` when neither is available.
+    ///
+    /// ```
+    /// use afala_core::network::{Edge, Network};
+    /// use afala_core::provenance::JointUse;
+    /// use afala_core::ThirdConstraint;
+    /// let net = Network::new(3, 0.1, &[Edge { a: 0, b: 1, distance: 4.0 }])?;
+    /// let measured = JointUse::pair_constraint(&net, |_| None, 0, 1);
+    /// assert!(matches!(measured, Some(ThirdConstraint::Measured(_))));
+    /// // 0–2 is absent: at least D = min(L_0, L_2) when both are known.
+    /// let absent = JointUse::pair_constraint(&net, |_| Some(3.9), 0, 2);
+    /// assert_eq!(absent, Some(ThirdConstraint::RangeLower(3.9)));
+    /// assert_eq!(JointUse::pair_constraint(&net, |_| None, 0, 2), None);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
     pub fn pair_constraint(
         net: &Network,
         max_lower: impl Fn(NodeId) -> Option<f64>,
