@@ -88,7 +88,7 @@ impl TryFrom<u8> for Theorem {
 /// assert!(prov.matches_network(&net, &bb, 3)); // and its inputs are the measured ones
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Provenance {
     /// The reference (o, p, q): line o–p and the side of q.
     pub reference: [NodeId; 3],
@@ -112,6 +112,11 @@ pub struct Provenance {
     /// when i's region cut by q alone was empty.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub joint: Option<JointUse>,
+    /// With [`Theorem::Three`]: the nodes w whose cuts of i's region, in
+    /// this order, came before `joint` excluded the side ([`Joint::chain`]);
+    /// empty when `joint` alone did.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub chain: Vec<JointUse>,
 }
 
 /// The joint neighbour of a [`Theorem::Three`] decision: which node, and
@@ -290,7 +295,12 @@ impl Provenance {
     /// criterion given is for the single theorems).
     pub fn recheck_with(&self, criterion: &impl Criterion) -> Result<bool, ConfigError> {
         if self.theorem == Theorem::Three {
-            let ws: Vec<JointNeighbor> = self.joint.iter().map(|j| j.neighbor).collect();
+            let ws: Vec<JointNeighbor> = self
+                .chain
+                .iter()
+                .chain(&self.joint)
+                .map(|j| j.neighbor)
+                .collect();
             let d = Joint::default().decide(&self.config, &ws)?;
             return Ok(d.verdict == self.verdict);
         }
@@ -343,7 +353,7 @@ impl Provenance {
     /// For a [`Theorem::Three`] decision the joint neighbour's
     /// measurements must match too ([`JointUse::from_network`]).
     pub fn matches_network(&self, net: &Network, bb: &BiBoundary, i: NodeId) -> bool {
-        let joint_matches = self.joint.is_none_or(|j| {
+        let joint_matches = self.chain.iter().chain(&self.joint).all(|j| {
             JointUse::from_network(net, bb, self.reference, i, j.node) == Some(j.neighbor)
         });
         joint_matches && Self::config_from_network(net, bb, self.reference, i) == Some(self.config)

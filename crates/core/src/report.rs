@@ -160,7 +160,7 @@ impl LocalizeReport {
             .map(|i| {
                 let (provenance, unlocalized_reason) = match &result.status[i] {
                     NodeStatus::Initial => (None, None),
-                    NodeStatus::Localized(p) => (Some(*p), None),
+                    NodeStatus::Localized(p) => (Some(p.clone()), None),
                     NodeStatus::Unlocalized(r) => (None, Some(*r)),
                 };
                 NodeReport {

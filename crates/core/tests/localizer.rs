@@ -838,3 +838,39 @@ fn half_linked_joint_neighbors_decide_nodes_and_keep_the_promise() {
         "{with_half} nodes with half-linked neighbours, {without} without"
     );
 }
+
+/// The chain of joint neighbours cuts i's region by one w after another:
+/// with `chain` (the default) some decisions name the neighbours cut by
+/// before the one that excluded the side, each re-checks from those alone
+/// (`recheck`) and reads what the network measured (`matches_network`),
+/// the networks gain nodes in all, and no node is flipped.
+#[test]
+fn chained_joint_decisions_decide_nodes_and_keep_the_promise() {
+    let (mut with_chain, mut without, mut chained) = (0, 0, 0);
+    for seed in 0..16u64 {
+        let (truth, net) = random_network(100, 20.0, 3.0, ErrorModel::ClippedNormal, seed);
+        let with = |chain| {
+            let joint = JointOptions {
+                chain,
+                ..JointOptions::default()
+            };
+            localize_with_joint(&net, seed, joint)
+        };
+        let (Ok(chain), Ok(single)) = (with(true), with(false)) else {
+            continue;
+        };
+        with_chain += chain.localized();
+        without += single.localized();
+        for p in joint_decisions_keep_the_promise(&truth, &net, &chain, seed) {
+            chained += usize::from(!p.chain.is_empty());
+        }
+        for i in 0..net.len() {
+            assert!(single.provenance(i).is_none_or(|p| p.chain.is_empty()));
+        }
+    }
+    assert!(chained > 0, "no decision used the chain");
+    assert!(
+        with_chain > without,
+        "{with_chain} nodes with the chain, {without} without"
+    );
+}

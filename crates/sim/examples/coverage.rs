@@ -20,7 +20,8 @@
 //! the kept run, [`LocalizerOptions::joint`]), `jbudget-N` (N joint checks
 //! per node), `jw-N` (N joint neighbours per reference), `jlocal` (joint
 //! neighbours localized ones only), `jnohalf` (no joint neighbour
-//! linked to one of o and p only); `tri-N` (up to N
+//! linked to one of o and p only), `jnochain` (the joint criterion
+//! without its chain of cuts, [`JointOptions::chain`](afala_core::localizer::JointOptions::chain)); `tri-N` (up to N
 //! initial triangles, [`LocalizerOptions::initial_triangles`]); `iw-W`
 //! (the bounded last solve's weight W, 0: none,
 //! [`GlobalOptions::interval_weight`](afala_core::solve::global::GlobalOptions::interval_weight)); the estimation:
@@ -79,6 +80,7 @@ fn variant(name: &str) -> (Exact, LocalizerOptions) {
             "jbudget" => o.joint.max_checks_per_node = count(),
             "jw" => o.joint.max_neighbors = count(),
             "jlocal" => o.joint.unlocalized_neighbors = false,
+            "jnochain" => o.joint.chain = false,
             "jnohalf" => o.joint.half_linked_neighbors = false,
             "local" => o.refinement = Refinement::Local,
             "none" => o.refinement = Refinement::None,

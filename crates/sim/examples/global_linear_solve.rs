@@ -51,7 +51,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         res.localized(),
         started.elapsed().as_secs_f64()
     );
-    let provenance: Vec<_> = (0..n).map(|i| res.provenance(i).copied()).collect();
+    let provenance: Vec<_> = (0..n).map(|i| res.provenance(i).cloned()).collect();
     let rms = |estimates: Vec<Option<[f64; 2]>>| {
         let out = Outcome {
             estimates,

@@ -73,15 +73,18 @@ impl JointNeighbor {
     }
 }
 
-/// A joint decision: the verdict, and which neighbour excluded the side
-/// (an index into the neighbours given; `None` unless decided).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// A joint decision: the verdict, and which neighbours excluded the side
+/// (indices into the neighbours given; `None` and empty unless decided).
+#[derive(Debug, Clone, PartialEq)]
 pub struct JointDecision {
     /// `Same` or `Opposite` when one side is excluded, `Inconsistent` when
     /// both are, else `Ambiguous`.
     pub verdict: Verdict,
     /// The neighbour whose constraint excluded the other side.
     pub by: Option<usize>,
+    /// The neighbours whose cuts, in this order, came before `by`'s
+    /// (the chain, [`Joint::chain`]); empty when `by` alone excluded it.
+    pub chain: Vec<usize>,
 }
 
 /// The joint certified test (run where [`Exact`] is ambiguous).
@@ -109,6 +112,13 @@ pub struct JointDecision {
 pub struct Joint {
     /// Polygonization tolerance of every region and cut.
     pub tolerance: Tolerance,
+    /// Whether a side no single w excludes is also cut by the neighbours
+    /// in turn (the chain): i's region is cut by each w one of whose
+    /// halves the region already excludes, through the other half, and
+    /// the side is excluded when the cut region is empty or excludes both
+    /// halves of a later w. Default true (docs/geometry.md §9,
+    /// docs/coverage.md "The chain of joint neighbours").
+    pub chain: bool,
 }
 
 impl Default for Joint {
@@ -116,6 +126,7 @@ impl Default for Joint {
     fn default() -> Self {
         Self {
             tolerance: Tolerance::default(),
+            chain: true,
         }
     }
 }
@@ -195,7 +206,11 @@ impl Joint {
         };
         if rq.is_empty() {
             let verdict = Verdict::Inconsistent;
-            return Ok(JointDecision { verdict, by: None });
+            return Ok(JointDecision {
+                verdict,
+                by: None,
+                chain: Vec::new(),
+            });
         }
         // Each set is polygonized at the widest band of the measurements
         // it is built from (any width gives an outer approximation; this
@@ -224,6 +239,10 @@ impl Joint {
             None => Arc::new(build_sides()?),
         };
         let mut by: [Option<usize>; 2] = [None, None];
+        let mut all_halves: Vec<(Arc<[Region; 2]>, Reach, f64)> = Vec::new();
+        // Per side, the first w with one half left: the chain's first cut
+        // (before it every w has both halves left and changes nothing).
+        let mut first_cut: [Option<usize>; 2] = [None, None];
         for (k, w) in ws.iter().enumerate() {
             if by.iter().all(Option::is_some) {
                 break;
@@ -250,12 +269,38 @@ impl Joint {
                 None => Arc::new(build_halves()?),
             };
             for (side, r) in sides.iter().enumerate() {
-                if by[side].is_none()
-                    && halves
-                        .iter()
-                        .all(|h| excludes(DistanceBounds::between(r, h), wi))
+                if by[side].is_some() {
+                    continue;
+                }
+                let open = halves
+                    .iter()
+                    .filter(|h| !excludes(DistanceBounds::between(r, h), wi))
+                    .count();
+                match open {
+                    0 => by[side] = Some(k),
+                    1 => {
+                        first_cut[side].get_or_insert(k);
+                    }
+                    _ => {}
+                }
+            }
+            if self.chain {
+                let width = q_width
+                    .max(ow.half_width())
+                    .max(pw.half_width())
+                    .max(reach_width(qw))
+                    .max(reach_width(wi));
+                all_halves.push((halves, wi, width));
+            }
+        }
+        let mut chain: [Vec<usize>; 2] = [Vec::new(), Vec::new()];
+        if self.chain {
+            for side in 0..2 {
+                if let (None, Some(first)) = (by[side], first_cut[side])
+                    && !sides[side].is_empty()
                 {
-                    by[side] = Some(k);
+                    (by[side], chain[side]) =
+                        cut_in_turn(&sides[side], &all_halves, first, tolerance);
                 }
             }
         }
@@ -263,11 +308,59 @@ impl Joint {
         // have missed it only through its looser bounds).
         let excluded = [0, 1].map(|side| sides[side].is_empty() || by[side].is_some());
         let verdict = Verdict::from_exclusions(excluded[0], excluded[1]);
-        let by = match verdict {
-            Verdict::Same => by[1],
-            Verdict::Opposite => by[0],
+        let excluded_side = match verdict {
+            Verdict::Same => Some(1),
+            Verdict::Opposite => Some(0),
             Verdict::Inconsistent | Verdict::Ambiguous => None,
         };
-        Ok(JointDecision { verdict, by })
+        Ok(match excluded_side {
+            Some(side) => JointDecision {
+                verdict,
+                by: by[side],
+                chain: std::mem::take(&mut chain[side]),
+            },
+            None => JointDecision {
+                verdict,
+                by: None,
+                chain: Vec::new(),
+            },
+        })
     }
+}
+
+/// The chain on one side: `region` (i's region on it, cut by q) cut in
+/// turn by each neighbour, given as its two cut halves, i's constraint to
+/// it and the width to polygonize at. A neighbour whose halves the region
+/// both excludes excludes the side (returned, with the neighbours cut by
+/// before it); one with a single half left cuts the region through that
+/// half (the true w is in it, and the true i within reach of the true w,
+/// so the cut keeps the true i); one with both left is passed over.
+/// The neighbours before `first` are passed over: the caller found both
+/// halves of each left for `region` itself.
+fn cut_in_turn(
+    region: &Region,
+    halves: &[(Arc<[Region; 2]>, Reach, f64)],
+    first: usize,
+    tolerance: Tolerance,
+) -> (Option<usize>, Vec<usize>) {
+    let mut r = region.clone();
+    let mut cuts = Vec::new();
+    for (k, (halves, wi, width)) in halves.iter().enumerate().skip(first) {
+        let open: Vec<&Region> = halves
+            .iter()
+            .filter(|h| !excludes(DistanceBounds::between(&r, h), *wi))
+            .collect();
+        match open.as_slice() {
+            [] => return (Some(k), cuts),
+            [h] => {
+                r = r.within_reach(h, *wi, tolerance, *width);
+                if r.is_empty() {
+                    return (Some(k), cuts);
+                }
+                cuts.push(k);
+            }
+            _ => {}
+        }
+    }
+    (None, Vec::new())
 }

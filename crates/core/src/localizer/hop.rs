@@ -91,10 +91,10 @@ pub(super) fn hop(
     if hop_nodes == 0 || options.hop_starts == 0 || net.len() > options.hop_max_nodes {
         return;
     }
-    let prov: Vec<Option<Provenance>> = (0..n).map(|i| out.provenance(i).copied()).collect();
+    let prov: Vec<Option<Provenance>> = (0..n).map(|i| out.provenance(i).cloned()).collect();
     let checked: Vec<NodeId> = (0..n).filter(|&i| prov[i].is_some()).collect();
     let mut order = checked.clone();
-    order.sort_by_key(|&i| prov[i].map_or(0, |p| p.step));
+    order.sort_by_key(|&i| prov[i].as_ref().map_or(0, |p| p.step));
     let movable = movable(n, &stats.not_rigid);
     let mut worst: Vec<(f64, NodeId)> = checked
         .iter()
@@ -107,7 +107,7 @@ pub(super) fn hop(
     let mut tried = vec![false; n];
     let mut candidates = Vec::new();
     for &(_, v) in worst.iter().take(hop_nodes) {
-        let refs = prov[v].map_or([v; 3], |p| p.reference);
+        let refs = prov[v].as_ref().map_or([v; 3], |p| p.reference);
         for u in std::iter::once(v).chain(refs) {
             if !tried[u] && prov[u].is_some() && movable[u] {
                 tried[u] = true;
@@ -191,7 +191,7 @@ pub(super) fn hop_alone(
     if options.hop_starts == 0 || net.len() > options.hop_max_nodes {
         return kept;
     }
-    let prov: Vec<Option<Provenance>> = (0..n).map(|i| out.provenance(i).copied()).collect();
+    let prov: Vec<Option<Provenance>> = (0..n).map(|i| out.provenance(i).cloned()).collect();
     let checked: Vec<NodeId> = (0..n).filter(|&i| prov[i].is_some()).collect();
     let movable = movable(n, not_rigid);
     for &v in checked.iter().filter(|&&v| movable[v]) {
@@ -239,12 +239,12 @@ fn tail(
     order: &[NodeId],
     v: NodeId,
 ) -> Option<(Vec<NodeId>, Vec<Option<Point>>)> {
-    let step = prov[v]?.step;
+    let step = prov[v].as_ref()?.step;
     let mut inside = vec![false; est.len()];
     inside[v] = true;
     let mut members = Vec::new();
     for &u in order {
-        let pu = prov[u]?;
+        let pu = prov[u].as_ref()?;
         if u == v || (pu.step > step && pu.reference.iter().any(|&r| inside[r])) {
             inside[u] = true;
             members.push(u);
@@ -298,8 +298,8 @@ fn start_of(
     prov: &[Option<Provenance>],
     v: NodeId,
 ) -> Option<(Point, Side, Anchors)> {
-    let pv = prov[v]?;
-    let side = certified_side(est, &pv)?;
+    let pv = prov[v].as_ref()?;
+    let side = certified_side(est, pv)?;
     let [o, p, _] = pv.reference;
     let [oh, ph, _] = side.reference;
     let (x, y) = local_coordinates(dist(oh, ph), net.distance(o, v)?, net.distance(p, v)?);

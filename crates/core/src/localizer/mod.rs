@@ -302,7 +302,7 @@ impl<C: Criterion> Localizer<C> {
     /// [`solve_global`] or [`solve_bounded`].
     fn solve(&self, net: &Network, out: &mut Localization, solver: Solver) -> GlobalStats {
         let provenance: Vec<_> = (0..out.status.len())
-            .map(|i| out.provenance(i).copied())
+            .map(|i| out.provenance(i).cloned())
             .collect();
         let (est, stats) = solver(
             net,
@@ -329,7 +329,7 @@ impl<C: Criterion> Localizer<C> {
             start[i] = out.estimates[i];
         }
         let provenance: Vec<_> = (0..out.status.len())
-            .map(|i| out.provenance(i).copied())
+            .map(|i| out.provenance(i).cloned())
             .collect();
         let checked: Vec<NodeId> = (0..provenance.len())
             .filter(|&i| provenance[i].is_some())

@@ -197,6 +197,10 @@ pub struct JointOptions {
     /// wide but true. Default true (docs/coverage.md, "Half-linked joint
     /// neighbours").
     pub half_linked_neighbors: bool,
+    /// Whether the joint criterion also cuts i's region by the
+    /// neighbours in turn ([`Joint::chain`](crate::criterion::Joint::chain)).
+    /// Default true (docs/coverage.md, "The chain of joint neighbours").
+    pub chain: bool,
 }
 
 impl Default for JointOptions {
@@ -207,6 +211,7 @@ impl Default for JointOptions {
             max_neighbors: 16,
             unlocalized_neighbors: true,
             half_linked_neighbors: true,
+            chain: true,
         }
     }
 }

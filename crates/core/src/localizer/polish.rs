@@ -45,7 +45,7 @@ impl<C: Criterion> Run<'_, C> {
         let mut anchors = std::mem::take(&mut self.anchors);
         for _ in 0..opts.polish_passes {
             for &i in &seq {
-                let Some(prov) = self.provenance[i] else {
+                let Some(prov) = &self.provenance[i] else {
                     continue;
                 };
                 let [o, p, _] = prov.reference;

@@ -62,13 +62,14 @@ mod joint;
 type Found = (Candidate, LocalConfig, Decision, Point, Via);
 
 /// Which criterion decided a reference.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 enum Via {
     /// The run's criterion (Theorems 1–2).
     Single,
     /// The joint criterion, with the neighbour w that excluded the side
-    /// (`None`: i's region cut by q alone was empty).
-    Joint(Option<JointUse>),
+    /// (`None`: i's region cut by q alone was empty) and those whose cuts
+    /// came before it.
+    Joint(Option<JointUse>, Vec<JointUse>),
 }
 
 pub(super) struct Run<'a, C: Criterion> {
@@ -512,7 +513,7 @@ impl<'a, C: Criterion> Run<'a, C> {
         self.provenance[i] = Some(Provenance {
             reference: [cand.o, cand.p, cand.q],
             theorem: match via {
-                Via::Joint(_) => Theorem::Three,
+                Via::Joint(..) => Theorem::Three,
                 Via::Single => Theorem::of(&cfg),
             },
             verdict: decision.verdict,
@@ -520,9 +521,13 @@ impl<'a, C: Criterion> Run<'a, C> {
             opposite: decision.opposite,
             config: cfg,
             step: self.clock,
-            joint: match via {
-                Via::Joint(used) => used,
+            joint: match &via {
+                Via::Joint(used, _) => *used,
                 Via::Single => None,
+            },
+            chain: match via {
+                Via::Joint(_, chain) => chain,
+                Via::Single => Vec::new(),
             },
         });
         self.announce(i);
@@ -564,8 +569,8 @@ impl<'a, C: Criterion> Run<'a, C> {
                 let node = &self.nodes[i];
                 if self.tri.contains(&i) {
                     NodeStatus::Initial
-                } else if let Some(p) = self.provenance[i] {
-                    NodeStatus::Localized(p)
+                } else if let Some(p) = &self.provenance[i] {
+                    NodeStatus::Localized(p.clone())
                 } else if node.inconsistent {
                     NodeStatus::Unlocalized(UnlocalizedReason::Inconsistent)
                 } else if node.seen {

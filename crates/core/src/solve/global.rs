@@ -355,7 +355,7 @@ pub fn solve_global(
 /// ];
 /// let net = Network::new(4, 0.05, &edges)?;
 /// let start = [Some([0.0, 0.0]), Some([s, 0.0]), Some([s, s]), Some([0.0, s])];
-/// let none = [None; 4];
+/// let none: [Option<afala_core::provenance::Provenance>; 4] = Default::default();
 /// let (plain, _) = solve_global(&net, &start, &none, [0, 1, 2], &GlobalOptions::default());
 /// let (held, stats) = solve_bounded(&net, &start, &none, [0, 1, 2], &GlobalOptions::default());
 /// // The largest excess of a link beyond its ± 0.05.

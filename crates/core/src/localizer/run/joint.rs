@@ -31,7 +31,10 @@ impl<C: Criterion> Run<'_, C> {
             .collect();
         base.sort_unstable_by_key(|&(j, _, step)| (step, j));
         base.truncate(opts.max_base_neighbors.max(2));
-        let joint = Joint::default();
+        let joint = Joint {
+            chain: opts.joint.chain,
+            ..Joint::default()
+        };
         let mut ws: Vec<(NodeId, JointNeighbor, u32)> = Vec::new();
         for a in 0..base.len() {
             for b in a + 1..base.len() {
@@ -145,12 +148,14 @@ impl<C: Criterion> Run<'_, C> {
                         same: single.and_then(|s| s.same),
                         opposite: single.and_then(|s| s.opposite),
                     };
-                    let used = d.by.map(|k| JointUse {
+                    let use_of = |k: usize| JointUse {
                         node: ws[k].0,
                         neighbor: ws[k].1,
-                    });
+                    };
+                    let used = d.by.map(use_of);
+                    let chain = d.chain.iter().map(|&k| use_of(k)).collect();
                     self.stats.joint_decided += 1;
-                    return Some((cand, cfg, decision, z, Via::Joint(used)));
+                    return Some((cand, cfg, decision, z, Via::Joint(used, chain)));
                 }
             }
         }
