@@ -419,6 +419,9 @@ struct Tally {
     searched: usize,
     witnesses: usize,
     checked: usize,
+    /// Of those, decided by the joint criterion, and through its chain.
+    checked_joint: usize,
+    checked_chain: usize,
     promise_broken: usize,
     /// First-wave nodes decided by the links among afala's nodes, by those
     /// and the absent links, by all the measurements only.
@@ -468,6 +471,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     if let Some(pv) = res.provenance(i) {
                         let [o, p, q] = pv.reference;
                         tally.checked += 1;
+                        tally.checked_joint += usize::from(pv.joint.is_some());
+                        tally.checked_chain += usize::from(!pv.chain.is_empty());
                         let mut b = BaseSearch::default();
                         if !b.decidable(net, &c, truth, [o, p, i], &[q], margin) {
                             tally.promise_broken += 1;
@@ -622,6 +627,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         searched: s.searched + t.searched,
         witnesses: s.witnesses + t.witnesses,
         checked: s.checked + t.checked,
+        checked_joint: s.checked_joint + t.checked_joint,
+        checked_chain: s.checked_chain + t.checked_chain,
         promise_broken: s.promise_broken + t.promise_broken,
         first_wave: [0, 1, 2].map(|k| s.first_wave[k] + t.first_wave[k]),
     });
@@ -639,10 +646,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         sum.too_few as f64 / nets
     );
     println!(
-        "searches {} ({} found a witness); {} of afala's own references searched, {} witnesses there; {:.1} s",
+        "searches {} ({} found a witness); {} of afala's own references searched ({} joint, {} through the chain), {} witnesses there; {:.1} s",
         sum.searched,
         sum.witnesses,
         sum.checked,
+        sum.checked_joint,
+        sum.checked_chain,
         sum.promise_broken,
         start.elapsed().as_secs_f64()
     );
