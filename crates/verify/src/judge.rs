@@ -44,6 +44,9 @@ pub struct ByTheorem {
     pub two: usize,
     /// The joint criterion (docs/geometry.md §9).
     pub three: usize,
+    /// Of `three`, those decided through the chain of joint neighbours
+    /// (`Provenance::chain` not empty).
+    pub chained: usize,
 }
 
 /// How a localization broke the promise.
@@ -125,6 +128,7 @@ pub fn judge(
             Theorem::Two => by.two += 1,
             Theorem::Three => by.three += 1,
         }
+        by.chained += usize::from(!prov.chain.is_empty());
     }
     Ok(by)
 }

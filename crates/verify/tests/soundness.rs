@@ -177,6 +177,7 @@ struct Totals {
     theorem1: u64,
     theorem2: u64,
     theorem3: u64,
+    chained: u64,
     further_triangles: u64,
     pinned_cases: u64,
     motion_cases: u64,
@@ -232,6 +233,7 @@ fn afala_never_flips() {
                     t.theorem1 += by.one as u64;
                     t.theorem2 += by.two as u64;
                     t.theorem3 += by.three as u64;
+                    t.chained += by.chained as u64;
                 }
             }
         }
@@ -241,7 +243,7 @@ fn afala_never_flips() {
     eprintln!(
         "afala_never_flips: {} network cases ({} pinned, {} motion, {} per-edge intervals, {} at different heights), {} localizations \
          ({} without a triangle), {} of {} nodes localized; {} non-initial nodes checked \
-         ({} by Theorem 1, {} by Theorem 2, {} by the joint criterion); {} further initial triangles tried; {:.1} s",
+         ({} by Theorem 1, {} by Theorem 2, {} by the joint criterion, {} of them through its chain); {} further initial triangles tried; {:.1} s",
         t.cases,
         t.pinned_cases,
         t.motion_cases,
@@ -255,6 +257,7 @@ fn afala_never_flips() {
         t.theorem1,
         t.theorem2,
         t.theorem3,
+        t.chained,
         t.further_triangles,
         start.elapsed().as_secs_f64()
     );
