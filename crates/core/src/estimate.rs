@@ -118,12 +118,8 @@ pub fn place(o: Point, p: Point, side: f64, x: f64, y: f64) -> Point {
 /// assert!(side_holds(&res.estimates, 3, Some(prov)));
 /// // Mirror node 3 across line 0-1: its side no longer holds.
 /// let mut est = res.estimates.clone();
-/// let [x, y] = est[3].unwrap();
 /// let (o, p) = (est[0].unwrap(), est[1].unwrap());
-/// let (ux, uy) = ((p[0] - o[0]) / 20.0, (p[1] - o[1]) / 20.0);
-/// let t = (x - o[0]) * ux + (y - o[1]) * uy;
-/// let foot = [o[0] + t * ux, o[1] + t * uy];
-/// est[3] = Some([2.0 * foot[0] - x, 2.0 * foot[1] - y]);
+/// est[3] = Some(afala_core::point::reflect(est[3].unwrap(), o, p));
 /// assert!(!side_holds(&est, 3, Some(prov)));
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```

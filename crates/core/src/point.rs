@@ -1,6 +1,6 @@
-//! The plane: points, distances and orientation.
+//! The plane: points, distances, orientation and reflection.
 //!
-//! One home for these three, used by every other module (the localizer, the
+//! One home for these, used by every other module (the localizer, the
 //! methods, the simulator and the verification crate).
 //!
 //! ```
@@ -24,4 +24,21 @@ pub fn dist(a: Point, b: Point) -> f64 {
 /// reference line (docs/design.md §1) is the sign of this.
 pub fn orient(a: Point, b: Point, c: Point) -> f64 {
     (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+}
+
+/// `x` reflected across the line through `a` and `b` (`a ≠ b`): the mirror
+/// image a flip would put a node at, used to build flipped
+/// configurations in tests and diagnostics. Non-finite when `a = b`.
+///
+/// ```
+/// use afala_core::point::{orient, reflect};
+/// let (a, b) = ([0.0, 0.0], [4.0, 0.0]);
+/// assert_eq!(reflect([1.0, 2.0], a, b), [1.0, -2.0]);
+/// assert!(orient(a, b, reflect([3.0, 1.0], a, b)) < 0.0);
+/// ```
+pub fn reflect(x: Point, a: Point, b: Point) -> Point {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let t = ((x[0] - a[0]) * dx + (x[1] - a[1]) * dy) / (dx * dx + dy * dy);
+    let foot = [a[0] + t * dx, a[1] + t * dy];
+    [2.0 * foot[0] - x[0], 2.0 * foot[1] - x[1]]
 }

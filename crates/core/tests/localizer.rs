@@ -768,34 +768,54 @@ fn joint_decisions_keep_the_promise<'a>(
     joint
 }
 
+/// For 16 test networks (n = 100, r = 20, errors up to `delta`): the
+/// localization with one joint option on (`set(&mut options, true)`) and
+/// off, the promise checked on the first; `each` gets the network, both
+/// localizations and the first's theorem-3 decisions. Returns the
+/// localized nodes in all, on and off.
+fn joint_option_on_and_off(
+    delta: f64,
+    set: impl Fn(&mut JointOptions, bool),
+    mut each: impl FnMut(&Network, &Localization, &Localization, Vec<&Provenance>),
+) -> (usize, usize) {
+    let (mut on_total, mut off_total) = (0, 0);
+    for seed in 0..16u64 {
+        let (truth, net) = random_network(100, 20.0, delta, ErrorModel::ClippedNormal, seed);
+        let with = |flag| {
+            let mut joint = JointOptions::default();
+            set(&mut joint, flag);
+            localize_with_joint(&net, seed, joint)
+        };
+        let (Ok(on), Ok(off)) = (with(true), with(false)) else {
+            continue;
+        };
+        on_total += on.localized();
+        off_total += off.localized();
+        let decisions = joint_decisions_keep_the_promise(&truth, &net, &on, seed);
+        each(&net, &on, &off, decisions);
+    }
+    (on_total, off_total)
+}
+
 /// The joint criterion reads only w's measurements, so a w still waiting
 /// constrains i as well as a localized one: with waiting neighbours allowed
 /// (the default) some decisions use a w placed after the node or never,
 /// the networks gain nodes in all, and every decision re-checks.
 #[test]
 fn waiting_joint_neighbors_decide_nodes_and_keep_the_promise() {
-    let (mut with_waiting, mut localized_only, mut waiting_used) = (0, 0, 0);
-    for seed in 0..16u64 {
-        let (truth, net) = random_network(100, 20.0, 2.0, ErrorModel::ClippedNormal, seed);
-        let with = |unlocalized_neighbors| {
-            let joint = JointOptions {
-                unlocalized_neighbors,
-                ..JointOptions::default()
-            };
-            localize_with_joint(&net, seed, joint)
-        };
-        let (Ok(all), Ok(only)) = (with(true), with(false)) else {
-            continue;
-        };
-        with_waiting += all.localized();
-        localized_only += only.localized();
-        for p in joint_decisions_keep_the_promise(&truth, &net, &all, seed) {
-            let used = p.joint.expect("a theorem-3 decision");
-            let w_step = all.provenance(used.node).map(|w| w.step);
-            let initial = all.initial.contains(&used.node);
-            waiting_used += usize::from(!initial && w_step.is_none_or(|s| s > p.step));
-        }
-    }
+    let mut waiting_used = 0;
+    let (with_waiting, localized_only) = joint_option_on_and_off(
+        2.0,
+        |o, flag| o.unlocalized_neighbors = flag,
+        |_, all, _, decisions| {
+            for p in decisions {
+                let used = p.joint.expect("a theorem-3 decision");
+                let w_step = all.provenance(used.node).map(|w| w.step);
+                let initial = all.initial.contains(&used.node);
+                waiting_used += usize::from(!initial && w_step.is_none_or(|s| s > p.step));
+            }
+        },
+    );
     assert!(waiting_used > 0, "no decision used a waiting w");
     assert!(
         with_waiting > localized_only,
@@ -810,28 +830,19 @@ fn waiting_joint_neighbors_decide_nodes_and_keep_the_promise() {
 /// no node is flipped.
 #[test]
 fn half_linked_joint_neighbors_decide_nodes_and_keep_the_promise() {
-    let (mut with_half, mut without, mut half_used) = (0, 0, 0);
-    for seed in 0..16u64 {
-        let (truth, net) = random_network(100, 20.0, 2.5, ErrorModel::ClippedNormal, seed);
-        let with = |half_linked_neighbors| {
-            let joint = JointOptions {
-                half_linked_neighbors,
-                ..JointOptions::default()
-            };
-            localize_with_joint(&net, seed, joint)
-        };
-        let (Ok(half), Ok(base)) = (with(true), with(false)) else {
-            continue;
-        };
-        with_half += half.localized();
-        without += base.localized();
-        for p in joint_decisions_keep_the_promise(&truth, &net, &half, seed) {
-            let used = p.joint.expect("a theorem-3 decision");
-            let [o, b, _] = p.reference;
-            let linked = |a| net.distance(a, used.node).is_some();
-            half_used += usize::from(!linked(o) || !linked(b));
-        }
-    }
+    let mut half_used = 0;
+    let (with_half, without) = joint_option_on_and_off(
+        2.5,
+        |o, flag| o.half_linked_neighbors = flag,
+        |net, _, _, decisions| {
+            for p in decisions {
+                let used = p.joint.expect("a theorem-3 decision");
+                let [o, b, _] = p.reference;
+                let linked = |a| net.distance(a, used.node).is_some();
+                half_used += usize::from(!linked(o) || !linked(b));
+            }
+        },
+    );
     assert!(half_used > 0, "no decision used a half-linked w");
     assert!(
         with_half > without,
@@ -846,28 +857,17 @@ fn half_linked_joint_neighbors_decide_nodes_and_keep_the_promise() {
 /// the networks gain nodes in all, and no node is flipped.
 #[test]
 fn chained_joint_decisions_decide_nodes_and_keep_the_promise() {
-    let (mut with_chain, mut without, mut chained) = (0, 0, 0);
-    for seed in 0..16u64 {
-        let (truth, net) = random_network(100, 20.0, 3.0, ErrorModel::ClippedNormal, seed);
-        let with = |chain| {
-            let joint = JointOptions {
-                chain,
-                ..JointOptions::default()
-            };
-            localize_with_joint(&net, seed, joint)
-        };
-        let (Ok(chain), Ok(single)) = (with(true), with(false)) else {
-            continue;
-        };
-        with_chain += chain.localized();
-        without += single.localized();
-        for p in joint_decisions_keep_the_promise(&truth, &net, &chain, seed) {
-            chained += usize::from(!p.chain.is_empty());
-        }
-        for i in 0..net.len() {
-            assert!(single.provenance(i).is_none_or(|p| p.chain.is_empty()));
-        }
-    }
+    let mut chained = 0;
+    let (with_chain, without) = joint_option_on_and_off(
+        3.0,
+        |o, flag| o.chain = flag,
+        |net, _, single, decisions| {
+            chained += decisions.iter().filter(|p| !p.chain.is_empty()).count();
+            for i in 0..net.len() {
+                assert!(single.provenance(i).is_none_or(|p| p.chain.is_empty()));
+            }
+        },
+    );
     assert!(chained > 0, "no decision used the chain");
     assert!(
         with_chain > without,

@@ -43,7 +43,7 @@ use afala_core::criterion::{Criterion, Exact};
 use afala_core::localizer::Localizer;
 use afala_core::methods::{Point, TriangleChoice};
 use afala_core::network::Network;
-use afala_core::point::{dist, orient};
+use afala_core::point::{dist, orient, reflect};
 use afala_core::provenance::Provenance;
 use afala_sim::instance::Instance;
 use afala_sim::seed::instance_seed;
@@ -129,13 +129,6 @@ impl Target {
         let h = orient(x[self.o], x[self.p], x[self.i]) / dist(x[self.o], x[self.p]);
         self.sign * f * h > 0.0
     }
-}
-
-fn reflect(x: Point, o: Point, p: Point) -> Point {
-    let (dx, dy) = (p[0] - o[0], p[1] - o[1]);
-    let t = ((x[0] - o[0]) * dx + (x[1] - o[1]) * dy) / (dx * dx + dy * dy);
-    let f = [o[0] + t * dx, o[1] + t * dy];
-    [2.0 * f[0] - x[0], 2.0 * f[1] - x[1]]
 }
 
 /// Residuals (hinges) and their Jacobian over the moving nodes.
@@ -441,9 +434,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let classify = std::env::var("AFALA_CLASSIFY").is_ok_and(|v| v == "1");
     let spec = SweepSpec::paper(Figure::Fig6);
     let point = spec
-        .points
-        .iter()
-        .find(|p| p.panel == format!("r = {r}") && p.x == delta)
+        .point(&format!("r = {r}"), delta)
         .ok_or("no such Fig. 6 point")?;
     let start = std::time::Instant::now();
     let tallies: Vec<Tally> = (0..instances)

@@ -56,9 +56,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let rows: usize = a.get(3).map_or(Ok(10), |s| s.parse())?;
     let spec = SweepSpec::paper(Figure::Fig6);
     let point = spec
-        .points
-        .iter()
-        .find(|p| p.panel == format!("r = {r}") && p.x == delta)
+        .point(&format!("r = {r}"), delta)
         .ok_or("no such Fig. 6 point")?;
     let mut found: Vec<(f64, u64, usize, f64, usize, f64)> = (0..100u64)
         .into_par_iter()

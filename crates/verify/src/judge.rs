@@ -174,11 +174,7 @@ mod tests {
             loc.estimates[p].unwrap(),
             loc.estimates[i].unwrap(),
         );
-        // x reflected across the line a–b.
-        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-        let t = ((x[0] - a[0]) * dx + (x[1] - a[1]) * dy) / (dx * dx + dy * dy);
-        let foot = [a[0] + t * dx, a[1] + t * dy];
-        loc.estimates[i] = Some([2.0 * foot[0] - x[0], 2.0 * foot[1] - x[1]]);
+        loc.estimates[i] = Some(afala_core::point::reflect(x, a, b));
         assert!(matches!(
             judge(&tn.positions, &tn.network, &loc, false),
             Err(Broken::Flipped(_))

@@ -189,6 +189,19 @@ impl SweepSpec {
         }
     }
 
+    /// The point of panel `panel` at x value `x` (`None` when there is
+    /// none).
+    ///
+    /// ```
+    /// use afala_sim::sweep::{Figure, SweepSpec};
+    /// let spec = SweepSpec::paper(Figure::Fig6);
+    /// assert_eq!(spec.point("r = 20", 1.0).unwrap().config.radius(), 20.0);
+    /// assert!(spec.point("r = 25", 1.0).is_none());
+    /// ```
+    pub fn point(&self, panel: &str, x: f64) -> Option<&SweepPoint> {
+        self.points.iter().find(|p| p.panel == panel && p.x == x)
+    }
+
     /// Panel labels in order of first appearance.
     pub fn panels(&self) -> Vec<String> {
         let mut out: Vec<String> = Vec::new();
