@@ -133,14 +133,15 @@ fn simulate_refuses_bad_input() {
 }
 
 /// `--initial-triangles`: recorded, at least 1, and on a network where the
-/// paper's triangle stalls (7 of 100 nodes) further triangles localize
-/// more, still without a flip.
+/// paper's triangle stalls further triangles localize
+/// more, still without a flip (seed 20: 6 nodes from the paper's
+/// triangle, 51 with eight).
 #[test]
 fn simulate_tries_further_initial_triangles() {
     let run = |k: &str| {
         simulate_with(
             &[
-                "--nodes", "100", "--radius", "20", "--delta", "3", "--seed", "1",
+                "--nodes", "100", "--radius", "20", "--delta", "3", "--seed", "20",
             ],
             &["--initial-triangles", k],
         )

@@ -230,6 +230,39 @@ pub enum ConfigError {
         /// What is wrong with it.
         error: MeasurementError,
     },
+    /// A measurement of a member of the propagation test's patch is
+    /// invalid ([`crate::criterion::Propagation`]).
+    #[error("patch member {index}: {field} {error}")]
+    PatchMeasurement {
+        /// The member's index in the patch's nodes.
+        index: usize,
+        /// Its field: `o`, `p` or `reach` (of link `index`).
+        field: &'static str,
+        /// What is wrong with it.
+        error: MeasurementError,
+    },
+    /// A patch member measured to neither o nor p: no region to start from.
+    #[error(
+        "patch member {index} is linked to neither o nor p: give at least one of its distances"
+    )]
+    PatchMemberUnplaced {
+        /// The member's index in the patch's nodes.
+        index: usize,
+    },
+    /// A patch link that does not join two different members.
+    #[error(
+        "patch link {index} joins {a} and {b}: a link joins two different members among 0..{members} (0 = q, 1 = i, 2.. the nodes), and q–i is the configuration's own"
+    )]
+    PatchLink {
+        /// The link's index.
+        index: usize,
+        /// Its ends.
+        a: usize,
+        /// Its ends.
+        b: usize,
+        /// How many members the patch has.
+        members: usize,
+    },
     /// The geometry rejected a derived value (not expected after
     /// validation; reported rather than panicking).
     #[error("geometry: {0}")]

@@ -15,7 +15,7 @@ use afala_core::localizer::{
 use afala_core::methods::Method;
 use afala_core::methods::afala::Afala;
 use afala_core::network::{Edge, Network, NetworkError, NetworkSpec};
-use afala_core::provenance::Provenance;
+use afala_core::provenance::{Provenance, Theorem};
 use afala_core::{
     ConfigError, Decision, InitialTriangle, LocalConfig, MethodError, Point, TriangleChoice,
 };
@@ -806,7 +806,11 @@ fn waiting_joint_neighbors_decide_nodes_and_keep_the_promise() {
     let mut waiting_used = 0;
     let (with_waiting, localized_only) = joint_option_on_and_off(
         2.0,
-        |o, flag| o.unlocalized_neighbors = flag,
+        // Without the patch, which decides much of what the option adds.
+        |o, flag| {
+            o.unlocalized_neighbors = flag;
+            o.patch = false;
+        },
         |_, all, _, decisions| {
             for p in decisions {
                 let used = p.joint.expect("a theorem-3 decision");
@@ -833,7 +837,10 @@ fn half_linked_joint_neighbors_decide_nodes_and_keep_the_promise() {
     let mut half_used = 0;
     let (with_half, without) = joint_option_on_and_off(
         2.5,
-        |o, flag| o.half_linked_neighbors = flag,
+        |o, flag| {
+            o.half_linked_neighbors = flag;
+            o.patch = false;
+        },
         |net, _, _, decisions| {
             for p in decisions {
                 let used = p.joint.expect("a theorem-3 decision");
@@ -872,5 +879,39 @@ fn chained_joint_decisions_decide_nodes_and_keep_the_promise() {
     assert!(
         with_chain > without,
         "{with_chain} nodes with the chain, {without} without"
+    );
+}
+
+/// When the worklist runs dry, the propagation criterion decides stalled
+/// nodes through the patch around them: some decisions carry theorem 4
+/// and their patch, each re-checks from that patch and matches the
+/// network (`joint_decisions_keep_the_promise`), no node is flipped, and
+/// the networks gain nodes in all.
+#[test]
+fn patch_decisions_decide_stalled_nodes_and_keep_the_promise() {
+    let mut by_patch = 0;
+    let (with_patch, without) = joint_option_on_and_off(
+        2.0,
+        |o, flag| o.patch = flag,
+        |net, all, off, _| {
+            for i in 0..net.len() {
+                let four =
+                    |l: &Localization| l.provenance(i).is_some_and(|p| p.theorem == Theorem::Four);
+                by_patch += usize::from(four(all));
+                assert!(!four(off), "node {i} by theorem 4 with the patch off");
+                if let Some(p) = all.provenance(i).filter(|p| p.theorem == Theorem::Four) {
+                    assert!(
+                        p.patch
+                            .as_ref()
+                            .is_some_and(|u| u.members.len() == u.patch.nodes.len())
+                    );
+                }
+            }
+        },
+    );
+    assert!(by_patch > 0, "no decision by the patch");
+    assert!(
+        with_patch > without,
+        "{with_patch} nodes with the patch, {without} without"
     );
 }

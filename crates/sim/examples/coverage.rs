@@ -21,7 +21,7 @@
 //! per node), `jw-N` (N joint neighbours per reference), `jlocal` (joint
 //! neighbours localized ones only), `jnohalf` (no joint neighbour
 //! linked to one of o and p only), `jnochain` (the joint criterion
-//! without its chain of cuts, [`JointOptions::chain`](afala_core::localizer::JointOptions::chain)); `tri-N` (up to N
+//! without its chain of cuts, [`JointOptions::chain`](afala_core::localizer::JointOptions::chain)); `nopatch` (no propagation on stalled nodes), `pmembers-N` (N patch members), `pbudget-N` (N patch checks per node) ([`JointOptions::patch`](afala_core::localizer::JointOptions::patch)); `tri-N` (up to N
 //! initial triangles, [`LocalizerOptions::initial_triangles`]); `iw-W`
 //! (the bounded last solve's weight W, 0: none,
 //! [`GlobalOptions::interval_weight`](afala_core::solve::global::GlobalOptions::interval_weight)); the estimation:
@@ -33,7 +33,7 @@
 //! than a share S of the links is more than X half-widths outside its
 //! interval, or one is more than F, [`Escalation`]). For example
 //! `default slice-3+budget-1024 joint+noaudit`. `AFALA_PANELS=20,30`
-//! restricts the run to the panels r = 20 and r = 30; `AFALA_SEED=S` takes
+//! restricts the run to the panels r = 20 and r = 30, `AFALA_DELTAS=1,2` to those δ; `AFALA_SEED=S` takes
 //! the instances of sweep seed S (default 1, the sweep's). Results:
 //! docs/coverage.md.
 
@@ -81,6 +81,9 @@ fn variant(name: &str) -> (Exact, LocalizerOptions) {
             "jw" => o.joint.max_neighbors = count(),
             "jlocal" => o.joint.unlocalized_neighbors = false,
             "jnochain" => o.joint.chain = false,
+            "nopatch" => o.joint.patch = false,
+            "pmembers" => o.joint.patch_members = count(),
+            "pbudget" => o.joint.patch_checks_per_node = count(),
             "jnohalf" => o.joint.half_linked_neighbors = false,
             "local" => o.refinement = Refinement::Local,
             "none" => o.refinement = Refinement::None,
@@ -120,6 +123,8 @@ struct Sums {
     flips: usize,
     checks: u64,
     joint_checks: u64,
+    patch_checks: u64,
+    patch_decided: u64,
     skipped: u64,
     over_budget: u64,
     /// Unlocalized for too few localized neighbours, and ambiguous or
@@ -147,6 +152,10 @@ fn main() {
             .map(|r| format!("r = {}", r.trim()))
             .collect();
         spec.points.retain(|p| keep.contains(&p.panel));
+    }
+    if let Ok(deltas) = std::env::var("AFALA_DELTAS") {
+        let keep: Vec<String> = deltas.split(',').map(|d| d.trim().to_string()).collect();
+        spec.points.retain(|p| keep.contains(&format!("{}", p.x)));
     }
     let base: u64 = std::env::var("AFALA_SEED").map_or(1, |s| s.parse().expect("AFALA_SEED"));
     let start = Instant::now();
@@ -191,6 +200,8 @@ fn main() {
                                     flips: flips(&inst.scenario.positions, &outcome).len(),
                                     checks: res.stats.checks,
                                     joint_checks: res.stats.joint_checks,
+                                    patch_checks: res.stats.patch_checks,
+                                    patch_decided: res.stats.patch_decided,
                                     skipped: res.stats.skipped_decidable.unwrap_or(0),
                                     over_budget: res.stats.over_budget,
                                     too_few,
@@ -214,9 +225,9 @@ fn main() {
         start.elapsed().as_secs_f64()
     );
     println!(
-        "| panel | δ | variant | localized | flips | checks/net | joint/net | skipped decidable | over budget | too few / ambiguous | RMS/CRLB median / worst | ms/net |"
+        "| panel | δ | variant | localized | flips | checks/net | joint/net | patch/net (decided) | skipped decidable | over budget | too few / ambiguous | RMS/CRLB median / worst | ms/net |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for (point, sums) in spec.points.iter().zip(&rows) {
         for (name, s) in names.iter().zip(sums) {
             let runs = s.runs.max(1) as f64;
@@ -227,13 +238,15 @@ fn main() {
                 k => (r[k / 2], r[k - 1]),
             };
             println!(
-                "| {} | {} | {name} | {:.4} | {} | {:.1} | {:.1} | {} | {} | {} / {} | {median:.3} / {worst:.3} | {:.2} |",
+                "| {} | {} | {name} | {:.4} | {} | {:.1} | {:.1} | {:.1} ({:.2}) | {} | {} | {} / {} | {median:.3} / {worst:.3} | {:.2} |",
                 point.panel,
                 point.x,
                 s.localized as f64 / s.nodes.max(1) as f64,
                 s.flips,
                 s.checks as f64 / runs,
                 s.joint_checks as f64 / runs,
+                s.patch_checks as f64 / runs,
+                s.patch_decided as f64 / runs,
                 s.skipped,
                 s.over_budget,
                 s.too_few,
@@ -252,6 +265,8 @@ fn add(a: Sums, b: Sums) -> Sums {
         flips: a.flips + b.flips,
         checks: a.checks + b.checks,
         joint_checks: a.joint_checks + b.joint_checks,
+        patch_checks: a.patch_checks + b.patch_checks,
+        patch_decided: a.patch_decided + b.patch_decided,
         skipped: a.skipped + b.skipped,
         over_budget: a.over_budget + b.over_budget,
         too_few: a.too_few + b.too_few,

@@ -111,6 +111,9 @@ pub struct Instance {
     /// On which runs `afala` uses the joint criterion where the single
     /// checks are ambiguous ([`JointMode`]; default `Kept`).
     pub joint: JointMode,
+    /// Whether `afala`'s joint runs decide stalled nodes through their
+    /// patch ([`JointOptions::patch`]; default true).
+    pub patch: bool,
     /// `afala`'s initial triangles, at most
     /// ([`LocalizerOptions::initial_triangles`]).
     pub initial_triangles: usize,
@@ -205,6 +208,7 @@ impl Instance {
             crlb_max_nodes: DEFAULT_CRLB_MAX_NODES,
             refinement: Refinement::default(),
             joint: JointOptions::default().mode,
+            patch: JointOptions::default().patch,
             initial_triangles: LocalizerOptions::default().initial_triangles,
         }
     }
@@ -323,6 +327,7 @@ impl Instance {
             refinement: self.refinement,
             joint: JointOptions {
                 mode: self.joint,
+                patch: self.patch,
                 ..JointOptions::default()
             },
             initial_triangles: self.initial_triangles,

@@ -21,18 +21,21 @@ use afala_sim::methods::MethodKind;
 /// the sweep runs it: its accuracy, its RMS/CRLB, and the global solve's
 /// statistics from the library (the same estimates, checked).
 fn afala_on(radius: f64, delta: f64, seed: u64) -> (Accuracy, f64, GlobalStats) {
-    afala_with(radius, delta, seed, JointOptions::default().mode)
+    afala_with(radius, delta, seed, JointOptions::default().mode, true)
 }
 
-/// [`afala_on`] with the joint criterion on the runs `joint` names.
+/// [`afala_on`] with the joint criterion on the runs `joint` names, and
+/// the patch on stalled nodes when `patch`.
 fn afala_with(
     radius: f64,
     delta: f64,
     seed: u64,
     joint: JointMode,
+    patch: bool,
 ) -> (Accuracy, f64, GlobalStats) {
     let mut inst = Instance::generate(&InstanceConfig::new(100, radius, delta), seed).unwrap();
     inst.joint = joint;
+    inst.patch = patch;
     let run = inst
         .run(MethodKind::Afala, TriangleChoice::Special, seed)
         .unwrap();
@@ -41,6 +44,7 @@ fn afala_with(
     let options = LocalizerOptions {
         joint: JointOptions {
             mode: joint,
+            patch,
             ..JointOptions::default()
         },
         ..LocalizerOptions::default()
@@ -53,9 +57,12 @@ fn afala_with(
 }
 
 fn check(delta: f64, seed: u64, oracle_cost: f64) {
-    let (acc, ratio, stats) = afala_on(20.0, delta, seed);
+    let (acc, ratio, _) = afala_on(20.0, delta, seed);
     assert!(ratio <= 2.0, "delta {delta}: RMS/CRLB {ratio}");
     assert_eq!(acc.gross_fit, 0, "delta {delta}");
+    // The oracle's cost is that of the nodes localized without the patch
+    // on stalled nodes (which adds nodes, and links, to the solve).
+    let (_, _, stats) = afala_with(20.0, delta, seed, JointOptions::default().mode, false);
     // The least-squares search ends at the cost of the optimum near the
     // truth (oracle_ratio), to 0.1 % (the last, bounded solve then trades
     // a little of that cost for links within their intervals).
@@ -89,7 +96,7 @@ fn the_corner_node_in_a_second_minimum_is_moved() {
 /// joint run of the kept run, 77 nodes are localized, RMS/CRLB 0.70.)
 #[test]
 fn the_swung_cluster_is_brought_back_by_the_majorized_mds_start() {
-    let (acc, ratio, stats) = afala_with(20.0, 2.5, 3610671957911843430, JointMode::Off);
+    let (acc, ratio, stats) = afala_with(20.0, 2.5, 3610671957911843430, JointMode::Off, true);
     assert!(ratio <= 1.3, "RMS/CRLB {ratio}");
     assert_eq!(acc.gross_fit, 0);
     assert!(

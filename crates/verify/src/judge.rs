@@ -22,7 +22,7 @@
 //! };
 //! let loc = Localizer::default().localize(&tn.network, initial).unwrap();
 //! let by = judge(&tn.positions, &tn.network, &loc, true).unwrap();
-//! assert_eq!(by.one + by.two + by.three + 3, loc.localized());
+//! assert_eq!(by.one + by.two + by.three + by.four + 3, loc.localized());
 //! ```
 
 use afala_core::Verdict;
@@ -47,6 +47,8 @@ pub struct ByTheorem {
     /// Of `three`, those decided through the chain of joint neighbours
     /// (`Provenance::chain` not empty).
     pub chained: usize,
+    /// The propagation criterion through the patch (docs/geometry.md §10).
+    pub four: usize,
 }
 
 /// How a localization broke the promise.
@@ -127,6 +129,7 @@ pub fn judge(
             Theorem::One => by.one += 1,
             Theorem::Two => by.two += 1,
             Theorem::Three => by.three += 1,
+            Theorem::Four => by.four += 1,
         }
         by.chained += usize::from(!prov.chain.is_empty());
     }

@@ -17,7 +17,7 @@ use afala_geom::{DistanceBounds, Reach, Region, Tolerance};
 use serde::{Deserialize, Serialize};
 
 use super::joint_cache::{HalvesKey, SidesKey, reach_bits, tolerance_bits};
-use super::{Exact, JointCache, RegionCache};
+use super::{Exact, JointCache, RegionCache, excludes, reach, reach_width};
 use crate::{ConfigError, LocalConfig, Measurement, MeasurementError, ThirdConstraint, Verdict};
 
 /// What is known of one node w linked to o and p: its measured
@@ -129,27 +129,6 @@ impl Default for Joint {
             chain: true,
         }
     }
-}
-
-/// The constraint a pair's knowledge puts on its distance.
-fn reach(cfg: &LocalConfig, c: ThirdConstraint) -> Result<Reach, ConfigError> {
-    Ok(match c {
-        ThirdConstraint::Measured(m) => Reach::Band(cfg.band(m)?),
-        ThirdConstraint::RangeLower(d) => Reach::AtLeast(d),
-    })
-}
-
-/// The half-width of a constraint's band (0 for a lower bound).
-fn reach_width(r: Reach) -> f64 {
-    match r {
-        Reach::Band(b) => b.half_width(),
-        Reach::AtLeast(_) => 0.0,
-    }
-}
-
-/// True when no distance in `bounds` satisfies `reach` (`None`: empty).
-fn excludes(bounds: Option<DistanceBounds>, reach: Reach) -> bool {
-    bounds.is_none_or(|b| !reach.meets(b.min, b.max))
 }
 
 impl Joint {

@@ -6,6 +6,7 @@ mod exact;
 mod grid;
 mod joint;
 mod joint_cache;
+mod patch;
 mod slicing;
 
 pub use cache::{CheckCache, RegionCache};
@@ -13,8 +14,11 @@ pub use exact::Exact;
 pub use grid::Grid;
 pub use joint::{Joint, JointDecision, JointNeighbor};
 pub use joint_cache::JointCache;
+pub use patch::{Patch, PatchLink, PatchNode, Propagation};
 
-use crate::{ConfigError, Decision, LocalConfig};
+use afala_geom::{DistanceBounds, Reach};
+
+use crate::{ConfigError, Decision, LocalConfig, ThirdConstraint};
 
 /// A test that decides on which side of line o–p node `i` lies.
 ///
@@ -83,4 +87,25 @@ pub trait Criterion {
         let _ = cache;
         self.decide(cfg)
     }
+}
+
+/// The constraint a pair's knowledge puts on its distance.
+pub(super) fn reach(cfg: &LocalConfig, c: ThirdConstraint) -> Result<Reach, ConfigError> {
+    Ok(match c {
+        ThirdConstraint::Measured(m) => Reach::Band(cfg.band(m)?),
+        ThirdConstraint::RangeLower(d) => Reach::AtLeast(d),
+    })
+}
+
+/// The half-width of a constraint's band (0 for a lower bound).
+pub(super) fn reach_width(r: Reach) -> f64 {
+    match r {
+        Reach::Band(b) => b.half_width(),
+        Reach::AtLeast(_) => 0.0,
+    }
+}
+
+/// True when no distance in `bounds` satisfies `reach` (`None`: empty).
+pub(super) fn excludes(bounds: Option<DistanceBounds>, reach: Reach) -> bool {
+    bounds.is_none_or(|b| !reach.meets(b.min, b.max))
 }

@@ -93,6 +93,14 @@ pub struct LocalizeStats {
     /// Nodes the joint criterion placed (absent from the JSON when 0).
     #[serde(default, skip_serializing_if = "is_zero")]
     pub joint_decided: u64,
+    /// Propagation criterion calls on stalled nodes
+    /// ([`JointOptions::patch`](super::JointOptions::patch); absent from
+    /// the JSON when 0).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub patch_checks: u64,
+    /// Nodes the propagation criterion placed (absent from the JSON when 0).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub patch_decided: u64,
     /// Initial triangles tried after the first
     /// ([`LocalizerOptions::initial_triangles`](super::LocalizerOptions::initial_triangles);
     /// absent from the JSON when 0). The other counts are the kept run's.

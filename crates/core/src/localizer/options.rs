@@ -201,6 +201,14 @@ pub struct JointOptions {
     /// neighbours in turn ([`Joint::chain`](crate::criterion::Joint::chain)).
     /// Default true (docs/coverage.md, "The chain of joint neighbours").
     pub chain: bool,
+    /// Whether a node still waiting when the worklist runs dry is tried
+    /// with the propagation criterion over the patch around its
+    /// references ([`Propagation`](crate::criterion::Propagation)).
+    pub patch: bool,
+    /// Patch members besides q and i, at most.
+    pub patch_members: usize,
+    /// Patch checks per node over one run, at most.
+    pub patch_checks_per_node: usize,
 }
 
 impl Default for JointOptions {
@@ -212,6 +220,9 @@ impl Default for JointOptions {
             unlocalized_neighbors: true,
             half_linked_neighbors: true,
             chain: true,
+            patch: true,
+            patch_members: 12,
+            patch_checks_per_node: 8,
         }
     }
 }

@@ -13,7 +13,7 @@ use crate::criterion::{CheckCache, Criterion, JointCache};
 use crate::estimate::{local_coordinates, onto_side, place};
 use crate::network::{Network, NodeId};
 use crate::point::{Point, orient};
-use crate::provenance::{JointUse, Provenance, Theorem};
+use crate::provenance::{JointUse, PatchUse, Provenance, Theorem};
 use crate::solve::global::solve_global;
 use crate::{Decision, LocalConfig, Measurement, ThirdConstraint, Verdict};
 
@@ -37,6 +37,11 @@ pub(super) struct NodeState {
     /// Joint checks spent on it so far (against
     /// [`JointOptions::max_checks_per_node`](super::JointOptions::max_checks_per_node)).
     pub joint_checks: u32,
+    /// Patch checks spent on it so far (against
+    /// [`JointOptions::patch_checks_per_node`](super::JointOptions::patch_checks_per_node)).
+    pub patch_checks: u32,
+    /// The clock at its last try by the patch hook (0 = never).
+    pub patch_tried: u32,
     /// The clock and localized-neighbour count of its latest heap entry: a
     /// second entry with both equal would be popped after it and skipped
     /// as stale, so it is not pushed (a dense network's 2-hop
@@ -57,6 +62,7 @@ impl NodeState {
 }
 
 mod joint;
+mod patch;
 
 /// A decided reference, ready to be accepted.
 type Found = (Candidate, LocalConfig, Decision, Point, Via);
@@ -70,6 +76,8 @@ enum Via {
     /// (`None`: i's region cut by q alone was empty) and those whose cuts
     /// came before it.
     Joint(Option<JointUse>, Vec<JointUse>),
+    /// The propagation criterion, with the patch it excluded the side by.
+    Patch(PatchUse),
 }
 
 pub(super) struct Run<'a, C: Criterion> {
@@ -205,12 +213,23 @@ impl<'a, C: Criterion> Run<'a, C> {
     /// node has an untried reference (within its budget and the bases of
     /// [`LocalizerOptions::max_base_neighbors`](super::LocalizerOptions::max_base_neighbors)).
     pub fn run(&mut self) {
-        while let Some((_, _, queued, i)) = self.heap.pop() {
-            let node = &self.nodes[i];
-            if node.placed.is_some() || node.last_visit >= queued {
-                continue;
+        loop {
+            while let Some((_, _, queued, i)) = self.heap.pop() {
+                let node = &self.nodes[i];
+                if node.placed.is_some() || node.last_visit >= queued {
+                    continue;
+                }
+                self.visit(i);
             }
-            self.visit(i);
+            // Dry: the patch may decide a stalled node, whose placement
+            // queues its neighbours again.
+            if !(self.joint && self.loc.options.joint.patch) {
+                break;
+            }
+            match self.decide_stalled() {
+                Some((i, found)) => self.accept(i, found),
+                None => break,
+            }
         }
     }
 
@@ -514,6 +533,7 @@ impl<'a, C: Criterion> Run<'a, C> {
             reference: [cand.o, cand.p, cand.q],
             theorem: match via {
                 Via::Joint(..) => Theorem::Three,
+                Via::Patch(_) => Theorem::Four,
                 Via::Single => Theorem::of(&cfg),
             },
             verdict: decision.verdict,
@@ -523,11 +543,15 @@ impl<'a, C: Criterion> Run<'a, C> {
             step: self.clock,
             joint: match &via {
                 Via::Joint(used, _) => *used,
-                Via::Single => None,
+                Via::Single | Via::Patch(_) => None,
             },
-            chain: match via {
-                Via::Joint(_, chain) => chain,
-                Via::Single => Vec::new(),
+            chain: match &via {
+                Via::Joint(_, chain) => chain.clone(),
+                Via::Single | Via::Patch(_) => Vec::new(),
+            },
+            patch: match via {
+                Via::Patch(used) => Some(used),
+                Via::Single | Via::Joint(..) => None,
             },
         });
         self.announce(i);

@@ -5,10 +5,14 @@ use afala_geom::DistanceBounds;
 use serde::{Deserialize, Serialize};
 
 use crate::bi_boundary::{BiBoundary, range_lower};
-use crate::criterion::{Criterion, Exact, Joint, JointNeighbor};
+use crate::criterion::{Criterion, Exact, Joint, JointNeighbor, Propagation};
 use crate::network::{Network, NodeId};
 use crate::solve::consistency::link_band;
 use crate::{ConfigError, LocalConfig, Measurement, ThirdConstraint, Verdict};
+
+mod patch_use;
+
+pub use patch_use::PatchUse;
 
 /// Which theorem decided the side (Guo et al., §IV).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -22,6 +26,10 @@ pub enum Theorem {
     /// The joint criterion ([`Joint`]): q and another node w (localized
     /// or not) together excluded the side ([`Provenance::joint`]). Serialized as `3`.
     Three,
+    /// The propagation criterion ([`Propagation`]): the patch of nodes
+    /// around the reference excluded the side ([`Provenance::patch`]).
+    /// Serialized as `4`.
+    Four,
 }
 
 impl Theorem {
@@ -40,13 +48,14 @@ impl From<Theorem> for u8 {
             Theorem::One => 1,
             Theorem::Two => 2,
             Theorem::Three => 3,
+            Theorem::Four => 4,
         }
     }
 }
 
-/// A theorem number other than 1, 2 or 3.
+/// A theorem number other than 1, 2, 3 or 4.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
-#[error("theorem must be 1, 2 or 3, got {0}")]
+#[error("theorem must be 1, 2, 3 or 4, got {0}")]
 pub struct UnknownTheorem(pub u8);
 
 impl TryFrom<u8> for Theorem {
@@ -56,6 +65,7 @@ impl TryFrom<u8> for Theorem {
             1 => Ok(Theorem::One),
             2 => Ok(Theorem::Two),
             3 => Ok(Theorem::Three),
+            4 => Ok(Theorem::Four),
             _ => Err(UnknownTheorem(v)),
         }
     }
@@ -117,6 +127,10 @@ pub struct Provenance {
     /// empty when `joint` alone did.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub chain: Vec<JointUse>,
+    /// With [`Theorem::Four`]: the patch whose propagation excluded the
+    /// side ([`Propagation`]); absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub patch: Option<PatchUse>,
 }
 
 /// The joint neighbour of a [`Theorem::Three`] decision: which node, and
@@ -293,7 +307,16 @@ impl Provenance {
     /// See [`Provenance::recheck`].
     /// A [`Theorem::Three`] decision is re-checked by [`Joint`] (the
     /// criterion given is for the single theorems).
+    /// A [`Theorem::Four`] decision is re-checked by [`Propagation`] on
+    /// its stored patch (false when it has none).
     pub fn recheck_with(&self, criterion: &impl Criterion) -> Result<bool, ConfigError> {
+        if self.theorem == Theorem::Four {
+            let Some(used) = &self.patch else {
+                return Ok(false);
+            };
+            let verdict = Propagation::default().decide(&self.config, &used.patch)?;
+            return Ok(verdict == self.verdict);
+        }
         if self.theorem == Theorem::Three {
             let ws: Vec<JointNeighbor> = self
                 .chain
@@ -351,12 +374,21 @@ impl Provenance {
     /// `bb` must be [`BiBoundary::new`] of the same network (build it once
     /// when checking many nodes).
     /// For a [`Theorem::Three`] decision the joint neighbour's
-    /// measurements must match too ([`JointUse::from_network`]).
+    /// measurements must match too ([`JointUse::from_network`]), for a
+    /// [`Theorem::Four`] one the patch ([`PatchUse::from_network`]), and
+    /// a patch is there exactly with theorem 4.
     pub fn matches_network(&self, net: &Network, bb: &BiBoundary, i: NodeId) -> bool {
         let joint_matches = self.chain.iter().chain(&self.joint).all(|j| {
             JointUse::from_network(net, bb, self.reference, i, j.node) == Some(j.neighbor)
         });
-        joint_matches && Self::config_from_network(net, bb, self.reference, i) == Some(self.config)
+        let patch_matches = self.patch.as_ref().is_none_or(|u| {
+            PatchUse::from_network(net, bb, self.reference, i, &u.members).as_ref()
+                == Some(&u.patch)
+        });
+        joint_matches
+            && patch_matches
+            && (self.theorem == Theorem::Four) == self.patch.is_some()
+            && Self::config_from_network(net, bb, self.reference, i) == Some(self.config)
     }
 }
 
@@ -372,7 +404,8 @@ mod tests {
             serde_json::from_str::<Theorem>("3").unwrap(),
             Theorem::Three
         );
-        assert!(serde_json::from_str::<Theorem>("4").is_err());
+        assert_eq!(serde_json::from_str::<Theorem>("4").unwrap(), Theorem::Four);
+        assert!(serde_json::from_str::<Theorem>("5").is_err());
         let cfg = LocalConfig::new(
             0.1,
             10.0,

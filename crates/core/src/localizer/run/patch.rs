@@ -1,0 +1,172 @@
+//! The localizer's hook for the propagation criterion ([`Propagation`]):
+//! when the worklist runs dry, each waiting node with a base is tried
+//! once more with the patch of nodes around its reference
+//! (docs/coverage.md "The patch").
+
+use super::{Found, Run, Via};
+use crate::criterion::{Criterion, Exact, Propagation};
+use crate::localizer::screen::{Candidate, norm};
+use crate::network::NodeId;
+use crate::point::orient;
+use crate::provenance::{JointUse, PatchUse};
+use crate::{Decision, ThirdConstraint, Verdict};
+
+impl<C: Criterion> Run<'_, C> {
+    /// One stalled node decided by the patch, if any: waiting nodes with
+    /// two localized neighbours whose surroundings changed since their
+    /// last try, the best-connected first.
+    pub(super) fn decide_stalled(&mut self) -> Option<(NodeId, Found)> {
+        let mut waiting: Vec<NodeId> = (0..self.net.len())
+            .filter(|&i| {
+                let n = &self.nodes[i];
+                n.placed.is_none() && n.localized_neighbors >= 2 && self.patch_changed(i)
+            })
+            .collect();
+        waiting.sort_by_key(|&i| (std::cmp::Reverse(self.nodes[i].localized_neighbors), i));
+        for i in waiting {
+            self.nodes[i].patch_tried = self.clock;
+            if let Some(found) = self.decide_patch(i) {
+                return Some((i, found));
+            }
+        }
+        None
+    }
+
+    /// Whether a node within two hops of `i` was placed since `i`'s last
+    /// patch try (its references and patches are made of such nodes).
+    fn patch_changed(&self, i: NodeId) -> bool {
+        let tried = self.nodes[i].patch_tried;
+        if tried == 0 {
+            return true;
+        }
+        let newer = |v: NodeId| self.nodes[v].step() > tried;
+        self.net
+            .neighbors(i)
+            .iter()
+            .any(|&(j, _)| newer(j) || self.net.neighbors(j).iter().any(|&(k, _)| newer(k)))
+    }
+
+    /// Tries the propagation criterion on `i`'s references (as the joint
+    /// hook enumerates them), within the node's patch budget.
+    fn decide_patch(&mut self, i: NodeId) -> Option<Found> {
+        let opts = self.loc.options;
+        let net = self.net;
+        let mut base: Vec<(NodeId, f64, u32)> = net
+            .neighbors(i)
+            .iter()
+            .filter_map(|&(j, d)| {
+                let step = self.nodes[j].step();
+                (step != 0).then_some((j, d, step))
+            })
+            .collect();
+        base.sort_unstable_by_key(|&(j, _, step)| (step, j));
+        base.truncate(opts.max_base_neighbors.max(2));
+        let criterion = Propagation::default();
+        for a in 0..base.len() {
+            for b in a + 1..base.len() {
+                let ((o, oi, _), (p, pi, _)) = (base[a], base[b]);
+                let Some((op, oh, ph)) = self.usable_base(o, p) else {
+                    continue;
+                };
+                let base_len = norm(ph[0] - oh[0], ph[1] - oh[1]);
+                let common: Vec<(NodeId, f64, f64)> = net
+                    .common_neighbors(o, p)
+                    .filter(|&(v, _, _)| v != i && self.nodes[v].step() != 0)
+                    .collect();
+                for &(q, oq, pq) in &common {
+                    let Some(qh) = self.est(q) else { continue };
+                    let oq_len = norm(qh[0] - oh[0], qh[1] - oh[1]);
+                    if !(orient(oh, ph, qh).abs() > 1e-9 * base_len * oq_len) {
+                        continue;
+                    }
+                    let third = JointUse::pair_constraint(net, |v| self.max_d1[v], q, i)
+                        .filter(|t| !matches!(t, ThirdConstraint::RangeLower(d) if !(*d > 0.0)));
+                    let Some(third) = third else { continue };
+                    if self.nodes[i].patch_checks as usize >= opts.joint.patch_checks_per_node {
+                        return None;
+                    }
+                    self.nodes[i].patch_checks += 1;
+                    self.stats.patch_checks += 1;
+                    let cand = Candidate {
+                        score: 0.0,
+                        swapped: false,
+                        o,
+                        p,
+                        q,
+                        op,
+                        oq,
+                        pq,
+                        oi,
+                        pi,
+                        third: match third {
+                            ThirdConstraint::Measured(m) => ThirdConstraint::qi(m.estimate()),
+                            t => t,
+                        },
+                    };
+                    let Ok(cfg) = self.config(i, &cand) else {
+                        self.stats.errors += 1;
+                        continue;
+                    };
+                    let members = self.patch_members([o, p, q, i]);
+                    let patch =
+                        PatchUse::patch_with(net, |v| self.max_d1[v], [o, p, q], i, &members);
+                    let Some(patch) = patch else {
+                        self.stats.errors += 1;
+                        continue;
+                    };
+                    let Ok(verdict) = criterion.decide(&cfg, &patch) else {
+                        self.stats.errors += 1;
+                        continue;
+                    };
+                    if !matches!(verdict, Verdict::Same | Verdict::Opposite) {
+                        continue;
+                    }
+                    let Some(z) = self.estimate(i, &cand, verdict) else {
+                        self.stats.errors += 1;
+                        continue;
+                    };
+                    let single = Exact::default().decide(&cfg).ok();
+                    let decision = Decision {
+                        verdict,
+                        same: single.and_then(|s| s.same),
+                        opposite: single.and_then(|s| s.opposite),
+                    };
+                    self.stats.patch_decided += 1;
+                    let used = PatchUse { members, patch };
+                    return Some((cand, cfg, decision, z, Via::Patch(used)));
+                }
+            }
+        }
+        None
+    }
+
+    /// The members of a reference's patch: the nodes measured to o or p
+    /// and to i, q or both base ends (localized or waiting: the criterion
+    /// reads measurements only), those linked to i first, then those
+    /// linked to both base ends, then to q; at most
+    /// [`JointOptions::patch_members`](crate::localizer::JointOptions::patch_members).
+    fn patch_members(&self, [o, p, q, i]: [NodeId; 4]) -> Vec<NodeId> {
+        let net = self.net;
+        let linked = |a: NodeId, b: NodeId| net.distance(a, b).is_some();
+        let mut near: Vec<NodeId> = net
+            .neighbors(o)
+            .iter()
+            .chain(net.neighbors(p))
+            .map(|&(v, _)| v)
+            .filter(|&v| ![o, p, q, i].contains(&v))
+            .filter(|&v| linked(v, i) || linked(v, q) || (linked(v, o) && linked(v, p)))
+            .collect();
+        near.sort_unstable();
+        near.dedup();
+        near.sort_by_key(|&v| {
+            (
+                !linked(v, i),
+                !(linked(v, o) && linked(v, p)),
+                !linked(v, q),
+                v,
+            )
+        });
+        near.truncate(self.loc.options.joint.patch_members);
+        near
+    }
+}
