@@ -178,6 +178,7 @@ struct Totals {
     theorem2: u64,
     theorem3: u64,
     chained: u64,
+    theorem4: u64,
     further_triangles: u64,
     pinned_cases: u64,
     motion_cases: u64,
@@ -234,6 +235,7 @@ fn afala_never_flips() {
                     t.theorem2 += by.two as u64;
                     t.theorem3 += by.three as u64;
                     t.chained += by.chained as u64;
+                    t.theorem4 += by.four as u64;
                 }
             }
         }
@@ -243,7 +245,7 @@ fn afala_never_flips() {
     eprintln!(
         "afala_never_flips: {} network cases ({} pinned, {} motion, {} per-edge intervals, {} at different heights), {} localizations \
          ({} without a triangle), {} of {} nodes localized; {} non-initial nodes checked \
-         ({} by Theorem 1, {} by Theorem 2, {} by the joint criterion, {} of them through its chain); {} further initial triangles tried; {:.1} s",
+         ({} by Theorem 1, {} by Theorem 2, {} by the joint criterion, {} of them through its chain, {} by the patch); {} further initial triangles tried; {:.1} s",
         t.cases,
         t.pinned_cases,
         t.motion_cases,
@@ -253,11 +255,12 @@ fn afala_never_flips() {
         t.no_triangle,
         t.localized,
         t.nodes,
-        t.theorem1 + t.theorem2 + t.theorem3,
+        t.theorem1 + t.theorem2 + t.theorem3 + t.theorem4,
         t.theorem1,
         t.theorem2,
         t.theorem3,
         t.chained,
+        t.theorem4,
         t.further_triangles,
         start.elapsed().as_secs_f64()
     );
@@ -265,7 +268,7 @@ fn afala_never_flips() {
         panic!("{e}");
     }
     assert!(
-        t.theorem1 + t.theorem2 + t.theorem3 > 0,
+        t.theorem1 + t.theorem2 + t.theorem3 + t.theorem4 > 0,
         "vacuous: no node was localized"
     );
 }
