@@ -11,6 +11,7 @@
 use afala_core::estimate::local_coordinates;
 use afala_core::localizer::{Localizer, LocalizerOptions, Refinement};
 use afala_core::methods::{Outcome, Point, TriangleChoice};
+use afala_core::provenance::Theorem;
 use afala_core::solve::global::{GlobalOptions, solve_global};
 use afala_sim::accuracy::accuracy;
 use afala_sim::align::RigidMotion;
@@ -112,6 +113,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .filter(|&(e, _)| e > r / 2.0)
             .collect();
         far.sort_by(|a, b| b.0.total_cmp(&a.0));
+        // The decisions of the patch (theorem 4): each unlocks the nodes
+        // placed after it.
+        for &i in &ids {
+            if let Some(p) = res.provenance(i).filter(|p| p.theorem == Theorem::Four) {
+                let z = back.apply(res.estimates[i].unwrap_or_default());
+                let e = (z[0] - truth[i][0]).hypot(z[1] - truth[i][1]);
+                println!(
+                    "  patch: node {i} at step {}, ref {:?}, error {e:.2}",
+                    p.step, p.reference
+                );
+            }
+        }
         for &(e, i) in far.iter().take(12) {
             let Some(p) = res.provenance(i) else {
                 println!("  node {i}: error {e:.2} (initial)");

@@ -34,7 +34,8 @@
 //! interval, or one is more than F, [`Escalation`]). For example
 //! `default slice-3+budget-1024 joint+noaudit`. `AFALA_PANELS=20,30`
 //! restricts the run to the panels r = 20 and r = 30, `AFALA_DELTAS=1,2` to those δ; `AFALA_SEED=S` takes
-//! the instances of sweep seed S (default 1, the sweep's). Results:
+//! the instances of sweep seed S (default 1, the sweep's); `AFALA_WORST=1`
+//! names the seed of each point's worst network on stderr. Results:
 //! docs/coverage.md.
 
 use std::time::Instant;
@@ -116,8 +117,9 @@ fn variant(name: &str) -> (Exact, LocalizerOptions) {
 /// Sums over the instances of one point, per variant.
 #[derive(Debug, Clone, Default)]
 struct Sums {
-    /// RMS/CRLB after the rigid fit, per network where the bound exists.
-    ratios: Vec<f64>,
+    /// RMS/CRLB after the rigid fit, per network where the bound exists,
+    /// with the network's seed.
+    ratios: Vec<(f64, u64)>,
     localized: usize,
     nodes: usize,
     flips: usize,
@@ -194,7 +196,7 @@ fn main() {
                                     })
                                     .count();
                                 Sums {
-                                    ratios: acc.ratio.into_iter().collect(),
+                                    ratios: acc.ratio.into_iter().map(|r| (r, seed)).collect(),
                                     localized: res.localized(),
                                     nodes: res.estimates.len(),
                                     flips: flips(&inst.scenario.positions, &outcome).len(),
@@ -232,11 +234,19 @@ fn main() {
         for (name, s) in names.iter().zip(sums) {
             let runs = s.runs.max(1) as f64;
             let mut r = s.ratios.clone();
-            r.sort_by(f64::total_cmp);
+            r.sort_by(|a, b| a.0.total_cmp(&b.0));
             let (median, worst) = match r.len() {
                 0 => (f64::NAN, f64::NAN),
-                k => (r[k / 2], r[k - 1]),
+                k => (r[k / 2].0, r[k - 1].0),
             };
+            if std::env::var("AFALA_WORST").is_ok()
+                && let Some((ratio, seed)) = r.last()
+            {
+                eprintln!(
+                    "{} δ {} {name}: worst {ratio:.3} at seed {seed}",
+                    point.panel, point.x
+                );
+            }
             println!(
                 "| {} | {} | {name} | {:.4} | {} | {:.1} | {:.1} | {:.1} ({:.2}) | {} | {} | {} / {} | {median:.3} / {worst:.3} | {:.2} |",
                 point.panel,

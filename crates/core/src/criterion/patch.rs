@@ -330,7 +330,8 @@ fn halves(
         (Some(o), Some(p)) => exact.region_on(cfg, o, p, s)?,
         (Some(o), None) => {
             let b = cfg.band(o)?;
-            let far = Band::between(0.0, b.outer() + s.outer())?;
+            // The triangle inequality through the other end, rounded up.
+            let far = Band::between(0.0, (b.outer() + s.outer()).next_up())?;
             Region::new(
                 &Ring::with_band([0.0, 0.0], b)?,
                 &SweptRing::over(s, far),
@@ -340,7 +341,8 @@ fn halves(
         }
         (None, Some(p)) => {
             let b = cfg.band(p)?;
-            let far = Band::between(0.0, b.outer() + s.outer())?;
+            // The triangle inequality through the other end, rounded up.
+            let far = Band::between(0.0, (b.outer() + s.outer()).next_up())?;
             Region::new(
                 &Ring::with_band([0.0, 0.0], far)?,
                 &SweptRing::over(s, b),
