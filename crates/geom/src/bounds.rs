@@ -36,8 +36,8 @@ use parry2d_f64::math::{Pose, Vector};
 use parry2d_f64::query::details::distance_segment_segment;
 use parry2d_f64::shape::Segment;
 
-use crate::Region;
 use crate::planar::{Aabb, disjoint, segment_box};
+use crate::{Reach, Region};
 
 /// Allowance for f64 rounding in the distance computations themselves:
 /// a distance between coordinates of magnitude ≤ scale is computed with
@@ -70,17 +70,59 @@ impl DistanceBounds {
         if a.is_empty() || b.is_empty() {
             return None;
         }
-        let slack = ROUNDING * a.scale().max(b.scale()).max(1.0);
-        let mut max2: f64 = 0.0;
-        for u in a.hull() {
-            for v in b.hull() {
-                max2 = max2.max((u[0] - v[0]).powi(2) + (u[1] - v[1]).powi(2));
-            }
-        }
-        let max = max2.sqrt() + slack;
+        let slack = slack(a, b);
+        let max = max_distance(a, b, slack);
         let min = (min_distance(a, b, slack) - slack).max(0.0);
         Some(DistanceBounds { min, max })
     }
+
+    /// Whether some distance in [`DistanceBounds::between`]`(a, b)` could
+    /// satisfy `reach` (false when either region is empty): the same
+    /// answer as `between(a, b).is_some_and(|d| reach.meets(d.min, d.max))`,
+    /// with the least distance, the costly half, computed only when the
+    /// greatest does not settle it (never for an "at least" bound).
+    ///
+    /// ```
+    /// use afala_geom::{Band, DistanceBounds, Reach, Region, Ring, Side, SweptRing, Tolerance};
+    /// let eps = 0.1;
+    /// let q = Region::new(&Ring::new([0.0, 0.0], 10.0, eps)?,
+    ///     &SweptRing::new(12.0 - eps, 12.0 + eps, 10.0, eps)?, Side::Upper, Tolerance::default())?;
+    /// let i = q.mirrored();
+    /// // About 16 apart.
+    /// assert!(DistanceBounds::meet(&q, &i, Reach::AtLeast(15.0)));
+    /// assert!(!DistanceBounds::meet(&q, &i, Reach::AtLeast(18.0)));
+    /// assert!(!DistanceBounds::meet(&q, &i, Reach::Band(Band::around(5.0, eps)?)));
+    /// # Ok::<(), afala_geom::GeomError>(())
+    /// ```
+    pub fn meet(a: &Region, b: &Region, reach: Reach) -> bool {
+        if a.is_empty() || b.is_empty() {
+            return false;
+        }
+        let slack = slack(a, b);
+        let max = max_distance(a, b, slack);
+        match reach {
+            Reach::AtLeast(d) => max >= d,
+            Reach::Band(band) => {
+                band.inner() <= max && (min_distance(a, b, slack) - slack).max(0.0) <= band.outer()
+            }
+        }
+    }
+}
+
+/// The rounding allowance of a pair of regions.
+fn slack(a: &Region, b: &Region) -> f64 {
+    ROUNDING * a.scale().max(b.scale()).max(1.0)
+}
+
+/// The largest distance between the hulls' vertices, widened by `slack`.
+fn max_distance(a: &Region, b: &Region, slack: f64) -> f64 {
+    let mut max2: f64 = 0.0;
+    for u in a.hull() {
+        for v in b.hull() {
+            max2 = max2.max((u[0] - v[0]).powi(2) + (u[1] - v[1]).powi(2));
+        }
+    }
+    max2.sqrt() + slack
 }
 
 /// Least distance between the two polygon sets: 0 when they meet. Any

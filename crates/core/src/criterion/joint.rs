@@ -17,7 +17,7 @@ use afala_geom::{DistanceBounds, Reach, Region, Tolerance};
 use serde::{Deserialize, Serialize};
 
 use super::joint_cache::{HalvesKey, SidesKey, reach_bits, tolerance_bits};
-use super::{Exact, JointCache, RegionCache, excludes, reach, reach_width};
+use super::{Exact, JointCache, RegionCache, reach, reach_width};
 use crate::{ConfigError, LocalConfig, Measurement, MeasurementError, ThirdConstraint, Verdict};
 
 /// What is known of one node w linked to o and p: its measured
@@ -114,7 +114,7 @@ pub struct Joint {
     pub tolerance: Tolerance,
     /// Whether a side no single w excludes is also cut by the neighbours
     /// in turn (the chain): i's region is cut by each w one of whose
-    /// halves the region already excludes, through the other half, and
+    /// halves the region already through the other half, and
     /// the side is excluded when the cut region is empty or excludes both
     /// halves of a later w. Default true (docs/geometry.md §9,
     /// docs/coverage.md "The chain of joint neighbours").
@@ -253,7 +253,7 @@ impl Joint {
                 }
                 let open = halves
                     .iter()
-                    .filter(|h| !excludes(DistanceBounds::between(r, h), wi))
+                    .filter(|h| DistanceBounds::meet(r, h, wi))
                     .count();
                 match open {
                     0 => by[side] = Some(k),
@@ -327,7 +327,7 @@ fn cut_in_turn(
     for (k, (halves, wi, width)) in halves.iter().enumerate().skip(first) {
         let open: Vec<&Region> = halves
             .iter()
-            .filter(|h| !excludes(DistanceBounds::between(&r, h), *wi))
+            .filter(|h| DistanceBounds::meet(&r, h, *wi))
             .collect();
         match open.as_slice() {
             [] => return (Some(k), cuts),

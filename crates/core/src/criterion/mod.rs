@@ -16,7 +16,7 @@ pub use joint::{Joint, JointDecision, JointNeighbor};
 pub use joint_cache::JointCache;
 pub use patch::{Patch, PatchLink, PatchNode, Propagation};
 
-use afala_geom::{DistanceBounds, Reach};
+use afala_geom::Reach;
 
 use crate::{ConfigError, Decision, LocalConfig, ThirdConstraint};
 
@@ -103,9 +103,4 @@ pub(super) fn reach_width(r: Reach) -> f64 {
         Reach::Band(b) => b.half_width(),
         Reach::AtLeast(_) => 0.0,
     }
-}
-
-/// True when no distance in `bounds` satisfies `reach` (`None`: empty).
-pub(super) fn excludes(bounds: Option<DistanceBounds>, reach: Reach) -> bool {
-    bounds.is_none_or(|b| !reach.meets(b.min, b.max))
 }

@@ -16,7 +16,7 @@
 use afala_geom::{Band, DistanceBounds, Reach, Region, Ring, Side, SweptRing, Tolerance};
 use serde::{Deserialize, Serialize};
 
-use super::{Exact, excludes, reach, reach_width};
+use super::{Exact, reach, reach_width};
 use crate::{ConfigError, LocalConfig, Measurement, MeasurementError, ThirdConstraint, Verdict};
 
 /// A member of the patch besides q and i: its measured distances to o
@@ -109,11 +109,12 @@ pub struct Propagation {
 }
 
 impl Default for Propagation {
-    /// τ = ε/20: the regions are many ε wide, so a coarse polygonization
-    /// costs little tightness and keeps the cuts cheap (docs/coverage.md).
+    /// τ = ε/8: the regions are many ε wide, so a coarse polygonization
+    /// costs little tightness and keeps the cuts cheap (docs/coverage.md,
+    /// "The patch"), three slices of S, at most 6 sweeps.
     fn default() -> Self {
         Self {
-            tolerance: Tolerance::RelativeToEps(1.0 / 20.0),
+            tolerance: Tolerance::RelativeToEps(1.0 / 8.0),
             rounds: 6,
             slices: 3,
         }
@@ -278,11 +279,12 @@ fn cut(
             [g] => vec![g],
             _ => y
                 .iter()
-                .filter(|g| !excludes(DistanceBounds::between(h, g), reach))
+                .filter(|g| DistanceBounds::meet(h, g, reach))
                 .collect(),
         };
         match open.as_slice() {
             [] => changed = true,
+            [g] if removes_nothing(h, g, reach) => out.push(h.clone()),
             [g] => {
                 let c = h.within_reach(g, reach, tolerance, width);
                 if c.is_empty() {
@@ -298,6 +300,22 @@ fn cut(
         }
     }
     (out, changed)
+}
+
+/// True when an "at least D" cut of `h` by `g` certainly removes nothing:
+/// some vertex v of g's hull is at least D from all of h's box, so no
+/// point of h is in `⋂_v D°(v, D)`, which holds all the cut removes
+/// (docs/geometry.md §9). Skipping it saves building the removed set
+/// (most absent links of a patch are between members far apart).
+fn removes_nothing(h: &Region, g: &Region, reach: Reach) -> bool {
+    let (Reach::AtLeast(d), Some((lo, hi))) = (reach, h.bounding_box()) else {
+        return false;
+    };
+    g.hull().iter().any(|v| {
+        let dx = (lo[0] - v[0]).max(v[0] - hi[0]).max(0.0);
+        let dy = (lo[1] - v[1]).max(v[1] - hi[1]).max(0.0);
+        dx.hypot(dy) >= d
+    })
 }
 
 /// Whether `after` (a subset of `before`) moved a side of the box by

@@ -164,6 +164,17 @@ pub struct Localizer<C = Exact> {
 /// The run [`Localizer::first_run`] keeps: its initial triangle, frame,
 /// result, and whether it ran the joint criterion (the second start runs
 /// the same decisions again, so it must too).
+/// What the runs of one localization share: the joint criterion's sets
+/// and the patch's verdicts per (i, o, p, q), each a function of the
+/// network's measurements alone (the patch of a reference is read off the
+/// network, never off estimates), so a later run asking again gets what
+/// it would compute.
+#[derive(Debug, Default)]
+struct Caches {
+    joint: JointCache,
+    patch: std::collections::HashMap<[NodeId; 4], crate::Verdict>,
+}
+
 struct Kept {
     tri: [NodeId; 3],
     placed: [Point; 3],
@@ -179,10 +190,14 @@ impl Default for Localizer<Exact> {
 }
 
 impl Localizer<Exact> {
-    /// A localizer with the certified [`Exact`] criterion.
+    /// A localizer with the certified [`Exact`] criterion, S bisected once
+    /// where a check is ambiguous ([`Exact::sliced`]; `Exact::default`
+    /// bisects twice): the patch on stalled nodes ([`JointOptions::patch`])
+    /// decides what the second bisection added, at less cost
+    /// (docs/coverage.md, "The patch").
     pub fn new(options: LocalizerOptions) -> Self {
         Self {
-            criterion: Exact::default(),
+            criterion: Exact::default().sliced(1),
             options,
         }
     }
@@ -203,14 +218,16 @@ impl<C: Criterion> Localizer<C> {
         placed: [Point; 3],
         incremental: bool,
         joint: bool,
-        cache: &mut JointCache,
+        cache: &mut Caches,
     ) -> Localization {
         let mut run = Run::new(self, net, tri, placed);
         run.incremental &= incremental;
         run.joint |= joint;
-        run.joint_cache = std::mem::take(cache);
+        run.joint_cache = std::mem::take(&mut cache.joint);
+        run.patch_verdicts = std::mem::take(&mut cache.patch);
         run.run();
-        *cache = std::mem::take(&mut run.joint_cache);
+        cache.joint = std::mem::take(&mut run.joint_cache);
+        cache.patch = std::mem::take(&mut run.patch_verdicts);
         let skipped = self.options.audit.then(|| run.skipped_decidable());
         run.polish();
         let mut out = run.finish();
@@ -230,7 +247,7 @@ impl<C: Criterion> Localizer<C> {
         &self,
         net: &Network,
         initial: InitialTriangle,
-        cache: &mut JointCache,
+        cache: &mut Caches,
     ) -> Result<Kept, MethodError> {
         let tri = choose_triangle(net, initial)?;
         let placed = frame(net, tri).ok_or(MethodError::DegenerateTriangle(tri))?;
@@ -394,7 +411,7 @@ impl<C: Criterion> Localizer<C> {
         net: &Network,
         initial: InitialTriangle,
     ) -> Result<Localization, MethodError> {
-        let mut cache = JointCache::default();
+        let mut cache = Caches::default();
         let Kept {
             tri,
             placed,

@@ -176,10 +176,11 @@ impl std::str::FromStr for JointMode {
 pub struct JointOptions {
     /// On which runs (default [`JointMode::Kept`]).
     pub mode: JointMode,
-    /// Joint checks per node over one run, at most. Default 16, the
-    /// smallest budget measured that meets the δ = 2 and δ = 3 coverage
-    /// targets of issue 11 within the sweep's time budget (docs/coverage.md,
-    /// "The joint criterion on the kept run").
+    /// Joint checks per node over one run, at most. Default 2: with the
+    /// patch on stalled nodes ([`JointOptions::patch`]) the coverage of
+    /// 16 checks is reached with 2 at much less cost (docs/coverage.md,
+    /// "The patch"; 16 was the smallest budget meeting issue 11's δ = 2
+    /// and δ = 3 targets without it).
     pub max_checks_per_node: usize,
     /// Joint neighbours w tried per reference, at most (those linked to
     /// the node first, then the localized ones, the most recent first).
@@ -203,11 +204,14 @@ pub struct JointOptions {
     pub chain: bool,
     /// Whether a node still waiting when the worklist runs dry is tried
     /// with the propagation criterion over the patch around its
-    /// references ([`Propagation`](crate::criterion::Propagation)).
+    /// references ([`Propagation`](crate::criterion::Propagation),
+    /// theorem 4). Default true (docs/coverage.md, "The patch").
     pub patch: bool,
-    /// Patch members besides q and i, at most.
+    /// Patch members besides q and i, at most (default 12; more are
+    /// rarely available and 8 decides less).
     pub patch_members: usize,
-    /// Patch checks per node over one run, at most.
+    /// Patch checks per node over one run, at most (default 8; 4 loses 5
+    /// points at r = 20, δ = 3).
     pub patch_checks_per_node: usize,
 }
 
@@ -215,7 +219,7 @@ impl Default for JointOptions {
     fn default() -> Self {
         Self {
             mode: JointMode::default(),
-            max_checks_per_node: 16,
+            max_checks_per_node: 2,
             max_neighbors: 16,
             unlocalized_neighbors: true,
             half_linked_neighbors: true,

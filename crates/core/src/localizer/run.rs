@@ -113,6 +113,9 @@ pub(super) struct Run<'a, C: Criterion> {
     /// (w's cut halves per (o, p, q, w), i's cut regions per
     /// configuration), built once per localization.
     pub(super) joint_cache: JointCache,
+    /// The patch's verdicts per (i, o, p, q) (functions of the network's
+    /// measurements alone, shared by the runs of one localization).
+    pub(super) patch_verdicts: std::collections::HashMap<[NodeId; 4], Verdict>,
     /// Placed nodes, and the count at which the next incremental global
     /// re-solve runs ([`Refinement::Global`]).
     placed: usize,
@@ -152,6 +155,7 @@ impl<'a, C: Criterion> Run<'a, C> {
             stamp: 0,
             cache: C::Cache::default(),
             joint_cache: JointCache::default(),
+            patch_verdicts: std::collections::HashMap::new(),
             incremental: loc.options.refinement == Refinement::Global,
             joint: loc.options.joint.mode == JointMode::Every,
             placed: 3,

@@ -6,6 +6,7 @@ use crate::clip::{HalfPlane, clip_to_halfplanes};
 use crate::dilation::dilation_outer;
 use crate::far::near_all_inner;
 use crate::margin::inflation;
+use crate::planar::{bbox, disjoint};
 use crate::{Reach, Tolerance};
 
 impl Region {
@@ -136,6 +137,12 @@ impl Cut {
         if let Some(near) = &self.near {
             holes.push(near.clone());
         }
+        // A hole whose box misses the outer polygon's removes nothing of
+        // it: dropping it leaves the same point set, and keeps the
+        // boundary computation (every outer edge against every hole) short
+        // when a region is cut many times (the patch, docs/geometry.md §10).
+        let reach = bbox(outer.iter());
+        holes.retain(|h| !disjoint(bbox(h.iter()), reach));
         if holes.is_empty() {
             Region::from_shape(Shape::Polygon(outer), self.scale, Construction::Polygons)
         } else {

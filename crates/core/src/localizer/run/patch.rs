@@ -9,7 +9,7 @@ use crate::localizer::screen::{Candidate, norm};
 use crate::network::NodeId;
 use crate::point::orient;
 use crate::provenance::{JointUse, PatchUse};
-use crate::{Decision, ThirdConstraint, Verdict};
+use crate::{Decision, ThirdConstraint};
 
 impl<C: Criterion> Run<'_, C> {
     /// One stalled node decided by the patch, if any: waiting nodes with
@@ -82,6 +82,16 @@ impl<C: Criterion> Run<'_, C> {
                     let third = JointUse::pair_constraint(net, |v| self.max_d1[v], q, i)
                         .filter(|t| !matches!(t, ThirdConstraint::RangeLower(d) if !(*d > 0.0)));
                     let Some(third) = third else { continue };
+                    // Asked before (this run or another of the same
+                    // network): the same patch, the same verdict.
+                    let key = [i, o, p, q];
+                    if self
+                        .patch_verdicts
+                        .get(&key)
+                        .is_some_and(|v| !v.is_decided())
+                    {
+                        continue;
+                    }
                     if self.nodes[i].patch_checks as usize >= opts.joint.patch_checks_per_node {
                         return None;
                     }
@@ -114,11 +124,18 @@ impl<C: Criterion> Run<'_, C> {
                         self.stats.errors += 1;
                         continue;
                     };
-                    let Ok(verdict) = criterion.decide(&cfg, &patch) else {
-                        self.stats.errors += 1;
-                        continue;
+                    let verdict = match self.patch_verdicts.get(&key) {
+                        Some(&v) => v,
+                        None => {
+                            let Ok(v) = criterion.decide(&cfg, &patch) else {
+                                self.stats.errors += 1;
+                                continue;
+                            };
+                            self.patch_verdicts.insert(key, v);
+                            v
+                        }
                     };
-                    if !matches!(verdict, Verdict::Same | Verdict::Opposite) {
+                    if !verdict.is_decided() {
                         continue;
                     }
                     let Some(z) = self.estimate(i, &cand, verdict) else {
