@@ -31,4 +31,5 @@ pub mod harness;
 pub mod joint_harness;
 pub mod judge;
 pub mod netgen;
+pub mod patch_harness;
 pub mod witness;

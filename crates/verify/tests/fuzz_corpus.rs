@@ -80,3 +80,8 @@ fn interval_seeds_reach_the_localizer() {
 fn joint_check_corpus() {
     run("joint_check", afala_verify::joint_harness::joint_check);
 }
+
+#[test]
+fn patch_check_corpus() {
+    run("patch_check", afala_verify::patch_harness::patch_check);
+}
