@@ -69,6 +69,11 @@ pub struct Args {
           default_missing_value = JointMode::Every.as_str(),
           num_args = 0..=1, require_equals = true, value_parser = parse_joint)]
     pub joint: JointMode,
+    /// Do not decide the nodes still waiting when the search runs dry
+    /// through the patch around them (theorem 4, docs/coverage.md "The
+    /// patch"; on by default wherever the joint criterion runs).
+    #[arg(long)]
+    pub no_patch: bool,
     /// Initial triangles `afala` tries, at most, when a run from the
     /// rule's triangle leaves nodes unlocalized: each further one among
     /// nodes no run localized; the run localizing the most is kept if its
@@ -118,6 +123,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         refinement: args.refinement().mode(),
         joint: JointOptions {
             mode: args.joint,
+            patch: !args.no_patch,
             ..JointOptions::default()
         },
         initial_triangles: args.initial_triangles as usize,

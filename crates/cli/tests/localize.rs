@@ -177,6 +177,17 @@ fn joint_modes_are_accepted_and_a_bad_one_is_named() {
     assert_eq!(every, localized(&["--joint=every"]));
     assert!(off <= kept, "{off} {kept}");
     assert!(every > 3);
+    // Without the patch no decision carries theorem 4.
+    let out = localize(&example(), &["--no-patch"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let nodes = v["nodes"].as_array().unwrap();
+    assert!(nodes.iter().all(|n| n["provenance"]["theorem"] != 4));
+    assert!(v["metrics"]["localized"].as_u64().unwrap() > 3);
     // The mode is refused before the input is read: no stdin to write.
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/network.json");
     let out = run(

@@ -167,7 +167,9 @@ fn initial_triangle(
 /// as the CLI's `--refine`. `joint`: where the joint criterion runs after the
 /// single checks leave a node ambiguous, as the CLI's `--joint`: "kept"
 /// (default: the run kept among the initial triangles, once more),
-/// "every" (also True) or "off" (also False).
+/// "every" (also True) or "off" (also False). `patch`: whether nodes still
+/// waiting when the search runs dry are decided through the patch around
+/// them (theorem 4; default True), as the CLI's `--no-patch` when False.
 /// `initial_triangles`: at most this many initial triangles of the rule
 /// when nodes are left unlocalized, as the CLI's `--initial-triangles`.
 ///
@@ -185,7 +187,7 @@ fn initial_triangle(
 #[pyfunction]
 #[pyo3(signature = (n, edges=None, distances=None, eps=None, *, e_max=None, d_max=None,
                     bounds=None, ranges=None, triangle=None, seed=0, range=None, refine=None,
-                    joint=None, initial_triangles=None, input=None))]
+                    joint=None, patch=true, initial_triangles=None, input=None))]
 #[allow(clippy::too_many_arguments)] // mirrors the Python keyword arguments
 pub fn localize(
     py: Python<'_>,
@@ -202,6 +204,7 @@ pub fn localize(
     range: Option<f64>,
     refine: Option<&Bound<'_, PyAny>>,
     joint: Option<&Bound<'_, PyAny>>,
+    patch: bool,
     initial_triangles: Option<usize>,
     input: Option<String>,
 ) -> PyResult<Localization> {
@@ -263,6 +266,7 @@ pub fn localize(
         refinement: refine,
         joint: JointOptions {
             mode: crate::options::joint_mode(joint)?,
+            patch,
             ..JointOptions::default()
         },
         initial_triangles: crate::options::initial_triangles(initial_triangles)?,

@@ -172,6 +172,7 @@ def test_network_dict_equals_arrays_and_cli(run_cli, tmp_path):
 
 @pytest.mark.parametrize("flags,kwargs", [([], {}), (["--joint"], {"joint": True}),
                                           (["--joint=off"], {"joint": False}), (["--joint=kept"], {"joint": "kept"}),
+                                          (["--no-patch"], {"patch": False}),
                                           (["--initial-triangles", "3"], {"initial_triangles": 3}),
                                           (["--refine", "local", "--seed", "3"], {"refine": "local", "seed": 3})])
 def test_per_edge_bounds_equal_cli_json(run_cli, tmp_path, flags, kwargs):

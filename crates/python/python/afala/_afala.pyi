@@ -63,6 +63,7 @@ def localize(
     range: Optional[float] = None,
     refine: Optional[Refine] = None,
     joint: Optional[Union[bool, str]] = None,
+    patch: bool = True,
     initial_triangles: Optional[int] = None,
     input: Optional[str] = None,
 ) -> Localization: ...
@@ -75,6 +76,7 @@ def localize(
     range: Optional[float] = None,
     refine: Optional[Refine] = None,
     joint: Optional[Union[bool, str]] = None,
+    patch: bool = True,
     initial_triangles: Optional[int] = None,
     input: Optional[str] = None,
 ) -> Localization: ...
@@ -93,6 +95,7 @@ def localize(
     range: Optional[float] = None,
     refine: Optional[Refine] = None,
     joint: Optional[Union[bool, str]] = None,
+    patch: bool = True,
     initial_triangles: Optional[int] = None,
     input: Optional[str] = None,
 ) -> Localization:
@@ -103,7 +106,8 @@ def localize(
     ``ranges``: per-node communication ranges (n values), when known.
     ``refine``: "global" (default; True), "local" or "none" (False), as the
     CLI's ``--refine``; ``joint``: "kept" (default), "every" (True) or "off"
-    (False), as its ``--joint``; ``initial_triangles``
+    (False), as its ``--joint``; ``patch``: False as its ``--no-patch``
+    (theorem 4 off); ``initial_triangles``
     as its ``--initial-triangles`` (at least 1; default 8; 1 is the
     paper's single triangle).
     """

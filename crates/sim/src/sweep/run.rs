@@ -60,6 +60,7 @@ pub fn run_task(
     let mut inst = Instance::generate(&point.config, seed)?;
     inst.refinement = spec.refinement;
     inst.joint = spec.joint;
+    inst.patch = spec.patch;
     inst.initial_triangles = spec.initial_triangles;
     Ok(combos(spec, methods)
         .iter()

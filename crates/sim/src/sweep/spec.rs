@@ -85,6 +85,9 @@ pub struct SweepSpec {
     pub refinement: Refinement,
     /// On which runs `afala` uses the joint criterion ([`crate::instance::Instance::joint`]).
     pub joint: afala_core::localizer::JointMode,
+    /// Whether `afala`'s joint runs decide stalled nodes through their
+    /// patch ([`crate::instance::Instance::patch`]).
+    pub patch: bool,
     /// `afala`'s initial triangles, at most ([`crate::instance::Instance::initial_triangles`]).
     pub initial_triangles: usize,
 }
@@ -125,6 +128,7 @@ impl SweepSpec {
                     triangles: vec![TriangleChoice::Random, TriangleChoice::Special],
                     refinement: Refinement::default(),
                     joint: afala_core::localizer::JointOptions::default().mode,
+                    patch: afala_core::localizer::JointOptions::default().patch,
                     initial_triangles: afala_core::localizer::LocalizerOptions::default()
                         .initial_triangles,
                 }
@@ -145,6 +149,7 @@ impl SweepSpec {
                     triangles: special,
                     refinement: Refinement::default(),
                     joint: afala_core::localizer::JointOptions::default().mode,
+                    patch: afala_core::localizer::JointOptions::default().patch,
                     initial_triangles: afala_core::localizer::LocalizerOptions::default()
                         .initial_triangles,
                 }
@@ -163,6 +168,7 @@ impl SweepSpec {
                     triangles: special,
                     refinement: Refinement::default(),
                     joint: afala_core::localizer::JointOptions::default().mode,
+                    patch: afala_core::localizer::JointOptions::default().patch,
                     initial_triangles: afala_core::localizer::LocalizerOptions::default()
                         .initial_triangles,
                 }
@@ -183,6 +189,7 @@ impl SweepSpec {
                     triangles: special,
                     refinement: Refinement::default(),
                     joint: afala_core::localizer::JointOptions::default().mode,
+                    patch: afala_core::localizer::JointOptions::default().patch,
                     initial_triangles: afala_core::localizer::LocalizerOptions::default().initial_triangles,
                 }
             }
