@@ -44,7 +44,7 @@ pub fn patch_check(data: &[u8]) {
         Measurement::Reading((d + eps * e).max(0.0))
     };
     let (o, p) = ([0.0, 0.0], [op, 0.0]);
-    let mut pair = |a: [f64; 2], b: [f64; 2], m: &mut dyn FnMut(f64) -> Measurement| {
+    let pair = |a: [f64; 2], b: [f64; 2], m: &mut dyn FnMut(f64) -> Measurement| {
         let d = dist(a, b);
         if d <= r {
             ThirdConstraint::Measured(m(d))
