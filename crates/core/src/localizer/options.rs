@@ -213,6 +213,12 @@ pub struct JointOptions {
     /// Patch checks per node over one run, at most (default 8; 4 loses 5
     /// points at r = 20, δ = 3).
     pub patch_checks_per_node: usize,
+    /// The least sine of the angle at i between o and p of a base the
+    /// patch places a node from (default 0.25): the side of a nearly
+    /// collinear or short base is certified all the same, but bilateration
+    /// from it puts the node far off (docs/accuracy.md, "The patch's
+    /// placements").
+    pub patch_min_sin: f64,
 }
 
 impl Default for JointOptions {
@@ -227,6 +233,7 @@ impl Default for JointOptions {
             patch: true,
             patch_members: 12,
             patch_checks_per_node: 8,
+            patch_min_sin: 0.25,
         }
     }
 }

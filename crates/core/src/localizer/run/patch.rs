@@ -5,6 +5,7 @@
 
 use super::{Found, Run, Via};
 use crate::criterion::{Criterion, Exact, Propagation};
+use crate::estimate::local_coordinates;
 use crate::localizer::screen::{Candidate, norm};
 use crate::network::NodeId;
 use crate::point::orient;
@@ -77,6 +78,15 @@ impl<C: Criterion> Run<'_, C> {
                     let Some(qh) = self.est(q) else { continue };
                     let oq_len = norm(qh[0] - oh[0], qh[1] - oh[1]);
                     if !(orient(oh, ph, qh).abs() > 1e-9 * base_len * oq_len) {
+                        continue;
+                    }
+                    // A base that places i badly: i nearly on line o–p, or the
+                    // base short against i's distances. The side would be
+                    // certified, but bilateration from such a base puts i far
+                    // off, and the nodes placed from it after it
+                    // (docs/accuracy.md, "The patch's placements").
+                    let (_, y) = local_coordinates(op, oi, pi);
+                    if !(op * y.abs() >= opts.joint.patch_min_sin * oi * pi) {
                         continue;
                     }
                     let third = JointUse::pair_constraint(net, |v| self.max_d1[v], q, i)
