@@ -63,6 +63,7 @@ impl NodeState {
 
 mod joint;
 mod patch;
+mod references;
 
 /// A decided reference, ready to be accepted.
 type Found = (Candidate, LocalConfig, Decision, Point, Via);

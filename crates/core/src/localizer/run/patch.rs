@@ -4,13 +4,12 @@
 //! (docs/coverage.md "The patch").
 
 use super::{Found, Run, Via};
+use crate::Decision;
 use crate::criterion::{Criterion, Exact, Propagation};
 use crate::estimate::local_coordinates;
-use crate::localizer::screen::{Candidate, norm};
+use crate::localizer::screen::Candidate;
 use crate::network::NodeId;
-use crate::point::orient;
-use crate::provenance::{JointUse, PatchUse};
-use crate::{Decision, ThirdConstraint};
+use crate::provenance::PatchUse;
 
 impl<C: Criterion> Run<'_, C> {
     /// One stalled node decided by the patch, if any: waiting nodes with
@@ -52,117 +51,79 @@ impl<C: Criterion> Run<'_, C> {
     fn decide_patch(&mut self, i: NodeId) -> Option<Found> {
         let opts = self.loc.options;
         let net = self.net;
-        let mut base: Vec<(NodeId, f64, u32)> = net
-            .neighbors(i)
-            .iter()
-            .filter_map(|&(j, d)| {
-                let step = self.nodes[j].step();
-                (step != 0).then_some((j, d, step))
-            })
-            .collect();
-        base.sort_unstable_by_key(|&(j, _, step)| (step, j));
-        base.truncate(opts.max_base_neighbors.max(2));
         let criterion = Propagation::default();
-        for a in 0..base.len() {
-            for b in a + 1..base.len() {
-                let ((o, oi, _), (p, pi, _)) = (base[a], base[b]);
-                let Some((op, oh, ph)) = self.usable_base(o, p) else {
-                    continue;
-                };
-                let base_len = norm(ph[0] - oh[0], ph[1] - oh[1]);
-                let common: Vec<(NodeId, f64, f64)> = net
-                    .common_neighbors(o, p)
-                    .filter(|&(v, _, _)| v != i && self.nodes[v].step() != 0)
-                    .collect();
-                for &(q, oq, pq) in &common {
-                    let Some(qh) = self.est(q) else { continue };
-                    let oq_len = norm(qh[0] - oh[0], qh[1] - oh[1]);
-                    if !(orient(oh, ph, qh).abs() > 1e-9 * base_len * oq_len) {
-                        continue;
-                    }
-                    // A base that places i badly: i nearly on line o–p, or the
-                    // base short against i's distances. The side would be
-                    // certified, but bilateration from such a base puts i far
-                    // off, and the nodes placed from it after it
-                    // (docs/accuracy.md, "The patch's placements").
-                    let (_, y) = local_coordinates(op, oi, pi);
-                    if !(op * y.abs() >= opts.joint.patch_min_sin * oi * pi) {
-                        continue;
-                    }
-                    let third = JointUse::pair_constraint(net, |v| self.max_d1[v], q, i)
-                        .filter(|t| !matches!(t, ThirdConstraint::RangeLower(d) if !(*d > 0.0)));
-                    let Some(third) = third else { continue };
-                    // Asked before (this run or another of the same
-                    // network): the same patch, the same verdict.
-                    let key = [i, o, p, q];
-                    if self
-                        .patch_verdicts
-                        .get(&key)
-                        .is_some_and(|v| !v.is_decided())
-                    {
-                        continue;
-                    }
-                    if self.nodes[i].patch_checks as usize >= opts.joint.patch_checks_per_node {
-                        return None;
-                    }
-                    self.nodes[i].patch_checks += 1;
-                    self.stats.patch_checks += 1;
-                    let cand = Candidate {
-                        score: 0.0,
-                        swapped: false,
-                        o,
-                        p,
-                        q,
-                        op,
-                        oq,
-                        pq,
-                        oi,
-                        pi,
-                        third: match third {
-                            ThirdConstraint::Measured(m) => ThirdConstraint::qi(m.estimate()),
-                            t => t,
-                        },
-                    };
-                    let Ok(cfg) = self.config(i, &cand) else {
-                        self.stats.errors += 1;
-                        continue;
-                    };
-                    let members = self.patch_members([o, p, q, i]);
-                    let patch =
-                        PatchUse::patch_with(net, |v| self.max_d1[v], [o, p, q], i, &members);
-                    let Some(patch) = patch else {
-                        self.stats.errors += 1;
-                        continue;
-                    };
-                    let verdict = match self.patch_verdicts.get(&key) {
-                        Some(&v) => v,
-                        None => {
-                            let Ok(v) = criterion.decide(&cfg, &patch) else {
-                                self.stats.errors += 1;
-                                continue;
-                            };
-                            self.patch_verdicts.insert(key, v);
-                            v
-                        }
-                    };
-                    if !verdict.is_decided() {
-                        continue;
-                    }
-                    let Some(z) = self.estimate(i, &cand, verdict) else {
-                        self.stats.errors += 1;
-                        continue;
-                    };
-                    let single = Exact::default().decide(&cfg).ok();
-                    let decision = Decision {
-                        verdict,
-                        same: single.and_then(|s| s.same),
-                        opposite: single.and_then(|s| s.opposite),
-                    };
-                    self.stats.patch_decided += 1;
-                    let used = PatchUse { members, patch };
-                    return Some((cand, cfg, decision, z, Via::Patch(used)));
-                }
+        for reference in self.references(i) {
+            let cand = reference.cand;
+            let Candidate {
+                o,
+                p,
+                q,
+                op,
+                oi,
+                pi,
+                ..
+            } = cand;
+            // A base that places i badly: i nearly on line o–p, or the
+            // base short against i's distances. The side would be
+            // certified, but bilateration from such a base puts i far
+            // off, and the nodes placed from it after it
+            // (docs/accuracy.md, "The patch's placements").
+            let (_, y) = local_coordinates(op, oi, pi);
+            if !(op * y.abs() >= opts.joint.patch_min_sin * oi * pi) {
+                continue;
             }
+            // Asked before (this run or another of the same
+            // network): the same patch, the same verdict.
+            let key = [i, o, p, q];
+            if self
+                .patch_verdicts
+                .get(&key)
+                .is_some_and(|v| !v.is_decided())
+            {
+                continue;
+            }
+            if self.nodes[i].patch_checks as usize >= opts.joint.patch_checks_per_node {
+                return None;
+            }
+            self.nodes[i].patch_checks += 1;
+            self.stats.patch_checks += 1;
+            let Ok(cfg) = self.config(i, &cand) else {
+                self.stats.errors += 1;
+                continue;
+            };
+            let members = self.patch_members([o, p, q, i]);
+            let patch = PatchUse::patch_with(net, |v| self.max_d1[v], [o, p, q], i, &members);
+            let Some(patch) = patch else {
+                self.stats.errors += 1;
+                continue;
+            };
+            let verdict = match self.patch_verdicts.get(&key) {
+                Some(&v) => v,
+                None => {
+                    let Ok(v) = criterion.decide(&cfg, &patch) else {
+                        self.stats.errors += 1;
+                        continue;
+                    };
+                    self.patch_verdicts.insert(key, v);
+                    v
+                }
+            };
+            if !verdict.is_decided() {
+                continue;
+            }
+            let Some(z) = self.estimate(i, &cand, verdict) else {
+                self.stats.errors += 1;
+                continue;
+            };
+            let single = Exact::default().decide(&cfg).ok();
+            let decision = Decision {
+                verdict,
+                same: single.and_then(|s| s.same),
+                opposite: single.and_then(|s| s.opposite),
+            };
+            self.stats.patch_decided += 1;
+            let used = PatchUse { members, patch };
+            return Some((cand, cfg, decision, z, Via::Patch(used)));
         }
         None
     }
