@@ -35,7 +35,8 @@
 //! `default slice-3+budget-1024 joint+noaudit`. `AFALA_PANELS=20,30`
 //! restricts the run to the panels r = 20 and r = 30, `AFALA_DELTAS=1,2` to those δ; `AFALA_SEED=S` takes
 //! the instances of sweep seed S (default 1, the sweep's); `AFALA_WORST=1`
-//! names the seed of each point's worst network on stderr. Results:
+//! names the seed of each point's worst network on stderr; `AFALA_FIGURE=5`
+//! runs Fig. 5's instances instead (`AFALA_PANELS` then names n). Results:
 //! docs/coverage.md.
 
 use std::time::Instant;
@@ -148,11 +149,18 @@ fn main() {
         vec!["default"]
     };
     let variants: Vec<_> = names.iter().map(|n| variant(n)).collect();
-    let mut spec = SweepSpec::paper(Figure::Fig6);
+    let figure = match std::env::var("AFALA_FIGURE").as_deref() {
+        Ok("5") => Figure::Fig5,
+        _ => Figure::Fig6,
+    };
+    let mut spec = SweepSpec::paper(figure);
     if let Ok(panels) = std::env::var("AFALA_PANELS") {
         let keep: Vec<String> = panels
             .split(',')
-            .map(|r| format!("r = {}", r.trim()))
+            .map(|r| match figure {
+                Figure::Fig5 => format!("n = {}", r.trim()),
+                _ => format!("r = {}", r.trim()),
+            })
             .collect();
         spec.points.retain(|p| keep.contains(&p.panel));
     }
