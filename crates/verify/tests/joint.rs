@@ -4,7 +4,8 @@
 //! [`TrueNetwork::with_edge_bounds`]), `afala` with
 //! [`JointOptions::mode`] flips no node, every recorded verdict is the
 //! truth, no decision is `Inconsistent`, and every joint decision
-//! (theorem 3) re-checks and reads only the network's measurements.
+//! (theorem 3) and every patch decision (theorem 4) re-checks and reads
+//! only the network's measurements.
 //! Sparse networks (mean degree 5–9), where the single tests leave nodes
 //! ambiguous, so the joint test runs; the totals show it decided nodes.
 
@@ -63,9 +64,9 @@ fn params() -> impl Strategy<Value = NetParams> {
 }
 
 /// Localizes `net` with joint on every run and a large budget (the
-/// default, the kept run only, is the soundness suite's); the number of
-/// theorem-3 decisions.
-fn check(tn: &TrueNetwork, net: &Network) -> Result<usize, TestCaseError> {
+/// default, the kept run only, is the soundness suite's), the patch on
+/// stalled nodes with it; the numbers of theorem-3 and theorem-4 decisions.
+fn check(tn: &TrueNetwork, net: &Network) -> Result<[usize; 2], TestCaseError> {
     let options = LocalizerOptions {
         joint: JointOptions {
             mode: JointMode::Every,
@@ -80,11 +81,11 @@ fn check(tn: &TrueNetwork, net: &Network) -> Result<usize, TestCaseError> {
         range: Some(tn.params.radius),
     };
     let Ok(loc) = Localizer::new(options).localize(net, initial) else {
-        return Ok(0);
+        return Ok([0, 0]);
     };
     let by = judge(&tn.positions, net, &loc, true)
         .map_err(|e| TestCaseError::fail(format!("{e} in {:?}", tn.params)))?;
-    Ok(by.three)
+    Ok([by.three, by.four])
 }
 
 #[test]
@@ -95,6 +96,7 @@ fn joint_never_flips() {
         ..ProptestConfig::default()
     });
     let joint = std::sync::atomic::AtomicUsize::new(0);
+    let patch = std::sync::atomic::AtomicUsize::new(0);
     let result = runner.run(&params(), |p| {
         let tn = p
             .generate()
@@ -104,11 +106,14 @@ fn joint_never_flips() {
             .with_edge_bounds(p.seed ^ 0x9e37, 0.25, 2.0 * p.eps)
             .map_err(|e| TestCaseError::fail(e.to_string()))?;
         let per_edge = check(&tn, &bounded)?;
-        joint.fetch_add(plain + per_edge, std::sync::atomic::Ordering::Relaxed);
+        joint.fetch_add(plain[0] + per_edge[0], std::sync::atomic::Ordering::Relaxed);
+        patch.fetch_add(plain[1] + per_edge[1], std::sync::atomic::Ordering::Relaxed);
         Ok(())
     });
-    let joint = joint.into_inner();
-    eprintln!("joint_never_flips: {joint} nodes decided by theorem 3");
+    let (joint, patch) = (joint.into_inner(), patch.into_inner());
+    eprintln!(
+        "joint_never_flips: {joint} nodes decided by theorem 3, {patch} by theorem 4 (the patch)"
+    );
     if let Err(e) = result {
         panic!("{e}");
     }
