@@ -6,6 +6,9 @@
 #[path = "../../crates/verify/src/harness.rs"]
 #[allow(dead_code)]
 mod harness;
+#[path = "../../crates/verify/src/joint_harness.rs"]
+#[allow(dead_code)]
+mod joint_harness;
 #[path = "../../crates/verify/src/patch_harness.rs"]
 #[allow(dead_code)]
 mod patch_harness;

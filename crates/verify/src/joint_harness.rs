@@ -77,33 +77,94 @@ impl TrueJoint<'_> {
     }
 }
 
-/// See the module docs.
-pub fn joint_check(data: &[u8]) {
-    let mut f = Floats::new(data);
-    // Values of the plausible kind are in [0, 64): map them to the frame.
-    let coord = |f: &mut Floats| f.next_f64() - 32.0;
-    let eps = f.next_f64() / 16.0;
-    let r = 5.0 + f.next_f64();
-    let op = f.next_f64();
-    let q = [coord(&mut f), coord(&mut f).abs()];
-    let i = [coord(&mut f), coord(&mut f)];
-    let count = (f.next_f64().abs() as usize) % 5;
-    let ws: Vec<[f64; 2]> = (0..count).map(|_| [coord(&mut f), coord(&mut f)]).collect();
-    let errs: Vec<f64> = (0..32).map(|_| f.next_f64() / 32.0 - 1.0).collect();
-    let mut k = 0;
-    let mut m = |d: f64| {
-        // A non-finite error share (raw bytes) counts as 0: the reading
-        // must stay within its band of the truth, or the truth is no
-        // longer a witness (fuzz finding 8: NaN made a reading 0).
-        let e = errs.get(k).copied().unwrap_or(0.0);
+/// A true problem read from fuzz bytes: ε, the range r, d_op, q (above
+/// line o–p), i, up to four further nodes, and the errors' shares of ε
+/// (the layout `joint_check` and `patch_check` share).
+pub struct FuzzTruth {
+    /// The error bound.
+    pub eps: f64,
+    /// Pairs within it are measured.
+    pub r: f64,
+    /// The true d_op.
+    pub op: f64,
+    /// q's true position.
+    pub q: [f64; 2],
+    /// i's true position.
+    pub i: [f64; 2],
+    /// The further nodes' true positions.
+    pub ws: Vec<[f64; 2]>,
+    errs: Vec<f64>,
+    next: usize,
+}
+
+impl FuzzTruth {
+    /// Reads the problem from `data` (missing bytes read as the
+    /// harness's defaults).
+    pub fn read(data: &[u8]) -> Self {
+        let mut f = Floats::new(data);
+        // Values of the plausible kind are in [0, 64): map them to the frame.
+        let coord = |f: &mut Floats| f.next_f64() - 32.0;
+        let eps = f.next_f64() / 16.0;
+        let r = 5.0 + f.next_f64();
+        let op = f.next_f64();
+        let q = [coord(&mut f), coord(&mut f).abs()];
+        let i = [coord(&mut f), coord(&mut f)];
+        let count = (f.next_f64().abs() as usize) % 5;
+        let ws = (0..count).map(|_| [coord(&mut f), coord(&mut f)]).collect();
+        let errs = (0..48).map(|_| f.next_f64() / 32.0 - 1.0).collect();
+        Self {
+            eps,
+            r,
+            op,
+            q,
+            i,
+            ws,
+            errs,
+            next: 0,
+        }
+    }
+
+    /// The next reading of the true distance `d`, within ±ε of it. A
+    /// non-finite error share (raw bytes) counts as 0: the reading must
+    /// stay within its band of the truth, or the truth is no longer a
+    /// witness (fuzz finding 8: NaN made a reading 0).
+    pub fn reading(&mut self, d: f64) -> Measurement {
+        let e = self.errs.get(self.next).copied().unwrap_or(0.0);
         let e = if e.is_finite() {
             e.clamp(-1.0, 1.0)
         } else {
             0.0
         };
-        k += 1;
-        Measurement::Reading((d + eps * e).max(0.0))
-    };
+        self.next += 1;
+        Measurement::Reading((d + self.eps * e).max(0.0))
+    }
+
+    /// Whether the truth defines i's side clearly (a point on line o–p or
+    /// o = p has both sides) and the values are of plausible size.
+    pub fn plausible(&self) -> bool {
+        let finite_ws = self.ws.iter().flatten().all(|v| v.is_finite());
+        self.eps.is_finite()
+            && finite_ws
+            && self.op > 2.0 * self.eps
+            && self.q[1] > 1e-6
+            && self.i[1].abs() > 1e-6
+    }
+
+    /// The verdict that would contradict the truth.
+    pub fn wrong(&self) -> Verdict {
+        if self.i[1] > 0.0 {
+            Verdict::Opposite
+        } else {
+            Verdict::Same
+        }
+    }
+}
+
+/// See the module docs.
+pub fn joint_check(data: &[u8]) {
+    let mut t = FuzzTruth::read(data);
+    let (eps, r, op, q, i, ws) = (t.eps, t.r, t.op, t.q, t.i, t.ws.clone());
+    let mut m = |d: f64| t.reading(d);
     let truth = TrueJoint {
         op,
         q,
@@ -118,17 +179,8 @@ pub fn joint_check(data: &[u8]) {
     let Ok(d) = Joint::default().decide(&cfg, &neighbors) else {
         return;
     };
-    // Truth only where it defines a side clearly (a point on line o–p or
-    // o = p has both sides) and the values are of plausible size.
-    let finite_ws = ws.iter().flatten().all(|v| v.is_finite());
-    let plausible =
-        eps.is_finite() && finite_ws && op > 2.0 * eps && q[1] > 1e-6 && i[1].abs() > 1e-6;
-    if plausible {
-        let wrong = if i[1] > 0.0 {
-            Verdict::Opposite
-        } else {
-            Verdict::Same
-        };
+    if t.plausible() {
+        let wrong = t.wrong();
         assert_ne!(d.verdict, wrong, "{cfg:?} {neighbors:?}");
         assert_ne!(d.verdict, Verdict::Inconsistent, "{cfg:?} {neighbors:?}");
     }

@@ -12,7 +12,7 @@
 use afala_core::criterion::{Patch, PatchLink, PatchNode, Propagation};
 use afala_core::{LocalConfig, Measurement, ThirdConstraint, Verdict};
 
-use crate::harness::Floats;
+use crate::joint_harness::FuzzTruth;
 
 fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     (a[0] - b[0]).hypot(a[1] - b[1])
@@ -20,29 +20,9 @@ fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
 
 /// See the module docs.
 pub fn patch_check(data: &[u8]) {
-    let mut f = Floats::new(data);
-    let coord = |f: &mut Floats| f.next_f64() - 32.0;
-    let eps = f.next_f64() / 16.0;
-    let r = 5.0 + f.next_f64();
-    let op = f.next_f64();
-    let q = [coord(&mut f), coord(&mut f).abs()];
-    let i = [coord(&mut f), coord(&mut f)];
-    let count = (f.next_f64().abs() as usize) % 5;
-    let ws: Vec<[f64; 2]> = (0..count).map(|_| [coord(&mut f), coord(&mut f)]).collect();
-    let errs: Vec<f64> = (0..48).map(|_| f.next_f64() / 32.0 - 1.0).collect();
-    let mut k = 0;
-    let mut m = |d: f64| {
-        // A non-finite error share counts as 0 (the reading must stay
-        // within its band of the truth).
-        let e = errs.get(k).copied().unwrap_or(0.0);
-        let e = if e.is_finite() {
-            e.clamp(-1.0, 1.0)
-        } else {
-            0.0
-        };
-        k += 1;
-        Measurement::Reading((d + eps * e).max(0.0))
-    };
+    let mut t = FuzzTruth::read(data);
+    let (eps, r, op, q, i, ws) = (t.eps, t.r, t.op, t.q, t.i, t.ws.clone());
+    let mut m = |d: f64| t.reading(d);
     let (o, p) = ([0.0, 0.0], [op, 0.0]);
     let pair = |a: [f64; 2], b: [f64; 2], m: &mut dyn FnMut(f64) -> Measurement| {
         let d = dist(a, b);
@@ -82,15 +62,8 @@ pub fn patch_check(data: &[u8]) {
     let Ok(verdict) = Propagation::default().decide(&cfg, &patch) else {
         return;
     };
-    let finite_ws = ws.iter().flatten().all(|v| v.is_finite());
-    let plausible =
-        eps.is_finite() && finite_ws && op > 2.0 * eps && q[1] > 1e-6 && i[1].abs() > 1e-6;
-    if plausible {
-        let wrong = if i[1] > 0.0 {
-            Verdict::Opposite
-        } else {
-            Verdict::Same
-        };
+    if t.plausible() {
+        let wrong = t.wrong();
         assert_ne!(verdict, wrong, "{cfg:?} {patch:?}");
         assert_ne!(verdict, Verdict::Inconsistent, "{cfg:?} {patch:?}");
     }

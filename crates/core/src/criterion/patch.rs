@@ -343,33 +343,22 @@ fn halves(
     node: PatchNode,
     s: Band,
 ) -> Result<Pieces, ConfigError> {
-    let exact = Exact::with_tolerance(tolerance);
-    let upper = match (node.o, node.p) {
-        (Some(o), Some(p)) => exact.region_on(cfg, o, p, s)?,
-        (Some(o), None) => {
-            let b = cfg.band(o)?;
-            // The triangle inequality through the other end, rounded up.
-            let far = Band::between(0.0, (b.outer() + s.outer()).next_up())?;
-            Region::new(
-                &Ring::with_band([0.0, 0.0], b)?,
-                &SweptRing::over(s, far),
-                Side::Upper,
-                tolerance,
-            )?
-        }
-        (None, Some(p)) => {
-            let b = cfg.band(p)?;
-            // The triangle inequality through the other end, rounded up.
-            let far = Band::between(0.0, (b.outer() + s.outer()).next_up())?;
-            Region::new(
-                &Ring::with_band([0.0, 0.0], far)?,
-                &SweptRing::over(s, b),
-                Side::Upper,
-                tolerance,
-            )?
-        }
+    // A missing distance is at most the other plus |o − p| (the triangle
+    // inequality through the other end, rounded up).
+    let far = |b: Band| Band::between(0.0, (b.outer() + s.outer()).next_up());
+    let (bo, bp) = match (node.o, node.p) {
+        (Some(o), Some(p)) => (cfg.band(o)?, cfg.band(p)?),
+        (Some(o), None) => (cfg.band(o)?, far(cfg.band(o)?)?),
+        (None, Some(p)) => (far(cfg.band(p)?)?, cfg.band(p)?),
         (None, None) => return Ok(Vec::new()),
     };
+    // What `Exact::region_on` builds when both are measured.
+    let upper = Region::new(
+        &Ring::with_band([0.0, 0.0], bo)?,
+        &SweptRing::over(s, bp),
+        Side::Upper,
+        tolerance,
+    )?;
     let lower = upper.mirrored();
     Ok([upper, lower]
         .into_iter()
