@@ -206,6 +206,8 @@ impl JointUse {
 
     /// What is known of the pair a–b: its measurement, or the bound D of
     /// an absent link ([`range_lower`]); `None` when neither is available.
+    /// A D below 0 (a node whose longest link is shorter than its error
+    /// bound) says nothing, and is given as the always-true "at least 0".
     ///
     /// ```
     /// use afala_core::network::{Edge, Network};
@@ -218,6 +220,8 @@ impl JointUse {
     /// let absent = JointUse::pair_constraint(&net, |_| Some(3.9), 0, 2);
     /// assert_eq!(absent, Some(ThirdConstraint::RangeLower(3.9)));
     /// assert_eq!(JointUse::pair_constraint(&net, |_| None, 0, 2), None);
+    /// let vacuous = JointUse::pair_constraint(&net, |_| Some(-0.1), 0, 2);
+    /// assert_eq!(vacuous, Some(ThirdConstraint::RangeLower(0.0)));
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn pair_constraint(
@@ -228,10 +232,9 @@ impl JointUse {
     ) -> Option<ThirdConstraint> {
         Some(match net.measurement(a, b) {
             Some(m) => ThirdConstraint::Measured(m),
-            None => ThirdConstraint::RangeLower(range_lower(
-                (net.range(a), net.range(b)),
-                (max_lower(a), max_lower(b)),
-            )?),
+            None => ThirdConstraint::RangeLower(
+                range_lower((net.range(a), net.range(b)), (max_lower(a), max_lower(b)))?.max(0.0),
+            ),
         })
     }
 
