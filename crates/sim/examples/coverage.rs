@@ -21,7 +21,7 @@
 //! per node), `jw-N` (N joint neighbours per reference), `jlocal` (joint
 //! neighbours localized ones only), `jnohalf` (no joint neighbour
 //! linked to one of o and p only), `jnochain` (the joint criterion
-//! without its chain of cuts, [`JointOptions::chain`](afala_core::localizer::JointOptions::chain)); `nopatch` (no propagation on stalled nodes), `pmembers-N` (N patch members), `pbudget-N` (N patch checks per node), `psin-N` (bases of sine at least N/100) ([`JointOptions::patch`](afala_core::localizer::JointOptions::patch)); `tri-N` (up to N
+//! without its chain of cuts, [`JointOptions::chain`](afala_core::localizer::JointOptions::chain)); `nopatch` (no propagation on stalled nodes), `pmembers-N` (N patch members), `phops-N` (N tiers of members measured to neither base end), `pnohalfq` (no q measured to one base end only), `pbudget-N` (N patch checks per node), `psin-N` (bases of sine at least N/100) ([`JointOptions::patch`](afala_core::localizer::JointOptions::patch)); `tri-N` (up to N
 //! initial triangles, [`LocalizerOptions::initial_triangles`]); `iw-W`
 //! (the bounded last solve's weight W, 0: none,
 //! [`GlobalOptions::interval_weight`](afala_core::solve::global::GlobalOptions::interval_weight)); the estimation:
@@ -85,6 +85,8 @@ fn variant(name: &str) -> (Exact, LocalizerOptions) {
             "jnochain" => o.joint.chain = false,
             "nopatch" => o.joint.patch = false,
             "pmembers" => o.joint.patch_members = count(),
+            "phops" => o.joint.patch_hops = count(),
+            "pnohalfq" => o.joint.patch_half_linked_q = false,
             "pbudget" => o.joint.patch_checks_per_node = count(),
             "psin" => o.joint.patch_min_sin = count() as f64 / 100.0,
             "jnohalf" => o.joint.half_linked_neighbors = false,

@@ -207,9 +207,18 @@ pub struct JointOptions {
     /// references ([`Propagation`](crate::criterion::Propagation),
     /// theorem 4). Default true (docs/coverage.md, "The patch").
     pub patch: bool,
-    /// Patch members besides q and i, at most (default 12; more are
-    /// rarely available and 8 decides less).
+    /// Patch members besides q and i, at most (default 16: with the
+    /// further tiers of [`JointOptions::patch_hops`] 12 decides less,
+    /// docs/coverage.md "Members beyond the base").
     pub patch_members: usize,
+    /// Tiers of patch members measured to neither base end (default 2:
+    /// those linked to i or q, then those linked to two members;
+    /// docs/coverage.md, "Members beyond the base").
+    pub patch_hops: usize,
+    /// Whether the patch also takes references whose q is measured to one
+    /// base end only, the distance to the other implied (default true;
+    /// docs/coverage.md, "Members beyond the base").
+    pub patch_half_linked_q: bool,
     /// Patch checks per node over one run, at most (default 8; 4 loses 5
     /// points at r = 20, δ = 3).
     pub patch_checks_per_node: usize,
@@ -231,7 +240,9 @@ impl Default for JointOptions {
             half_linked_neighbors: true,
             chain: true,
             patch: true,
-            patch_members: 12,
+            patch_members: 16,
+            patch_hops: 2,
+            patch_half_linked_q: true,
             patch_checks_per_node: 8,
             patch_min_sin: 0.25,
         }

@@ -425,26 +425,32 @@ impl<'a, C: Criterion> Run<'a, C> {
         i: NodeId,
         cand: &Candidate,
     ) -> Result<LocalConfig, crate::ConfigError> {
-        if !self.net.has_edge_bounds() {
+        self.config_implied(i, cand, None)
+    }
+
+    /// [`Run::config`], with o–q and p–q given (`implied`: a q measured to
+    /// one base end only, the other's interval implied).
+    pub(super) fn config_implied(
+        &self,
+        i: NodeId,
+        cand: &Candidate,
+        implied: Option<[Measurement; 2]>,
+    ) -> Result<LocalConfig, crate::ConfigError> {
+        if !self.net.has_edge_bounds() && implied.is_none() {
             return LocalConfig::new(
                 self.eps, cand.op, cand.oq, cand.pq, cand.oi, cand.pi, cand.third,
             );
         }
         let (o, p, q) = (cand.o, cand.p, cand.q);
         let m = |a, b, d: f64| self.net.measurement(a, b).unwrap_or(d.into());
+        let [oq, pq] = implied.unwrap_or([m(o, q, cand.oq), m(p, q, cand.pq)]);
         let third = match cand.third {
             ThirdConstraint::Measured(d) => ThirdConstraint::Measured(m(q, i, d.estimate())),
             t @ ThirdConstraint::RangeLower(_) => t,
         };
         LocalConfig::from_measurements(
             Some(self.eps),
-            [
-                m(o, p, cand.op),
-                m(o, q, cand.oq),
-                m(p, q, cand.pq),
-                m(o, i, cand.oi),
-                m(p, i, cand.pi),
-            ],
+            [m(o, p, cand.op), oq, pq, m(o, i, cand.oi), m(p, i, cand.pi)],
             third,
         )
     }

@@ -291,6 +291,49 @@ impl JointUse {
         }
         (lo <= hi && hi.is_finite()).then_some(Measurement::Interval([lo, hi]))
     }
+
+    /// The interval of |a − w| that the measurements imply when a–w is not
+    /// measured, through every node u measured to both (the triangle
+    /// inequality, as in [`JointUse::implied_band`], the tightest ends over
+    /// all u), and at least D_aw. `None` when a–w is measured, no u is
+    /// measured to both, the interval is empty, or a node is not in `net`.
+    ///
+    /// ```
+    /// use afala_core::network::{Edge, Network};
+    /// use afala_core::provenance::JointUse;
+    /// use afala_core::Measurement;
+    /// // 0 and 3 are not linked; 1 and 2 are linked to both.
+    /// let e = |a, b, distance| Edge { a, b, distance };
+    /// let net = Network::new(4, 0.1, &[e(0, 1, 4.0), e(1, 3, 5.0), e(0, 2, 6.0), e(2, 3, 3.0)])?;
+    /// let band = JointUse::implied_through_any(&net, |_| None, 0, 3).unwrap();
+    /// let Measurement::Interval([lo, hi]) = band else { panic!() };
+    /// // Through 1: [0.8, 9.2]; through 2: [2.8, 9.2].
+    /// assert!((lo - 2.8).abs() < 1e-9 && (hi - 9.2).abs() < 1e-9);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn implied_through_any(
+        net: &Network,
+        max_lower: impl Fn(NodeId) -> Option<f64>,
+        a: NodeId,
+        w: NodeId,
+    ) -> Option<Measurement> {
+        if a >= net.len() || w >= net.len() || a == w || net.distance(a, w).is_some() {
+            return None;
+        }
+        let band = |x: NodeId, y: NodeId| link_band(net, x, y).map(|m| (m.inner(), m.outer()));
+        let (mut lo, mut hi) = (0.0_f64, f64::INFINITY);
+        for (u, _, _) in net.common_neighbors(a, w) {
+            let (Some(au), Some(uw)) = (band(a, u), band(u, w)) else {
+                continue;
+            };
+            lo = lo.max((uw.0 - au.1).max(au.0 - uw.1).next_down());
+            hi = hi.min((au.1 + uw.1).next_up());
+        }
+        if let Some(d) = range_lower((net.range(a), net.range(w)), (max_lower(a), max_lower(w))) {
+            lo = lo.max(d);
+        }
+        (lo <= hi && hi.is_finite()).then_some(Measurement::Interval([lo, hi]))
+    }
 }
 
 impl Provenance {
@@ -336,7 +379,9 @@ impl Provenance {
     /// The configuration node `i` with reference `reference` gets from the
     /// measured data of `net`: the five measured distances, and d̂_qi
     /// (Theorem 2) or Theorem 1's bound ([`range_lower`]: min(r_q, r_i) with
-    /// known ranges, else D_qi of the bi-boundary model). `None`
+    /// known ranges, else D_qi of the bi-boundary model); when q is
+    /// measured to one base end only, its distance to the other is the
+    /// interval [`JointUse::implied_through_any`] gives. `None`
     /// when a needed edge is missing, D_qi is unavailable, or the values do
     /// not form a valid [`LocalConfig`].
     pub fn config_from_network(
@@ -356,12 +401,21 @@ impl Provenance {
                 (bb.max_lower(q), bb.max_lower(i)),
             )?),
         };
+        // A q measured to one base end only (the patch's references): the
+        // other distance is the interval the measurements imply.
+        let implied = |a| JointUse::implied_through_any(net, |v| bb.max_lower(v), a, q);
+        let (oq, pq) = match (net.measurement(o, q), net.measurement(p, q)) {
+            (Some(oq), Some(pq)) => (oq, pq),
+            (Some(oq), None) => (oq, implied(p)?),
+            (None, Some(pq)) => (implied(o)?, pq),
+            (None, None) => return None,
+        };
         LocalConfig::from_measurements(
             Some(net.eps()),
             [
                 net.measurement(o, p)?,
-                net.measurement(o, q)?,
-                net.measurement(p, q)?,
+                oq,
+                pq,
                 net.measurement(o, i)?,
                 net.measurement(p, i)?,
             ],

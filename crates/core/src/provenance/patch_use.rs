@@ -36,11 +36,13 @@ impl PatchUse {
     /// The patch of `i` for `reference` with the given members, L (the
     /// largest lower end of a node's links) from `max_lower`: each
     /// member's measurements to o and p, the missing one implied
-    /// ([`JointUse::implied_band`]) when it can be; every pair among q,
-    /// i and the members but q–i, with its measurement or a positive bound
-    /// D of an absent link, the pairs with neither left out. `None` when a
-    /// node is not in `net`, is o, p, q or i, repeats, or is measured to
-    /// neither o nor p.
+    /// ([`JointUse::implied_band`]) when it can be, and both implied
+    /// through common neighbours ([`JointUse::implied_through_any`]) for a
+    /// member measured to neither; every pair among q, i and the members
+    /// but q–i, with its measurement or a positive bound D of an absent
+    /// link, the pairs with neither left out. `None` when a node is not in
+    /// `net`, is o, p, q or i, or repeats, or when a member measured to
+    /// neither o nor p has no implied interval to one of them.
     ///
     /// ```
     /// use afala_core::network::{Edge, Network};
@@ -55,6 +57,12 @@ impl PatchUse {
     /// // w–i is measured; w–q is not, and without L there is no bound for it.
     /// assert_eq!(patch.links.len(), 1);
     /// assert!(PatchUse::patch_with(&net, |_| None, [0, 1, 2], 3, &[2]).is_none());
+    /// // 5 is linked to i and w only: its distances to o and p are implied
+    /// // through them, to p only through i (the one measured to both).
+    /// let edges = [&edges[..], &[e(3, 5, 4.0), e(4, 5, 2.0)]].concat();
+    /// let net = Network::new(6, 0.1, &edges)?;
+    /// let patch = PatchUse::patch_with(&net, |_| None, [0, 1, 2], 3, &[4, 5]).unwrap();
+    /// assert!(patch.nodes[1].o.is_some() && patch.nodes[1].p.is_some());
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn patch_with(
@@ -76,7 +84,10 @@ impl PatchUse {
         let mut patch = Patch::default();
         for &v in members {
             let node = match (net.measurement(o, v), net.measurement(p, v)) {
-                (None, None) => return None,
+                (None, None) => PatchNode {
+                    o: Some(JointUse::implied_through_any(net, &max_lower, o, v)?),
+                    p: Some(JointUse::implied_through_any(net, &max_lower, p, v)?),
+                },
                 (Some(a), None) => PatchNode {
                     o: Some(a),
                     p: JointUse::implied_band(net, &max_lower, [p, o, q], v),

@@ -28,7 +28,7 @@ impl<C: Criterion> Run<'_, C> {
         // Every w the criterion may use for the current base.
         let mut candidates: Vec<NodeId> = Vec::new();
         let mut current: Option<(NodeId, NodeId)> = None;
-        for reference in self.references(i) {
+        for reference in self.references(i, false) {
             let Candidate { o, p, q, .. } = reference.cand;
             let newest = reference.newest;
             if current != Some((o, p)) {

@@ -9,7 +9,7 @@ use crate::criterion::{Criterion, Exact, Propagation};
 use crate::estimate::local_coordinates;
 use crate::localizer::screen::Candidate;
 use crate::network::NodeId;
-use crate::provenance::PatchUse;
+use crate::provenance::{JointUse, PatchUse};
 
 impl<C: Criterion> Run<'_, C> {
     /// One stalled node decided by the patch, if any: waiting nodes with
@@ -52,7 +52,7 @@ impl<C: Criterion> Run<'_, C> {
         let opts = self.loc.options;
         let net = self.net;
         let criterion = Propagation::default();
-        for reference in self.references(i) {
+        for reference in self.references(i, opts.joint.patch_half_linked_q) {
             let cand = reference.cand;
             let Candidate {
                 o,
@@ -87,7 +87,7 @@ impl<C: Criterion> Run<'_, C> {
             }
             self.nodes[i].patch_checks += 1;
             self.stats.patch_checks += 1;
-            let Ok(cfg) = self.config(i, &cand) else {
+            let Ok(cfg) = self.config_implied(i, &cand, reference.implied) else {
                 self.stats.errors += 1;
                 continue;
             };
@@ -128,14 +128,20 @@ impl<C: Criterion> Run<'_, C> {
         None
     }
 
-    /// The members of a reference's patch: the nodes measured to o or p
-    /// and to i, q or both base ends (localized or waiting: the criterion
-    /// reads measurements only), those linked to i first, then those
-    /// linked to both base ends, then to q; at most
-    /// [`JointOptions::patch_members`](crate::localizer::JointOptions::patch_members).
+    /// The members of a reference's patch, in tiers, at most
+    /// [`JointOptions::patch_members`](crate::localizer::JointOptions::patch_members)
+    /// (localized or waiting: the criterion reads measurements only):
+    /// first the nodes measured to o or p and to i, q or both base ends
+    /// (those linked to i first, then to both base ends, then to q); then,
+    /// for each of [`JointOptions::patch_hops`](crate::localizer::JointOptions::patch_hops),
+    /// nodes measured to neither base end whose distances to both the
+    /// measurements bound ([`JointUse::implied_through_any`]): in the first
+    /// hop those linked to i or q, in later ones those linked to two
+    /// members already chosen (i first, then q, then the most links).
     fn patch_members(&self, [o, p, q, i]: [NodeId; 4]) -> Vec<NodeId> {
         let net = self.net;
         let linked = |a: NodeId, b: NodeId| net.distance(a, b).is_some();
+        let cap = self.loc.options.joint.patch_members;
         let mut near: Vec<NodeId> = net
             .neighbors(o)
             .iter()
@@ -146,6 +152,21 @@ impl<C: Criterion> Run<'_, C> {
             .collect();
         near.sort_unstable();
         near.dedup();
+        if self.loc.options.joint.patch_hops > 0 {
+            // Measured to one base end and to two of these.
+            let ends: Vec<NodeId> = [q, i].into_iter().chain(near.iter().copied()).collect();
+            let mut more: Vec<NodeId> = net
+                .neighbors(o)
+                .iter()
+                .chain(net.neighbors(p))
+                .map(|&(v, _)| v)
+                .filter(|&v| ![o, p].contains(&v) && !ends.contains(&v))
+                .filter(|&v| ends.iter().filter(|&&u| linked(u, v)).count() >= 2)
+                .collect();
+            near.append(&mut more);
+            near.sort_unstable();
+            near.dedup();
+        }
         near.sort_by_key(|&v| {
             (
                 !linked(v, i),
@@ -154,7 +175,44 @@ impl<C: Criterion> Run<'_, C> {
                 v,
             )
         });
-        near.truncate(self.loc.options.joint.patch_members);
+        near.truncate(cap);
+        let bounded = |v: NodeId| {
+            [o, p]
+                .into_iter()
+                .all(|a| JointUse::implied_through_any(net, |u| self.max_d1[u], a, v).is_some())
+        };
+        // Every tier is found before any is cut to the cap: a node of a
+        // later tier linked to i constrains it more than one of the first
+        // linked to q alone.
+        let mut pool: Vec<NodeId> = Vec::new();
+        for hop in 0..self.loc.options.joint.patch_hops {
+            let ends: Vec<NodeId> = [q, i]
+                .into_iter()
+                .chain(near.iter().copied())
+                .chain(pool.iter().copied())
+                .collect();
+            let sources: &[NodeId] = if hop == 0 { &[i, q] } else { &ends };
+            let mut tier: Vec<NodeId> = sources
+                .iter()
+                .flat_map(|&u| net.neighbors(u).iter().map(|&(v, _)| v))
+                .filter(|&v| ![o, p, q, i].contains(&v) && !linked(v, o) && !linked(v, p))
+                .filter(|v| !near.contains(v) && !pool.contains(v))
+                .filter(|&v| hop == 0 || ends.iter().filter(|&&u| linked(u, v)).count() >= 2)
+                .collect();
+            tier.sort_unstable();
+            tier.dedup();
+            tier.retain(|&v| bounded(v));
+            pool.append(&mut tier);
+        }
+        let ends: Vec<NodeId> = [q, i]
+            .into_iter()
+            .chain(near.iter().copied())
+            .chain(pool.iter().copied())
+            .collect();
+        let links = |v: NodeId| ends.iter().filter(|&&u| linked(u, v)).count();
+        pool.sort_by_key(|&v| (!linked(v, i), !linked(v, q), std::cmp::Reverse(links(v)), v));
+        pool.truncate(cap - near.len());
+        near.append(&mut pool);
         near
     }
 }
