@@ -915,3 +915,54 @@ fn patch_decisions_decide_stalled_nodes_and_keep_the_promise() {
         "{with_patch} nodes with the patch, {without} without"
     );
 }
+
+/// The patch's members measured to neither base end and its references
+/// with a q measured to one base end only: with them (the default) some
+/// theorem-4 decisions use each, the networks gain nodes, and every
+/// decision re-checks and matches the network (its implied intervals are
+/// derived again from the measurements).
+#[test]
+fn patch_members_beyond_the_base_decide_nodes_and_keep_the_promise() {
+    let (mut half_linked_q, mut beyond) = (0, 0);
+    let (with, without) = joint_option_on_and_off(
+        2.0,
+        |o, flag| {
+            o.patch_hops = if flag { 2 } else { 0 };
+            o.patch_half_linked_q = flag;
+        },
+        |net, all, off, _| {
+            for i in 0..net.len() {
+                let Some(p) = all.provenance(i).filter(|p| p.theorem == Theorem::Four) else {
+                    continue;
+                };
+                let [o, pp, q] = p.reference;
+                half_linked_q += usize::from(!(net.adjacent(o, q) && net.adjacent(pp, q)));
+                let used = p
+                    .patch
+                    .as_ref()
+                    .expect("a theorem-4 decision has its patch");
+                beyond += used
+                    .members
+                    .iter()
+                    .filter(|&&w| !net.adjacent(o, w) && !net.adjacent(pp, w))
+                    .count();
+            }
+            for i in 0..net.len() {
+                let Some(p) = off.provenance(i).filter(|p| p.theorem == Theorem::Four) else {
+                    continue;
+                };
+                let [o, pp, q] = p.reference;
+                assert!(net.adjacent(o, q) && net.adjacent(pp, q), "node {i}: {p:?}");
+            }
+        },
+    );
+    assert!(
+        half_linked_q > 0,
+        "no decision with a half-linked q ({beyond} members beyond, {with} vs {without} nodes)"
+    );
+    assert!(beyond > 0, "no member measured to neither base end");
+    assert!(
+        with > without,
+        "{with} nodes with the tiers, {without} without"
+    );
+}
