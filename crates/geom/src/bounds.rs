@@ -99,11 +99,11 @@ impl DistanceBounds {
             return false;
         }
         let slack = slack(a, b);
-        let max = max_distance(a, b, slack);
         match reach {
-            Reach::AtLeast(d) => max >= d,
+            Reach::AtLeast(d) => reaches(a, b, slack, d),
             Reach::Band(band) => {
-                band.inner() <= max && (min_distance(a, b, slack) - slack).max(0.0) <= band.outer()
+                reaches(a, b, slack, band.inner())
+                    && (least(a, b, slack, band.outer()) - slack).max(0.0) <= band.outer()
             }
         }
     }
@@ -125,9 +125,38 @@ fn max_distance(a: &Region, b: &Region, slack: f64) -> f64 {
     max2.sqrt() + slack
 }
 
+/// `max_distance(a, b, slack) >= limit`, stopping at the first vertex pair
+/// that settles it: the running maximum only grows, and `√· + slack` is
+/// monotone in floating point, so the answer is the same bit for bit.
+fn reaches(a: &Region, b: &Region, slack: f64, limit: f64) -> bool {
+    let mut max2: f64 = 0.0;
+    for u in a.hull() {
+        for v in b.hull() {
+            let d2 = (u[0] - v[0]).powi(2) + (u[1] - v[1]).powi(2);
+            if d2 > max2 {
+                max2 = d2;
+                if max2.sqrt() + slack >= limit {
+                    return true;
+                }
+            }
+        }
+    }
+    max2.sqrt() + slack >= limit
+}
+
 /// Least distance between the two polygon sets: 0 when they meet. Any
 /// value `≤ slack` may come back as 0 (the caller subtracts `slack`).
 fn min_distance(a: &Region, b: &Region, slack: f64) -> f64 {
+    least(a, b, slack, f64::NEG_INFINITY)
+}
+
+/// [`min_distance`], or, once `(d − slack).max(0) ≤ limit` is settled for
+/// the least distance d, any value that settles it the same way: a
+/// running best at or below the limit is returned at once (the least
+/// is no larger), and segments too far apart to come within the limit
+/// are skipped (their distance exceeds it whatever the rounding). With
+/// `limit = −∞` nothing is settled early: the least distance itself.
+fn least(a: &Region, b: &Region, slack: f64, limit: f64) -> f64 {
     let (Some((amin, amax)), Some((bmin, bmax))) = (a.bounding_box(), b.bounding_box()) else {
         return f64::INFINITY;
     };
@@ -140,9 +169,21 @@ fn min_distance(a: &Region, b: &Region, slack: f64) -> f64 {
     let v = nearest_start(b.segments(), u);
     let u = nearest_start(a.segments(), v);
     let mut best = (u[0] - v[0]).hypot(u[1] - v[1]);
+    let settled = |best: f64| (best - slack).max(0.0) <= limit;
+    if settled(best) {
+        return best;
+    }
+    // Beyond this no pair can settle the limit nor come within 2·slack
+    // (the 10⁻⁹ covers the rounding of box and segment distances).
+    let reach = if limit.is_finite() {
+        (limit + slack).max(2.0 * slack) * (1.0 + 1e-9)
+    } else {
+        f64::INFINITY
+    };
     // Only segments whose box comes closer than `best` to the other region's
     // box can hold the minimum.
     let near = |segs: &[Seg], lo: [f64; 2], hi: [f64; 2], best: f64| -> Vec<(Aabb, Seg)> {
+        let best = best.min(reach);
         segs.iter()
             .filter_map(|s| {
                 let b = segment_box(s[0], s[1]);
@@ -155,7 +196,8 @@ fn min_distance(a: &Region, b: &Region, slack: f64) -> f64 {
     let identity = Pose::IDENTITY;
     for ((lo_a, hi_a), sa) in &near_a {
         for ((lo_b, hi_b), sb) in &near_b {
-            if box_distance2(*lo_a, *hi_a, *lo_b, *hi_b) >= best * best {
+            let cap = best.min(reach);
+            if box_distance2(*lo_a, *hi_a, *lo_b, *hi_b) >= cap * cap {
                 continue;
             }
             let d = distance_segment_segment(
@@ -173,6 +215,9 @@ fn min_distance(a: &Region, b: &Region, slack: f64) -> f64 {
                 best = d;
                 if best <= 2.0 * slack {
                     return 0.0;
+                }
+                if settled(best) {
+                    return best;
                 }
             }
         }
@@ -287,6 +332,55 @@ mod tests {
                 assert!(bounds.min >= 0.0 && bounds.min <= bounds.max);
             }
         }
+    }
+
+    /// `meet` stops early but answers as `between` does, for thresholds
+    /// at, just inside and just outside both bounds, on plain regions and
+    /// on cut ones (with holes).
+    #[test]
+    fn meet_answers_as_between_at_every_threshold() {
+        use crate::{Band, Tolerance};
+        let all = configurations();
+        let mut regions: Vec<Region> = all.iter().map(|e| e.region()).collect();
+        for (k, e) in all.iter().enumerate() {
+            let (r, g) = (e.region(), all[(k + 2) % all.len()].region());
+            let d = DistanceBounds::between(&r, &g).unwrap();
+            let far = Reach::AtLeast(0.5 * (d.min + d.max));
+            regions.push(r.within_reach(&g, far, Tolerance::default(), e.width()));
+        }
+        regions.retain(|r| !r.is_empty());
+        let (mut checked, mut met) = (0, 0);
+        for (k, a) in regions.iter().enumerate() {
+            for b in [
+                &regions[(k + 1) % regions.len()],
+                &regions[(k + 7) % regions.len()].mirrored(),
+            ] {
+                let d = DistanceBounds::between(a, b).unwrap();
+                let mut ts = vec![0.0, 0.5 * (d.min + d.max), 2.0 * d.max];
+                for t in [d.min, d.max] {
+                    ts.extend([t, t.next_up(), t.next_down().max(0.0), 1.001 * t, 0.999 * t]);
+                }
+                for &lo in &ts {
+                    assert_eq!(DistanceBounds::meet(a, b, Reach::AtLeast(lo)), d.max >= lo);
+                    for &hi in ts.iter().filter(|&&hi| hi >= lo) {
+                        let band = Band::between(lo, hi).unwrap();
+                        let want = d.meets(lo, hi);
+                        assert_eq!(
+                            DistanceBounds::meet(a, b, Reach::Band(band)),
+                            want,
+                            "{d:?} [{lo}, {hi}]"
+                        );
+                        checked += 1;
+                        met += want as usize;
+                    }
+                }
+            }
+        }
+        // Both answers occur often.
+        assert!(
+            met > checked / 10 && met + checked / 10 < checked,
+            "{met} of {checked}"
+        );
     }
 
     #[test]

@@ -246,10 +246,13 @@ pub(crate) fn boundary_minus_convex(
     holes: &[Vec<[f64; 2]>],
 ) -> Vec<[[f64; 2]; 2]> {
     let hole_boxes: Vec<Aabb> = holes.iter().map(bbox).collect();
-    // The pieces of segment p–q outside every hole but `skip`.
-    let outside_all = |p: [f64; 2], q: [f64; 2], skip: usize, out: &mut Vec<[[f64; 2]; 2]>| {
-        let mut pieces = vec![[p, q]];
-        let mut next = Vec::new();
+    // The pieces of segment p–q outside every hole but `skip` (two work
+    // lists reused across segments: this runs once per edge of every
+    // polygon, and the patch cuts regions tens of thousands of times).
+    let (mut pieces, mut next) = (Vec::with_capacity(8), Vec::with_capacity(8));
+    let mut outside_all = |p: [f64; 2], q: [f64; 2], skip: usize, out: &mut Vec<[[f64; 2]; 2]>| {
+        pieces.clear();
+        pieces.push([p, q]);
         for (k, hole) in holes.iter().enumerate() {
             if k == skip || pieces.is_empty() {
                 continue;
@@ -265,7 +268,7 @@ pub(crate) fn boundary_minus_convex(
             }
             std::mem::swap(&mut pieces, &mut next);
         }
-        out.extend(pieces);
+        out.extend_from_slice(&pieces);
     };
     let mut segments = Vec::with_capacity(outer.len() + 8);
     for k in 0..outer.len() {
