@@ -173,6 +173,7 @@ pub struct Localizer<C = Exact> {
 struct Caches {
     joint: JointCache,
     patch: std::collections::HashMap<[NodeId; 4], crate::Verdict>,
+    single: run::SingleVerdicts,
 }
 
 struct Kept {
@@ -225,9 +226,11 @@ impl<C: Criterion> Localizer<C> {
         run.joint |= joint;
         run.joint_cache = std::mem::take(&mut cache.joint);
         run.patch_verdicts = std::mem::take(&mut cache.patch);
+        run.single_verdicts = std::mem::take(&mut cache.single);
         run.run();
         cache.joint = std::mem::take(&mut run.joint_cache);
         cache.patch = std::mem::take(&mut run.patch_verdicts);
+        cache.single = std::mem::take(&mut run.single_verdicts);
         let skipped = self.options.audit.then(|| run.skipped_decidable());
         run.polish();
         let mut out = run.finish();

@@ -81,6 +81,10 @@ enum Via {
     Patch(PatchUse),
 }
 
+/// The single checks' decisions per (i, o, p, q) with the configuration
+/// asked ([`Run::single_verdicts`]).
+pub(super) type SingleVerdicts = std::collections::HashMap<[NodeId; 4], (LocalConfig, Decision)>;
+
 pub(super) struct Run<'a, C: Criterion> {
     pub loc: &'a Localizer<C>,
     pub net: &'a Network,
@@ -117,6 +121,11 @@ pub(super) struct Run<'a, C: Criterion> {
     /// The patch's verdicts per (i, o, p, q) (functions of the network's
     /// measurements alone, shared by the runs of one localization).
     pub(super) patch_verdicts: std::collections::HashMap<[NodeId; 4], Verdict>,
+    /// The single checks' decisions per (i, o, p, q), with the
+    /// configuration each was decided on: a later search (a retry of the
+    /// node, another run of the same localization) that asks the same
+    /// configuration again gets the decision the criterion gave.
+    pub(super) single_verdicts: SingleVerdicts,
     /// Placed nodes, and the count at which the next incremental global
     /// re-solve runs ([`Refinement::Global`]).
     placed: usize,
@@ -157,6 +166,7 @@ impl<'a, C: Criterion> Run<'a, C> {
             cache: C::Cache::default(),
             joint_cache: JointCache::default(),
             patch_verdicts: std::collections::HashMap::new(),
+            single_verdicts: SingleVerdicts::default(),
             incremental: loc.options.refinement == Refinement::Global,
             joint: loc.options.joint.mode == JointMode::Every,
             placed: 3,
@@ -463,7 +473,18 @@ impl<'a, C: Criterion> Run<'a, C> {
         };
         self.stats.checks += 1;
         self.nodes[i].checks += 1;
-        match self.loc.criterion.decide_cached(&cfg, &mut self.cache) {
+        let key = [i, cand.o, cand.p, cand.q];
+        let decided = match self.single_verdicts.get(&key) {
+            Some(&(asked, decision)) if asked == cfg => Ok(decision),
+            _ => {
+                let decided = self.loc.criterion.decide_cached(&cfg, &mut self.cache);
+                if let Ok(decision) = decided {
+                    self.single_verdicts.insert(key, (cfg, decision));
+                }
+                decided
+            }
+        };
+        match decided {
             Ok(decision) => match decision.verdict {
                 Verdict::Same | Verdict::Opposite => match self.estimate(i, cand, decision.verdict)
                 {
