@@ -278,18 +278,12 @@ impl JointUse {
         if [a, b, c, w].iter().any(|&v| v >= net.len()) || net.distance(a, w).is_some() {
             return None;
         }
-        let band = |x: NodeId, y: NodeId| link_band(net, x, y).map(|m| (m.inner(), m.outer()));
-        let (ab, bw) = (band(a, b)?, band(b, w)?);
-        let mut lo = (bw.0 - ab.1).max(ab.0 - bw.1).next_down().max(0.0);
-        let mut hi = (ab.1 + bw.1).next_up();
-        if let (Some(ac), Some(cw)) = (band(a, c), band(c, w)) {
-            lo = lo.max((cw.0 - ac.1).max(ac.0 - cw.1).next_down());
-            hi = hi.min((ac.1 + cw.1).next_up());
+        let (lo, hi) = through(net, a, b, w)?;
+        let (mut lo, mut hi) = (lo.max(0.0), hi);
+        if let Some((c_lo, c_hi)) = through(net, a, c, w) {
+            (lo, hi) = (lo.max(c_lo), hi.min(c_hi));
         }
-        if let Some(d) = range_lower((net.range(a), net.range(w)), (max_lower(a), max_lower(w))) {
-            lo = lo.max(d);
-        }
-        (lo <= hi && hi.is_finite()).then_some(Measurement::Interval([lo, hi]))
+        at_least_d(net, max_lower, a, w, lo, hi)
     }
 
     /// The interval of |a − w| that the measurements imply when a–w is not
@@ -320,20 +314,45 @@ impl JointUse {
         if a >= net.len() || w >= net.len() || a == w || net.distance(a, w).is_some() {
             return None;
         }
-        let band = |x: NodeId, y: NodeId| link_band(net, x, y).map(|m| (m.inner(), m.outer()));
         let (mut lo, mut hi) = (0.0_f64, f64::INFINITY);
         for (u, _, _) in net.common_neighbors(a, w) {
-            let (Some(au), Some(uw)) = (band(a, u), band(u, w)) else {
-                continue;
-            };
-            lo = lo.max((uw.0 - au.1).max(au.0 - uw.1).next_down());
-            hi = hi.min((au.1 + uw.1).next_up());
+            if let Some((u_lo, u_hi)) = through(net, a, u, w) {
+                (lo, hi) = (lo.max(u_lo), hi.min(u_hi));
+            }
         }
-        if let Some(d) = range_lower((net.range(a), net.range(w)), (max_lower(a), max_lower(w))) {
-            lo = lo.max(d);
-        }
-        (lo <= hi && hi.is_finite()).then_some(Measurement::Interval([lo, hi]))
+        at_least_d(net, max_lower, a, w, lo, hi)
     }
+}
+
+/// What the triangle inequality through u allows for |a − w| when a–u and
+/// u–w are measured (each true distance in its interval):
+/// `[max(lo_uw − hi_au, lo_au − hi_uw), hi_au + hi_uw]`, the ends rounded
+/// outward (the lower one may be negative). `None` when a link is absent.
+/// The one home of this bound ([`JointUse::implied_band`],
+/// [`JointUse::implied_through_any`]).
+fn through(net: &Network, a: NodeId, u: NodeId, w: NodeId) -> Option<(f64, f64)> {
+    let band = |x: NodeId, y: NodeId| link_band(net, x, y).map(|m| (m.inner(), m.outer()));
+    let (au, uw) = (band(a, u)?, band(u, w)?);
+    Some((
+        (uw.0 - au.1).max(au.0 - uw.1).next_down(),
+        (au.1 + uw.1).next_up(),
+    ))
+}
+
+/// `[lo, hi]` raised to D_aw (a–w not linked) as an interval; `None` when
+/// it is empty or unbounded.
+fn at_least_d(
+    net: &Network,
+    max_lower: impl Fn(NodeId) -> Option<f64>,
+    a: NodeId,
+    w: NodeId,
+    mut lo: f64,
+    hi: f64,
+) -> Option<Measurement> {
+    if let Some(d) = range_lower((net.range(a), net.range(w)), (max_lower(a), max_lower(w))) {
+        lo = lo.max(d);
+    }
+    (lo <= hi && hi.is_finite()).then_some(Measurement::Interval([lo, hi]))
 }
 
 impl Provenance {
