@@ -31,6 +31,9 @@
 
 use serde::{Deserialize, Serialize};
 
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex};
+
 use afala_core::crlb::{CrlbError, crlb, crlb_per_link};
 use afala_core::methods::{Outcome, Point};
 use afala_core::network::{Network, NodeId};
@@ -129,6 +132,63 @@ pub fn accuracy(
     )
 }
 
+/// The bounds computed for one instance, per set of rigid nodes: the
+/// bound is a function of the truth, the links, the noise and that set
+/// alone, so methods that leave the same nodes rigid (on dense networks,
+/// every method all of them) share one selected inverse instead of each
+/// computing it. Clones share the store.
+///
+/// ```
+/// use afala_sim::accuracy::{BoundMemo, accuracy_memo, accuracy_with};
+/// use afala_sim::instance::{Instance, InstanceConfig};
+/// use afala_sim::methods::MethodKind;
+/// use afala_core::methods::{Method, TriangleChoice};
+/// let inst = Instance::generate(&InstanceConfig::new(60, 30.0, 0.5), 1)?;
+/// let run = inst.run(MethodKind::Afala, TriangleChoice::Special, 1)?;
+/// let memo = BoundMemo::default();
+/// let (truth, net, noise) = (&inst.scenario.positions, &inst.network, inst.noise());
+/// let first = accuracy_memo(truth, net, &run.outcome, &noise, 15.0, 3000, &memo);
+/// let again = accuracy_memo(truth, net, &run.outcome, &noise, 15.0, 3000, &memo);
+/// assert_eq!((memo.len(), first.crlb), (1, again.crlb));
+/// assert_eq!(first, accuracy_with(truth, net, &run.outcome, &noise, 15.0, 3000));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Debug, Clone, Default)]
+pub struct BoundMemo(Arc<Mutex<Bounds>>);
+
+/// √(tr J⁺ / m), or why there is none, per rigid set.
+type Bounds = HashMap<Vec<bool>, Result<f64, CrlbAbsent>>;
+
+impl BoundMemo {
+    /// Bounds stored.
+    pub fn len(&self) -> usize {
+        self.0.lock().map_or(0, |m| m.len())
+    }
+
+    /// Whether none is stored.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The bound of `rigid`, computed by `bound` unless stored (computed
+    /// outside the lock: another thread may compute the same one, which
+    /// costs time, never a different answer).
+    fn get_or(
+        &self,
+        rigid: &[bool],
+        bound: impl FnOnce() -> Result<f64, CrlbAbsent>,
+    ) -> Result<f64, CrlbAbsent> {
+        if let Some(&b) = self.0.lock().ok().as_ref().and_then(|m| m.get(rigid)) {
+            return b;
+        }
+        let b = bound();
+        if let Ok(mut m) = self.0.lock() {
+            m.insert(rigid.to_vec(), b);
+        }
+        b
+    }
+}
+
 /// [`accuracy`] under any [`Noise`]: the bound with per-link variances, or
 /// absent with the model's reason.
 pub fn accuracy_with(
@@ -138,6 +198,29 @@ pub fn accuracy_with(
     noise: &Noise,
     gross_threshold: f64,
     crlb_max_nodes: usize,
+) -> Accuracy {
+    let memo = BoundMemo::default();
+    accuracy_memo(
+        truth,
+        network,
+        outcome,
+        noise,
+        gross_threshold,
+        crlb_max_nodes,
+        &memo,
+    )
+}
+
+/// [`accuracy_with`], reading and storing the bound in `memo` (one per
+/// instance: the truth, links and noise must be the same on every call).
+pub fn accuracy_memo(
+    truth: &[Point],
+    network: &Network,
+    outcome: &Outcome,
+    noise: &Noise,
+    gross_threshold: f64,
+    crlb_max_nodes: usize,
+    memo: &BoundMemo,
 ) -> Accuracy {
     let ids: Vec<NodeId> = (0..truth.len())
         .filter(|&i| outcome.estimates.get(i).copied().flatten().is_some())
@@ -172,14 +255,22 @@ pub fn accuracy_with(
         Noise::Common(v) if exact(*v) => Err(CrlbAbsent::ExactMeasurements),
         Noise::PerLink(v) if v.iter().all(|&v| exact(v)) => Err(CrlbAbsent::ExactMeasurements),
         _ if acc.rigid > crlb_max_nodes => Err(CrlbAbsent::TooLarge),
-        Noise::Common(v) => crlb(truth, &links, &rigid, *v).map_err(absent),
-        Noise::PerLink(v) => crlb_per_link(truth, &links, v, &rigid).map_err(absent),
+        Noise::Common(v) => memo.get_or(&rigid, || {
+            crlb(truth, &links, &rigid, *v)
+                .map(|b| b.rms)
+                .map_err(absent)
+        }),
+        Noise::PerLink(v) => memo.get_or(&rigid, || {
+            crlb_per_link(truth, &links, v, &rigid)
+                .map(|b| b.rms)
+                .map_err(absent)
+        }),
     };
     match bound {
-        Ok(b) => {
-            acc.crlb = Some(b.rms);
-            if acc.rigid == acc.fitted && b.rms > 0.0 {
-                acc.ratio = acc.rms_fit.map(|r| r / b.rms);
+        Ok(rms) => {
+            acc.crlb = Some(rms);
+            if acc.rigid == acc.fitted && rms > 0.0 {
+                acc.ratio = acc.rms_fit.map(|r| r / rms);
             }
         }
         Err(why) => acc.crlb_absent = Some(why),

@@ -19,7 +19,7 @@ use crate::SimError;
 use afala_core::crlb::ErrorVariance;
 use afala_core::localizer::{JointMode, JointOptions, LocalizerOptions, Refinement};
 
-use crate::accuracy::{CrlbAbsent, Noise, accuracy_with};
+use crate::accuracy::{BoundMemo, CrlbAbsent, Noise, accuracy_memo};
 use crate::align::RigidMotion;
 use crate::measurement::MeasurementModel;
 use crate::methods::MethodKind;
@@ -117,6 +117,9 @@ pub struct Instance {
     /// `afala`'s initial triangles, at most
     /// ([`LocalizerOptions::initial_triangles`]).
     pub initial_triangles: usize,
+    /// The Cramér–Rao bounds computed so far, shared by the methods run
+    /// on this instance.
+    bounds: BoundMemo,
 }
 
 /// One method run on one instance.
@@ -210,6 +213,7 @@ impl Instance {
             joint: JointOptions::default().mode,
             patch: JointOptions::default().patch,
             initial_triangles: LocalizerOptions::default().initial_triangles,
+            bounds: BoundMemo::default(),
         }
     }
 
@@ -373,13 +377,14 @@ impl Instance {
             &aligned,
             self.config.radius() / 2.0,
         );
-        metrics.accuracy = accuracy_with(
+        metrics.accuracy = accuracy_memo(
             truth,
             &self.network,
             &outcome,
             &self.noise(),
             self.config.radius() / 2.0,
             self.crlb_max_nodes,
+            &self.bounds,
         );
         Ok(Run {
             method: method.name(),
