@@ -35,6 +35,9 @@
 //! # Ok::<(), afala_core::solve::sparse::SparseError>(())
 //! ```
 
+use std::cell::RefCell;
+use std::sync::Arc;
+
 use crate::solve::global::GlobalOptions;
 use crate::solve::pcg::pcg;
 use crate::solve::sparse::{SparseError, SpdPattern, SupernodalFactor};
@@ -42,7 +45,7 @@ use crate::solve::sparse::{SparseError, SpdPattern, SupernodalFactor};
 /// The normal equations of one global solve (see the module docs).
 #[derive(Debug)]
 pub struct NormalEquations {
-    pattern: SpdPattern,
+    pattern: Arc<SpdPattern>,
     /// The links whose blocks are in `pattern`: all of them (direct) or the
     /// preconditioner's subgraph (iterative).
     kept: Vec<usize>,
@@ -52,6 +55,49 @@ pub struct NormalEquations {
     max_iterations: usize,
     /// The iterative solve's factor, kept between calls.
     preconditioner: Option<SupernodalFactor>,
+}
+
+/// Patterns of at most this many entries are kept for reuse ([`analysed`]).
+const KEPT_ENTRIES: usize = 1 << 16;
+
+/// An analysed pattern with its order and entries.
+type Analysed = (usize, Vec<(usize, usize)>, Arc<SpdPattern>);
+
+thread_local! {
+    /// The small patterns this thread analysed last.
+    static RECENT: RefCell<Vec<Analysed>> = const { RefCell::new(Vec::new()) };
+}
+
+/// The analysed pattern of `entries` (2 × 2 blocks of an `n` × `n`
+/// matrix). A localization solves the same system many times (each basin
+/// hop, the second start, the MDS start: the same placed nodes and
+/// links), and the analysis (ordering, elimination tree, supernodes) is a
+/// deterministic function of the entries, so a pattern analysed a moment
+/// ago on this thread is taken again instead: the same factor, bit for
+/// bit. Large patterns (the 10⁵-node networks) are not kept.
+fn analysed(n: usize, entries: Vec<(usize, usize)>) -> Result<Arc<SpdPattern>, SparseError> {
+    let small = entries.len() <= KEPT_ENTRIES;
+    if small
+        && let Some(pattern) = RECENT.with(|r| {
+            r.borrow()
+                .iter()
+                .find(|(m, e, _)| *m == n && *e == entries)
+                .map(|(_, _, p)| Arc::clone(p))
+        })
+    {
+        return Ok(pattern);
+    }
+    let pattern = Arc::new(SpdPattern::new_blocked(n, 2, &entries)?);
+    if small {
+        RECENT.with(|r| {
+            let mut r = r.borrow_mut();
+            if r.len() == 4 {
+                r.remove(0);
+            }
+            r.push((n, entries, Arc::clone(&pattern)));
+        });
+    }
+    Ok(pattern)
 }
 
 /// The upper-triangle entries of one link's three 2×2 blocks (aa, bb, ab),
@@ -97,7 +143,7 @@ impl NormalEquations {
         }
         entries.extend((0..2 * nodes).map(|v| (v, v)));
         Ok(Self {
-            pattern: SpdPattern::new_blocked(2 * nodes, 2, &entries)?,
+            pattern: analysed(2 * nodes, entries)?,
             kept,
             direct,
             tolerance: options.pcg_tolerance,
@@ -255,4 +301,42 @@ fn shortest_links(nodes: usize, links: &[(usize, usize, f64)], per_node: usize) 
         }
     }
     (0..links.len()).filter(|&k| keep[k]).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A system analysed again on the same thread takes the pattern
+    /// analysed before and solves the same, bit for bit; another system
+    /// gets its own.
+    #[test]
+    fn a_repeated_system_reuses_its_pattern() {
+        let links = [
+            (0, 1, 1.0),
+            (1, 2, 1.0),
+            (0, 2, 2f64.sqrt()),
+            (2, 3, 1.0),
+            (1, 3, 1.5),
+        ];
+        let dirs = [
+            [-1.0, 0.0],
+            [0.0, -1.0],
+            [-0.5f64.sqrt(), -0.5f64.sqrt()],
+            [0.6, 0.8],
+            [0.8, -0.6],
+        ];
+        let damping = [1e-3; 8];
+        let rhs = [0.1, 0.0, -0.1, 0.05, 0.0, -0.05, 0.02, 0.01];
+        let opts = GlobalOptions::default();
+        let mut a = NormalEquations::new(4, &links, &opts).unwrap();
+        let mut b = NormalEquations::new(4, &links, &opts).unwrap();
+        assert!(Arc::ptr_eq(&a.pattern, &b.pattern));
+        let (mut x, mut y) = (rhs, rhs);
+        a.solve(&links, &dirs, &damping, &mut x).unwrap();
+        b.solve(&links, &dirs, &damping, &mut y).unwrap();
+        assert_eq!(x, y);
+        let fewer = NormalEquations::new(4, &links[..4], &opts).unwrap();
+        assert!(!Arc::ptr_eq(&a.pattern, &fewer.pattern));
+    }
 }
