@@ -192,6 +192,7 @@ impl Region {
             bbox,
             scale,
             construction,
+            canonical: true,
         }
     }
 
@@ -239,6 +240,7 @@ impl Region {
                 .map(|(min, max)| ([min[0], -max[1]], [max[0], -min[1]])),
             scale: self.scale,
             construction: self.construction,
+            canonical: false,
         }
     }
 }

@@ -122,6 +122,46 @@ impl Cut {
 
     /// `region` cut (a region of the extent the cut was built for).
     fn apply(&self, region: &Region) -> Region {
+        if self.removes_nothing_of(region) {
+            return Region {
+                scale: self.scale,
+                construction: Construction::Polygons,
+                ..region.clone()
+            };
+        }
+        self.rebuild(region)
+    }
+
+    /// Whether the cut leaves `region` as it is: every half-plane holds
+    /// the outer polygon's box (which the clip tests first, keeping every
+    /// vertex) and the removed set, if any, misses it (so it is dropped).
+    /// [`Cut::rebuild`] would then build the region's boundary, hull and
+    /// box again from the same polygons, as they are when the region was
+    /// built from them (not mirrored); a third of the patch's cuts are
+    /// such (docs/performance.md).
+    fn removes_nothing_of(&self, region: &Region) -> bool {
+        let (Shape::Polygon(outer) | Shape::Minus(outer, _)) = &region.shape else {
+            return false;
+        };
+        if !region.canonical || outer.len() < 3 {
+            return false;
+        }
+        let (lo, hi) = bbox(outer.iter());
+        let corners = [lo, [hi[0], lo[1]], hi, [lo[0], hi[1]]];
+        self.dilation.as_ref().is_none_or(|planes| {
+            planes.iter().all(|&(u, h)| {
+                corners
+                    .iter()
+                    .all(|p| h - (u[0] * p[0] + u[1] * p[1]) >= 0.0)
+            })
+        }) && self
+            .near
+            .as_ref()
+            .is_none_or(|near| disjoint(bbox(near.iter()), (lo, hi)))
+    }
+
+    /// `region` cut, built from its polygons.
+    fn rebuild(&self, region: &Region) -> Region {
         let (outer, mut holes) = match &region.shape {
             Shape::Empty => return Region::empty(),
             Shape::Polygon(v) => (v.clone(), Vec::new()),
@@ -233,6 +273,45 @@ mod tests {
                 assert_eq!(down.segments(), other.segments());
             }
         }
+    }
+
+    /// A cut that removes nothing hands back the region as rebuilding it
+    /// would (boundary, hull, box and scale, bit for bit), and such cuts
+    /// and real ones both occur.
+    #[test]
+    fn a_cut_that_removes_nothing_is_the_rebuilt_region() {
+        let all = configurations();
+        let tol = Tolerance::default();
+        let (mut kept, mut cut) = (0, 0);
+        for (k, a) in all.iter().enumerate() {
+            let b = &all[(k + 3) % all.len()];
+            let (ra, rb) = (a.region(), b.region());
+            let near = rb.within_reach(&ra, Reach::AtLeast(0.0), tol, b.width());
+            for (h, g) in [(&ra, &rb), (&ra, &near), (&ra.mirrored(), &rb)] {
+                let d = crate::DistanceBounds::between(h, g).unwrap();
+                for reach in [
+                    Reach::Band(Band::between(0.0, 2.0 * d.max + 1.0).unwrap()),
+                    Reach::Band(Band::between(0.5 * d.min, 0.5 * (d.min + d.max) + 0.1).unwrap()),
+                    Reach::AtLeast(0.5 * (d.min + d.max)),
+                    Reach::AtLeast(0.0),
+                ] {
+                    let Some(c) = Cut::new(h, g, reach, tol, a.width()) else {
+                        continue;
+                    };
+                    let (fast, slow) = (c.apply(h), c.rebuild(h));
+                    assert_eq!(fast.segments(), slow.segments());
+                    assert_eq!(fast.hull(), slow.hull());
+                    assert_eq!(fast.bounding_box(), slow.bounding_box());
+                    assert_eq!(fast.scale().to_bits(), slow.scale().to_bits());
+                    if c.removes_nothing_of(h) {
+                        kept += 1;
+                    } else {
+                        cut += 1;
+                    }
+                }
+            }
+        }
+        assert!(kept > 20 && cut > 20, "{kept} kept, {cut} cut");
     }
 
     #[test]

@@ -102,6 +102,11 @@ pub struct Region {
     bbox: Option<([f64; 2], [f64; 2])>,
     scale: f64,
     construction: Construction,
+    /// Whether hull and segments are those `finish` builds from the shape
+    /// (false for a mirror image: the reflected ones, the same sets in
+    /// another order), so that a cut that removes nothing may hand them
+    /// back instead of building them again.
+    canonical: bool,
 }
 
 impl Region {
@@ -164,6 +169,7 @@ impl Region {
             bbox: None,
             scale: 0.0,
             construction: Construction::Empty,
+            canonical: true,
         }
     }
 }
