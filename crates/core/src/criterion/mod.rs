@@ -52,7 +52,9 @@ pub trait Criterion {
     /// Short name, as used by `afala check --method`.
     fn name(&self) -> &'static str;
 
-    /// Decides the configuration.
+    /// Decides the configuration: a function of `cfg` alone (the
+    /// localizer asks a configuration once per localization and keeps the
+    /// answer for its later runs and retries).
     ///
     /// # Errors
     /// [`ConfigError`] when `cfg` is invalid (it is validated again here, so
