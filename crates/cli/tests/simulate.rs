@@ -136,6 +136,39 @@ fn simulate_refuses_bad_input() {
 /// paper's triangle stalls further triangles localize
 /// more, still without a flip (seed 20: 6 nodes from the paper's
 /// triangle, 51 with eight).
+/// `--no-patch` and `--joint` reach `afala`: on a sparse, noisy network
+/// the patch decides nodes the search alone leaves, the report says
+/// which options were not the defaults, and nothing flips either way.
+#[test]
+fn simulate_turns_the_patch_and_the_joint_criterion_off() {
+    let run = |extra: &[&str]| {
+        simulate_with(
+            &[
+                "--nodes", "100", "--radius", "20", "--delta", "2", "--seed", "4",
+            ],
+            extra,
+        )
+    };
+    let (default, no_patch, off) = (
+        run(&[]),
+        run(&["--no-patch"]),
+        run(&["--joint=off", "--no-patch"]),
+    );
+    let localized = |v: &serde_json::Value| v["metrics"]["localized"].as_u64().unwrap();
+    assert!(
+        localized(&default) > localized(&no_patch),
+        "{} vs {}",
+        localized(&default),
+        localized(&no_patch)
+    );
+    assert!(default["params"].get("patch").is_none() && default["params"].get("joint").is_none());
+    assert_eq!(no_patch["params"]["patch"], false);
+    assert_eq!(off["params"]["joint"], "off");
+    for v in [&default, &no_patch, &off] {
+        assert_eq!(v["metrics"]["flips"], 0);
+    }
+}
+
 #[test]
 fn simulate_tries_further_initial_triangles() {
     let run = |k: &str| {

@@ -169,8 +169,9 @@ impl Simulation {
 /// `nlos_bias`; `radius_min` draws per-node ranges in [radius_min,
 /// radius]; `altitude_spread` H puts the nodes at heights in [0, H]
 /// (3-D readings, horizontal localization) with barometer bound
-/// `altitude_eps`. Out-of-range values raise ValueError naming the
-/// parameter.
+/// `altitude_eps`. `joint` and `patch` as in `localize` (the CLI's
+/// `--joint` and `--no-patch`). Out-of-range values raise ValueError
+/// naming the parameter.
 ///
 /// >>> import afala
 /// >>> sim = afala.simulate(nodes=60, radius=30, delta=0.2, seed=3)
@@ -185,7 +186,7 @@ impl Simulation {
                     method="afala", seed=0, side=DEFAULT_SIDE, refine=None, initial_triangles=None,
                     crlb_max_nodes=DEFAULT_CRLB_MAX_NODES, radius_min=None,
                     error_model="constant", nlos_fraction=0.0, nlos_bias=0.0,
-                    altitude_spread=None, altitude_eps=None))]
+                    altitude_spread=None, altitude_eps=None, joint=None, patch=true))]
 #[allow(clippy::too_many_arguments)] // mirrors `afala simulate`'s options
 pub fn simulate(
     py: Python<'_>,
@@ -207,6 +208,8 @@ pub fn simulate(
     nlos_bias: f64,
     altitude_spread: Option<f64>,
     altitude_eps: Option<f64>,
+    joint: Option<&Bound<'_, PyAny>>,
+    patch: bool,
 ) -> PyResult<Simulation> {
     let triangle = match triangle {
         "special" => TriangleChoice::Special,
@@ -240,6 +243,8 @@ pub fn simulate(
             altitude: AltitudeSpread::from_options(altitude_spread, altitude_eps)
                 .map_err(value_error)?,
         },
+        joint: crate::options::joint_mode(joint)?,
+        patch,
     };
     let sim = py.detach(|| params.run()).map_err(value_error)?;
     let net = &sim.instance.network;

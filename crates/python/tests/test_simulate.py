@@ -16,6 +16,7 @@ import afala
         ({"seed": 3}, ["--seed", "3"]),
         ({"seed": 5, "method": "tla", "triangle": "random"}, ["--seed", "5", "--method", "tla", "--triangle", "random"]),
         ({"seed": 2, "epsilon": 0.1, "dmax": 0.3, "side": 80.0}, ["--seed", "2", "--epsilon", "0.1", "--dmax", "0.3", "--side", "80"]),
+        ({"seed": 4, "patch": False, "joint": "every"}, ["--seed", "4", "--no-patch", "--joint=every"]),
     ],
 )
 def test_simulate_equals_cli_json(run_cli, kwargs, flags):

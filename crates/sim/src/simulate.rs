@@ -19,7 +19,7 @@ use std::time::{Duration, Instant};
 
 use serde::{Deserialize, Serialize};
 
-use afala_core::localizer::Refinement;
+use afala_core::localizer::{JointMode, JointOptions, Refinement};
 use afala_core::methods::{Point, TriangleChoice};
 use afala_core::network::NodeId;
 
@@ -67,10 +67,26 @@ pub struct SimulateParams {
     /// default is the paper's model).
     #[serde(default)]
     pub ranging: Ranging,
+    /// Where `afala`'s joint criterion runs ([`JointMode`]; default: the
+    /// kept run, as `afala localize`).
+    #[serde(default = "default_joint")]
+    pub joint: JointMode,
+    /// Whether `afala`'s joint runs decide stalled nodes through their
+    /// patch (theorem 4; default true).
+    #[serde(default = "default_patch")]
+    pub patch: bool,
 }
 
 fn default_initial_triangles() -> usize {
     afala_core::localizer::LocalizerOptions::default().initial_triangles
+}
+
+fn default_joint() -> JointMode {
+    JointOptions::default().mode
+}
+
+fn default_patch() -> bool {
+    JointOptions::default().patch
 }
 
 impl SimulateParams {
@@ -93,6 +109,8 @@ impl SimulateParams {
             crlb_max_nodes: crate::instance::DEFAULT_CRLB_MAX_NODES,
             radius_min: None,
             ranging: Ranging::default(),
+            joint: default_joint(),
+            patch: default_patch(),
         }
     }
 
@@ -135,6 +153,8 @@ impl SimulateParams {
         instance.refinement = self.refine;
         instance.initial_triangles = self.initial_triangles;
         instance.crlb_max_nodes = self.crlb_max_nodes;
+        instance.joint = self.joint;
+        instance.patch = self.patch;
         let start = Instant::now();
         let run = instance.run(self.method, self.triangle, self.seed)?;
         let total = start.elapsed();
@@ -201,6 +221,12 @@ pub struct SimParamsReport {
     /// The ranging model, when not the paper's.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub ranging: Option<Ranging>,
+    /// Where `afala`'s joint criterion ran, when not the default.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub joint: Option<JointMode>,
+    /// `false` when `afala`'s patch was off (absent: on, the default).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub patch: Option<bool>,
 }
 
 /// One node of the simulate report.
@@ -285,6 +311,8 @@ impl Simulation {
                 links: self.instance.network.edge_count(),
                 radius_min: p.radius_min,
                 ranging: (!p.ranging.is_paper()).then_some(p.ranging),
+                joint: (p.joint != default_joint()).then_some(p.joint),
+                patch: (p.patch != default_patch()).then_some(p.patch),
             },
             nodes: (0..truth.len())
                 .map(|i| SimNodeReport {

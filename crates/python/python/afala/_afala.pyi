@@ -201,6 +201,8 @@ def simulate(
     nlos_bias: float = 0.0,
     altitude_spread: Optional[float] = None,
     altitude_eps: Optional[float] = None,
+    joint: Optional[Union[bool, str]] = None,
+    patch: bool = True,
 ) -> Simulation:
     """One random network, as ``afala simulate`` (same seed, same network;
     the keywords are its options, ``--error-model`` "constant" or
