@@ -18,12 +18,12 @@ use std::io::{Read, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use afala_core::localizer::{JointMode, JointOptions, Localization, Localizer, LocalizerOptions};
+use afala_core::localizer::{JointOptions, Localization, Localizer, LocalizerOptions};
 use afala_core::methods::{InitialTriangle, TriangleChoice};
 use afala_core::network::{Network, NetworkSpec};
 use afala_core::report::{LocalizeReport, ReportSettings, TriangleRule};
 
-use crate::refine::{RefineArg, parse_joint};
+use crate::refine::{JointArgs, RefineArg};
 
 /// Arguments of `afala localize`.
 #[derive(Debug, clap::Args)]
@@ -61,19 +61,8 @@ pub struct Args {
     /// Same as `--refine none` (kept for old scripts).
     #[arg(long)]
     pub no_refine: bool,
-    /// Where the joint criterion runs after the single checks leave a
-    /// node ambiguous: `kept` (default: the run kept among the initial
-    /// triangles, once more), `every` (every run; a bare `--joint`) or
-    /// `off`. Its decisions carry theorem 3 and the neighbour used.
-    #[arg(long, value_name = "MODE", default_value = JointOptions::default().mode.as_str(),
-          default_missing_value = JointMode::Every.as_str(),
-          num_args = 0..=1, require_equals = true, value_parser = parse_joint)]
-    pub joint: JointMode,
-    /// Do not decide the nodes still waiting when the search runs dry
-    /// through the patch around them (theorem 4, docs/coverage.md "The
-    /// patch"; on by default wherever the joint criterion runs).
-    #[arg(long)]
-    pub no_patch: bool,
+    #[command(flatten)]
+    pub joint: JointArgs,
     /// Initial triangles `afala` tries, at most, when a run from the
     /// rule's triangle leaves nodes unlocalized: each further one among
     /// nodes no run localized; the run localizing the most is kept if its
@@ -122,8 +111,8 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         refine: args.refinement() != RefineArg::None,
         refinement: args.refinement().mode(),
         joint: JointOptions {
-            mode: args.joint,
-            patch: !args.no_patch,
+            mode: args.joint.joint,
+            patch: args.joint.patch(),
             ..JointOptions::default()
         },
         initial_triangles: args.initial_triangles as usize,

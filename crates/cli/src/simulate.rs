@@ -27,7 +27,7 @@ use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use afala_core::localizer::{JointMode, JointOptions, LocalizerOptions};
+use afala_core::localizer::LocalizerOptions;
 use afala_core::methods::TriangleChoice;
 use afala_core::network::NodeId;
 use afala_sim::methods::MethodKind;
@@ -37,7 +37,7 @@ use afala_sim::ranging::{AltitudeSpread, LosLaw, LosLawParseError, Ranging};
 use afala_sim::scenario::DEFAULT_SIDE;
 use afala_sim::simulate::SimulateParams;
 
-use crate::refine::{RefineArg, parse_joint};
+use crate::refine::{JointArgs, RefineArg};
 
 /// Arguments of `afala simulate`.
 #[derive(Debug, clap::Args)]
@@ -119,17 +119,8 @@ pub struct Args {
     /// and the method is told E. Needs --altitude-spread.
     #[arg(long, value_name = "E", requires = "altitude_spread")]
     pub altitude_eps: Option<f64>,
-    /// Where `afala`'s joint criterion runs, as `afala localize --joint`:
-    /// `kept` (default), `every` (a bare `--joint`) or `off`.
-    #[arg(long, value_name = "MODE", default_value = JointOptions::default().mode.as_str(),
-          default_missing_value = JointMode::Every.as_str(),
-          num_args = 0..=1, require_equals = true, value_parser = parse_joint)]
-    pub joint: JointMode,
-    /// Do not decide the nodes still waiting when the search runs dry
-    /// through the patch around them (theorem 4), as `afala localize
-    /// --no-patch`.
-    #[arg(long)]
-    pub no_patch: bool,
+    #[command(flatten)]
+    pub joint: JointArgs,
 }
 
 /// `constant` or `affine:A,B` ([`LosLaw`]'s `FromStr`, shared with Python).
@@ -160,8 +151,8 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
             altitude: AltitudeSpread::from_options(args.altitude_spread, args.altitude_eps)
                 .map_err(|e| e.to_string())?,
         },
-        joint: args.joint,
-        patch: !args.no_patch,
+        joint: args.joint.joint,
+        patch: args.joint.patch(),
     };
     let sim = params.run().map_err(|e| e.to_string())?;
     let json = serde_json::to_string(&sim.report()).map_err(|e| e.to_string())?;

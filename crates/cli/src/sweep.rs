@@ -19,11 +19,11 @@ use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use afala_core::localizer::{JointMode, JointOptions, LocalizerOptions};
+use afala_core::localizer::LocalizerOptions;
 use afala_sim::methods::MethodKind;
 use afala_sim::sweep::{self, Figure, Partial, Row, Shard, SweepSpec};
 
-use crate::refine::{RefineArg, parse_joint};
+use crate::refine::{JointArgs, RefineArg};
 
 /// Arguments of `afala sweep`.
 #[derive(Debug, clap::Args)]
@@ -63,19 +63,8 @@ pub struct Args {
     /// `afala`'s estimation after the certified decisions.
     #[arg(long, value_enum, default_value = "global")]
     pub refine: RefineArg,
-    /// Where `afala` runs the joint criterion after the single checks
-    /// leave a node ambiguous: `kept` (default: the run kept among the
-    /// initial triangles, once more), `every` (every run; a bare `--joint`)
-    /// or `off` (docs/coverage.md "Joint criterion").
-    #[arg(long, value_name = "MODE", default_value = JointOptions::default().mode.as_str(),
-          default_missing_value = JointMode::Every.as_str(),
-          num_args = 0..=1, require_equals = true, value_parser = parse_joint)]
-    pub joint: JointMode,
-    /// Do not decide the nodes still waiting when the search runs dry
-    /// through the patch around them (theorem 4, docs/coverage.md "The
-    /// patch"; on by default wherever the joint criterion runs).
-    #[arg(long)]
-    pub no_patch: bool,
+    #[command(flatten)]
+    pub joint: JointArgs,
     /// Initial triangles `afala` tries, at most, when a run from the
     /// rule's triangle leaves nodes unlocalized: each further one among
     /// nodes no run localized; the run localizing the most is kept if its
@@ -140,8 +129,8 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
     let figure = Figure::from_number(number).ok_or("--figure must be 5, 6, 7 or 8")?;
     let mut spec = SweepSpec::paper(figure);
     spec.refinement = args.refine.mode();
-    spec.joint = args.joint;
-    spec.patch = !args.no_patch;
+    spec.joint = args.joint.joint;
+    spec.patch = args.joint.patch();
     spec.initial_triangles = args.initial_triangles as usize;
     let methods = if args.methods.is_empty() {
         MethodKind::ALL.to_vec()
