@@ -137,8 +137,8 @@ impl Cut {
     /// vertex) and the removed set, if any, misses it (so it is dropped).
     /// [`Cut::rebuild`] would then build the region's boundary, hull and
     /// box again from the same polygons, as they are when the region was
-    /// built from them (not mirrored); a third of the patch's cuts are
-    /// such (docs/performance.md).
+    /// built from them (not mirrored). The patch makes many such cuts
+    /// (docs/performance.md, "Savings with the same answers").
     fn removes_nothing_of(&self, region: &Region) -> bool {
         let (Shape::Polygon(outer) | Shape::Minus(outer, _)) = &region.shape else {
             return false;
