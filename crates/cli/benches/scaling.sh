@@ -32,5 +32,5 @@ for n in "${ns[@]}"; do
   rm -f "$log" "$log.time"
 done
 mkdir -p docs/figures
-cargo run -q --release -p afala-sim --example scaling_chart -- docs/figures/scaling.svg "${rows[@]}"
+cargo run -q --release -p afala-experiments --bin scaling_chart -- docs/figures/scaling.svg "${rows[@]}"
 echo "chart: docs/figures/scaling.svg"

@@ -1,5 +1,5 @@
 //! The check benchmark's inputs, shared by `benches/check.rs` and
-//! `examples/profile_check.rs` (included by path), so the profile runs
+//! `profile_check` of afala-experiments (included by path), so the profile runs
 //! exactly the configurations the benchmark times.
 
 use afala_core::{LocalConfig, Measurement, ThirdConstraint};
@@ -15,7 +15,7 @@ pub fn configs(eps: f64, n: usize, seed: u64) -> Vec<LocalConfig> {
 /// The same layouts with every distance an asymmetric interval of width 2ε
 /// holding the truth (the truth anywhere in it), and no eps: the interval
 /// form's cost against [`configs`] at equal widths.
-#[allow(dead_code)] // used by the bench, not by the profile example
+#[allow(dead_code)] // used by the bench, not by the profile binary
 pub fn interval_configs(eps: f64, n: usize, seed: u64) -> Vec<LocalConfig> {
     spelt(eps, n, seed, true)
 }

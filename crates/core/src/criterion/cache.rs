@@ -3,8 +3,8 @@
 //!
 //! In a localization many nodes are decided against the same reference in
 //! quick succession (on a 2,000-node network a third of all checks repeat
-//! a reference that was checked a few calls before; `examples/check_workload`
-//! in `afala-sim` counts them). R_q depends only on the bands of d_op, d_oq,
+//! a reference that was checked a few calls before; `check_workload`
+//! in `afala-experiments` counts them). R_q depends only on the bands of d_op, d_oq,
 //! d_pq (each reading ± ε, or an interval) and the tolerance, so it need not
 //! be rebuilt.
 

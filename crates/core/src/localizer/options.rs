@@ -15,7 +15,7 @@ pub struct LocalizerOptions {
     /// On by default, from these measurements (mean error over localized
     /// non-initial nodes after the best rigid fit of the initial triangle;
     /// 20 networks each, uniform nodes in 100 × 100, errors N(0, ε²) clipped
-    /// to ±ε, special triangle; `cargo run --release -p afala-core --example refinement_effect`).
+    /// to ±ε, special triangle; `cargo run --release -p afala-experiments --bin refinement_effect`).
     /// "plain" is bilateration only, "refined" adds this refinement,
     /// "polish 2" adds two [`LocalizerOptions::polish_passes`] (the
     /// default):

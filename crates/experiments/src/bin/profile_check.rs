@@ -3,7 +3,7 @@
 //! in `benches/check.rs`, in a loop, for use under
 //! `valgrind --tool=callgrind` or `perf`.
 //!
-//! `cargo run --release -p afala-core --example profile_check -- EPS [ROUNDS] [exact|fine|coarse=F|grid]`
+//! `cargo run --release -p afala-experiments --bin profile_check -- EPS [ROUNDS] [exact|fine|coarse=F|grid]`
 //!
 //! `exact` is `Exact::default()`; `fine` the same without the coarse first
 //! pass ([`Exact::coarse`] = `None`); `coarse=F` with the coarse tolerance
@@ -12,7 +12,7 @@
 use afala_core::criterion::{Criterion, Exact, Grid};
 use afala_geom::Tolerance;
 
-#[path = "../benches/support/configs.rs"]
+#[path = "../../../core/benches/support/configs.rs"]
 mod support;
 use support::configs;
 

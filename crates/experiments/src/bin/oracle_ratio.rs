@@ -9,7 +9,7 @@
 //! estimator, not of the search (docs/accuracy.md).
 //!
 //! ```text
-//! cargo run --release -p afala-sim --example oracle_ratio -- RADIUS [INSTANCES] [SEED]
+//! cargo run --release -p afala-experiments --bin oracle_ratio -- RADIUS [INSTANCES] [SEED]
 //! ```
 //!
 //! Prints one line per δ of the panel: median and worst of both ratios,

@@ -4,7 +4,7 @@
 //! and the grid's flips.
 //!
 //! ```text
-//! cargo run --release -p afala-sim --example compare_grid -- 6 100 1
+//! cargo run --release -p afala-experiments --bin compare_grid -- 6 100 1
 //! ```
 //! (figure, instances per point, base seed; the instances are those of
 //! `afala sweep` with the same figure and seed).

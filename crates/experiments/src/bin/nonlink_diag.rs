@@ -7,7 +7,7 @@
 //! the link assumption holds. The worst networks come first.
 //!
 //! ```text
-//! cargo run --release -p afala-sim --example nonlink_diag -- RADIUS DELTA [SWEEP_SEED] [ROWS]
+//! cargo run --release -p afala-experiments --bin nonlink_diag -- RADIUS DELTA [SWEEP_SEED] [ROWS]
 //! ```
 
 use afala_core::bi_boundary::range_lower;

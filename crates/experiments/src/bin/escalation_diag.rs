@@ -7,7 +7,7 @@
 //! the ratio by more than 2 %, then a summary per point.
 //!
 //! ```text
-//! cargo run --release -p afala-sim --example escalation_diag -- INSTANCES [RADIUS]
+//! cargo run --release -p afala-experiments --bin escalation_diag -- INSTANCES [RADIUS]
 //! ```
 //!
 //! Results: docs/accuracy.md ("When to search further").

@@ -6,7 +6,7 @@
 //! their step, reference and placed neighbours (`+`: placed after it).
 //!
 //! ```text
-//! cargo run --release -p afala-sim --example basin_diag -- RADIUS DELTA SEED
+//! cargo run --release -p afala-experiments --bin basin_diag -- RADIUS DELTA SEED
 //! ```
 
 use afala_core::estimate::side_holds;

@@ -33,7 +33,7 @@
 //! method could reach".
 //!
 //! ```text
-//! cargo run --release -p afala-sim --example coverage_ceiling -- RADIUS DELTA [INSTANCES] [SWEEP_SEED]
+//! cargo run --release -p afala-experiments --bin coverage_ceiling -- RADIUS DELTA [INSTANCES] [SWEEP_SEED]
 //! ```
 
 use std::collections::HashMap;

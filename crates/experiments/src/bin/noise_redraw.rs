@@ -6,7 +6,7 @@
 //! r = 30, δ = 0.2 outlier").
 //!
 //! ```text
-//! cargo run --release -p afala-sim --example noise_redraw -- NODES RADIUS DELTA SEED DRAWS
+//! cargo run --release -p afala-experiments --bin noise_redraw -- NODES RADIUS DELTA SEED DRAWS
 //! ```
 
 use afala_core::methods::TriangleChoice;

@@ -5,7 +5,7 @@
 //! fit with the conditioning of the bilateration that placed them.
 //!
 //! ```text
-//! cargo run --release -p afala-sim --example accuracy_diag -- NODES RADIUS DELTA SEED
+//! cargo run --release -p afala-experiments --bin accuracy_diag -- NODES RADIUS DELTA SEED
 //! ```
 
 use afala_core::estimate::local_coordinates;

@@ -4,7 +4,7 @@
 //! triangle, over localized non-initial nodes.
 //!
 //! ```text
-//! cargo run --release -p afala-core --example refinement_effect
+//! cargo run --release -p afala-experiments --bin refinement_effect
 //! ```
 
 use afala_core::localizer::{Localizer, LocalizerOptions};

@@ -5,7 +5,7 @@
 //! instance runs every variant in turn, so load affects all alike).
 //!
 //! ```text
-//! cargo run --release -p afala-sim --example coverage -- INSTANCES THREADS VARIANT...
+//! cargo run --release -p afala-experiments --bin coverage -- INSTANCES THREADS VARIANT...
 //! ```
 //!
 //! A variant is the default changed by `+`-separated parts: `default`

@@ -6,7 +6,7 @@
 //! one's time, iterations, cost and RMS error after the rigid fit.
 //!
 //! ```text
-//! cargo run --release -p afala-sim --example global_linear_solve -- NODES RADIUS DELTA SIDE SEED [SOLVERS]
+//! cargo run --release -p afala-experiments --bin global_linear_solve -- NODES RADIUS DELTA SIDE SEED [SOLVERS]
 //! ```
 //! SOLVERS (default `direct,iterative`) is a comma-separated list of
 //! `direct`, `iterative` and `iterative-LINKS-TOLERANCE` (the iterative

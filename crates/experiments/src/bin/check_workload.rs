@@ -5,7 +5,7 @@
 //! (alternating rounds, so both see the same machine load).
 //!
 //! ```text
-//! cargo run --release -p afala-sim --example check_workload -- [NODES] [DELTA] [SEED] [ROUNDS]
+//! cargo run --release -p afala-experiments --bin check_workload -- [NODES] [DELTA] [SEED] [ROUNDS]
 //! ```
 //! Defaults: 2,000 nodes at the density of n = 200, r = 30 in the 100 × 100
 //! square (side 316.228), δ = 0.2, seed 1, 5 rounds. Prints how often a

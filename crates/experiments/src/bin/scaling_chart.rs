@@ -1,6 +1,6 @@
 //! Draws the scaling chart of docs/performance.md from measured rows.
 //!
-//! `cargo run --release -p afala-sim --example scaling_chart -- OUT.svg n:seconds:peak_mb ...`
+//! `cargo run --release -p afala-experiments --bin scaling_chart -- OUT.svg n:seconds:peak_mb ...`
 
 use afala_sim::plot::{LineChart, Panel, Series, line_chart};
 use std::path::Path;

@@ -1,7 +1,7 @@
 //! Measures how far the certified bounds lie from the best sampled extremes,
 //! in units of ε, at the paper's scales (distances 5–40).
 //!
-//! `cargo run --release -p afala-geom --example tightness [-- CONFIGS SAMPLES]`
+//! `cargo run --release -p afala-experiments --bin tightness [-- CONFIGS SAMPLES]`
 //!
 //! For each random feasible configuration, points are sampled densely on the
 //! boundary of the exact regions (two of ρ, x, t pinned at interval ends) and
