@@ -3,13 +3,6 @@
 //! in `cargo test -p afala-verify --test fuzz_corpus`.
 #![no_main]
 
-#[path = "../../crates/verify/src/harness.rs"]
-#[allow(dead_code)]
-mod harness;
-#[path = "../../crates/verify/src/joint_harness.rs"]
-#[allow(dead_code)]
-mod joint_harness;
-
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
-    joint_harness::joint_check(data);
+    afala_verify::joint_harness::joint_check(data);
 });

@@ -3,10 +3,6 @@
 //! in `cargo test -p afala-verify --test fuzz_corpus`.
 #![no_main]
 
-#[path = "../../crates/verify/src/harness.rs"]
-#[allow(dead_code)]
-mod harness;
-
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
-    harness::network(data);
+    afala_verify::harness::network(data);
 });

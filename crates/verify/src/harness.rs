@@ -1,8 +1,8 @@
 //! Fuzz harnesses, shared by the cargo-fuzz targets in `fuzz/` (which
-//! include this file by path, so the fuzz build does not pull in the
-//! simulator) and by `tests/fuzz_corpus.rs` (which runs the committed seed
-//! corpus as ordinary tests). Each harness panics on a property violation
-//! and must not panic on any input otherwise.
+//! depend on this crate and call them) and by `tests/fuzz_corpus.rs`
+//! (which runs the committed seed corpus as ordinary tests). Each harness
+//! panics on a property violation and must not panic on any input
+//! otherwise.
 //!
 //! Depends on `afala_core`, `afala_geom` and `serde_json` only.
 

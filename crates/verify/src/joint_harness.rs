@@ -8,13 +8,10 @@
 //! reach the validation, which must reject them without panicking.
 
 use afala_core::criterion::{Joint, JointNeighbor};
+use afala_core::point::dist;
 use afala_core::{ConfigError, LocalConfig, Measurement, ThirdConstraint, Verdict};
 
 use crate::harness::Floats;
-
-fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
-    (a[0] - b[0]).hypot(a[1] - b[1])
-}
 
 /// A true joint problem in the frame of (o, p): o = (0, 0), p = (`op`, 0),
 /// q, i and the localized `ws`, with the range `r`.

@@ -10,13 +10,10 @@
 //! must reject them without panicking.
 
 use afala_core::criterion::{Patch, PatchLink, PatchNode, Propagation};
+use afala_core::point::dist;
 use afala_core::{LocalConfig, Measurement, ThirdConstraint, Verdict};
 
 use crate::joint_harness::FuzzTruth;
-
-fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
-    (a[0] - b[0]).hypot(a[1] - b[1])
-}
 
 /// See the module docs.
 pub fn patch_check(data: &[u8]) {
