@@ -6,6 +6,7 @@
 //! single test cannot.
 
 use afala_core::criterion::{Criterion, Exact, Patch, PatchLink, PatchNode, Propagation};
+use afala_core::point::dist;
 use afala_core::{LocalConfig, Measurement, ThirdConstraint, Verdict};
 
 /// SplitMix64: a seeded stream of uniforms in [0, 1).
@@ -23,10 +24,6 @@ impl Stream {
     fn within(&mut self, lo: f64, hi: f64) -> f64 {
         lo + (hi - lo) * self.next()
     }
-}
-
-fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
-    (a[0] - b[0]).hypot(a[1] - b[1])
 }
 
 /// A measurement of the true distance `d`: a reading within ±ε, or an

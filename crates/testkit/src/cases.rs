@@ -7,6 +7,13 @@
 
 /// The case count: `AFALA_VERIFY_CASES` when set to a positive integer,
 /// else `default`.
+///
+/// ```
+/// // Unset in a plain test run: the suite's own default.
+/// if std::env::var_os("AFALA_VERIFY_CASES").is_none() {
+///     assert_eq!(afala_testkit::cases::cases(400), 400);
+/// }
+/// ```
 pub fn cases(default: u32) -> u32 {
     std::env::var("AFALA_VERIFY_CASES")
         .ok()
@@ -17,6 +24,12 @@ pub fn cases(default: u32) -> u32 {
 
 /// A smaller count for the expensive tests: `AFALA_VERIFY_CASES / div`
 /// (at least 1) when set, else `default`.
+///
+/// ```
+/// if std::env::var_os("AFALA_VERIFY_CASES").is_none() {
+///     assert_eq!(afala_testkit::cases::cases_div(24, 10), 24);
+/// }
+/// ```
 pub fn cases_div(default: u32, div: u32) -> u32 {
     match std::env::var("AFALA_VERIFY_CASES")
         .ok()

@@ -7,7 +7,6 @@
 //! the parametrisation "distance ρ from o, distance t from some p = (x, 0) on
 //! S", favouring interval end points (where the extremes are).
 
-use afala_core::{LocalConfig, Measurement};
 use afala_geom::{Region, Ring, Side, SweptRing, Tolerance};
 use rand::{Rng, RngExt};
 
@@ -31,23 +30,6 @@ impl ExactRegion {
             swept: SweptRing::new(op - eps, op + eps, d_p, eps).ok()?,
             side,
         })
-    }
-
-    /// R_q, R_i^same, R_i^opp of a configuration, from its bands (so
-    /// readings and intervals alike). `None` when a value is invalid.
-    pub fn of_config(cfg: &LocalConfig) -> Option<[Self; 3]> {
-        let region = |d_o: Measurement, d_p: Measurement, side| {
-            Some(Self {
-                ring: Ring::with_band([0.0, 0.0], cfg.band(d_o).ok()?).ok()?,
-                swept: SweptRing::over(cfg.band(cfg.op).ok()?, cfg.band(d_p).ok()?),
-                side,
-            })
-        };
-        Some([
-            region(cfg.oq, cfg.pq, Side::Upper)?,
-            region(cfg.oi, cfg.pi, Side::Upper)?,
-            region(cfg.oi, cfg.pi, Side::Lower)?,
-        ])
     }
 
     /// Exact membership.

@@ -1,7 +1,7 @@
 //! Localizing n = 200 nodes, r = 30, ε = 0.2 in the 100 × 100 square
 //! (target: median ≤ 50 ms on one core).
 //!
-//! `cargo bench -p afala-core --bench localize`
+//! `cargo bench -p afala-verify --bench localize`
 
 use std::hint::black_box;
 

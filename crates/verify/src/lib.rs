@@ -22,7 +22,8 @@
 //! The tests are in `crates/verify/tests/`; see `docs/verification.md`.
 #![forbid(unsafe_code)]
 
-pub mod cases;
+/// Case counts live in the test kit (one home for every suite).
+pub use afala_testkit::cases;
 pub mod counterexample;
 pub mod exact;
 /// The flip test lives in `afala-sim` (its metrics count flips with it).

@@ -14,7 +14,7 @@ use afala_core::point::dist;
 use afala_core::{Decision, LocalConfig};
 use afala_geom::DistanceBounds;
 use afala_verify::cases::cases;
-use afala_verify::exact::ExactRegion;
+use afala_verify::exact::of_config;
 use common::{free_config, tangent_config, truth_case};
 use proptest::prelude::*;
 use rand::SeedableRng;
@@ -59,7 +59,7 @@ fn check(cfg: &LocalConfig, seed: u64) -> Result<Decision, TestCaseError> {
     let (rq_poly, ri_poly) = exact
         .regions(cfg)
         .map_err(|e| TestCaseError::fail(e.to_string()))?;
-    let [rq, ri_same, ri_opp] = ExactRegion::of_config(cfg).expect("valid");
+    let [rq, ri_same, ri_opp] = of_config(cfg).expect("valid");
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let sq = rq.samples(100, &mut rng);
     let ss = ri_same.samples(100, &mut rng);
@@ -92,7 +92,7 @@ proptest! {
         let decision = check(&cfg, seed)?;
         // The truth itself: q in R_q, i in R_i of its side; |q − i| inside
         // that side's bounds.
-        let [rq, ri_same, ri_opp] = ExactRegion::of_config(&cfg).unwrap();
+        let [rq, ri_same, ri_opp] = of_config(&cfg).unwrap();
         let below = c.i[1] < 0.0;
         let ri = if below { ri_opp } else { ri_same };
         if rq.contains(c.q) && ri.contains(c.i) {

@@ -3,69 +3,24 @@
 //! reported bounds, and every exact point lies inside the outer polygons.
 //!
 //! The property test runs [`DEFAULT_CASES`] cases; for long runs set
-//! `AFALA_VERIFY_CASES` (the verify crate's variable, so one setting drives
-//! every suite) or `PROPTEST_CASES` to a positive count, the first one set
-//! winning. The seeded loops below always run their fixed counts.
+//! `AFALA_VERIFY_CASES` to a positive count (one setting drives every
+//! suite). The seeded loops below always run their fixed counts.
 
 use afala_geom::{Band, DistanceBounds, Region, Ring, Side, SweptRing, Tolerance};
 use proptest::prelude::*;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-/// The exact region in the frame, for sampling and membership.
-struct Exact {
-    ring: Ring,
-    swept: SweptRing,
-    side: Side,
-}
-
-impl Exact {
-    fn contains(&self, z: [f64; 2]) -> bool {
-        self.ring.contains(z) && self.swept.contains(z) && self.side.contains(z)
-    }
-
-    /// A point of the region: pick ρ, t in the radius intervals and p's x
-    /// on S (endpoints favoured, where the extremes are), and place z at
-    /// distance ρ from o and t from (x, 0) when that triangle exists.
-    fn sample(&self, rng: &mut ChaCha8Rng) -> Option<[f64; 2]> {
-        let pick = |rng: &mut ChaCha8Rng, lo: f64, hi: f64| match rng.random_range(0..4) {
-            0 => lo,
-            1 => hi,
-            _ => rng.random_range(lo..=hi),
-        };
-        for _ in 0..64 {
-            let rho = pick(rng, self.ring.band().inner(), self.ring.band().outer());
-            let x = pick(rng, self.swept.from(), self.swept.to());
-            let t = pick(rng, self.swept.band().inner(), self.swept.band().outer());
-            let Some(z) = afala_geom::apex(rho, x, t, self.side != Side::Upper) else {
-                continue;
-            };
-            // Rounding can put a sampled extreme a hair outside; keep only
-            // points the exact predicates accept.
-            if self.contains(z) {
-                return Some(z);
-            }
-        }
-        None
-    }
-}
+// The exact region in the frame, for sampling and membership: the test
+// kit's one oracle.
+use afala_testkit::exact::ExactRegion as Exact;
 
 /// Cases of `bounds_enclose_exact_distances` when no variable is set.
 const DEFAULT_CASES: u32 = 400;
 
-/// The case count: `AFALA_VERIFY_CASES`, else `PROPTEST_CASES`, else
-/// [`DEFAULT_CASES`]. (afala-geom cannot depend on afala-verify, whose
-/// `cases` module reads the first variable the same way.)
+/// The case count: `AFALA_VERIFY_CASES`, else [`DEFAULT_CASES`].
 fn cases() -> u32 {
-    ["AFALA_VERIFY_CASES", "PROPTEST_CASES"]
-        .iter()
-        .find_map(|name| {
-            std::env::var(name)
-                .ok()
-                .and_then(|v| v.trim().parse::<u32>().ok())
-                .filter(|&n| n > 0)
-        })
-        .unwrap_or(DEFAULT_CASES)
+    afala_testkit::cases::cases(DEFAULT_CASES)
 }
 
 #[derive(Debug, Clone)]

@@ -169,7 +169,7 @@ fn search_finds_the_true_side() {
 }
 
 /// The search refutes the paper's sampled test on the case of
-/// crates/core/tests/grid.rs (`grid_is_not_certified`).
+/// crates/verify/tests/grid.rs (`grid_is_not_certified`).
 #[test]
 fn search_refutes_grid_on_the_known_case() {
     let cfg = LocalConfig::new(

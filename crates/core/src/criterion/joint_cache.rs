@@ -49,7 +49,7 @@ pub(super) type SidesKey = [u64; 21];
 ///
 /// Decisions never depend on it: every entry is the set its key's
 /// measurements build, bit for bit, so a check decided through the cache
-/// is identical to one decided without (`crates/core/tests/joint.rs`
+/// is identical to one decided without (`crates/verify/tests/joint_criterion.rs`
 /// compares them on random configurations). It holds at most `capacity`
 /// sets of each kind and starts over when full.
 ///
