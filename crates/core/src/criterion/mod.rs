@@ -1,5 +1,14 @@
-//! Side-decision criteria behind one trait: the certified [`Exact`] test and
-//! the paper's sampled [`Grid`] test.
+//! Side-decision criteria: a configuration in, a verdict out.
+//!
+//! The single criteria, behind one trait ([`Criterion`]): the certified
+//! [`Exact`] test and the paper's sampled [`Grid`] test. The criteria that
+//! read more than one configuration take their extra input as an argument:
+//! [`Joint`] (Theorem 3, the neighbours w) and [`Propagation`] (Theorem 4,
+//! a [`Patch`]). The [`Localizer`](crate::localizer::Localizer) asks each
+//! of them through a stage of its decision pipeline (which references,
+//! neighbours and patches to ask about, within which budget), in the order
+//! its module documentation gives; a criterion here knows nothing of the
+//! run.
 
 mod cache;
 mod exact;

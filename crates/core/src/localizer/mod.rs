@@ -39,6 +39,21 @@
 //!    1,000 / 500 nodes the MDS start and basin hops; the lowest cost is
 //!    kept (docs/accuracy.md).
 //!
+//! # The decision pipeline
+//!
+//! Every way a run decides a node is a stage of one ordered list, which
+//! the run walks without knowing the stages: at each visit the single
+//! checks (Theorems 1–2, the localizer's [`Criterion`]), then, where they
+//! decided nothing, the joint criterion ([`Joint`](crate::criterion::Joint),
+//! Theorem 3); when the worklist runs dry, the patch
+//! ([`Propagation`](crate::criterion::Propagation), Theorem 4). The joint
+//! criterion and the patch escalate: they run in the runs [`JointMode`]
+//! names, the patch only with [`JointOptions::patch`]. Every stage decides
+//! into one shape, the node's [`Provenance`](crate::provenance::Provenance),
+//! and owns its cache, which the localization keeps for all its runs (the
+//! caches are functions of the measurements alone). A new criterion is a
+//! new stage and one entry in the list; no file of the run changes.
+//!
 //! # Work per node (design for large networks)
 //!
 //! * **Worklist.** A node is (re-)visited whenever a reference of it
@@ -122,6 +137,7 @@ mod audit;
 mod hop;
 mod localization;
 mod options;
+mod pipeline;
 mod place;
 mod polish;
 mod run;
@@ -130,7 +146,7 @@ pub mod screen;
 pub use localization::{Localization, LocalizeStats, NodeStatus, NodeView, UnlocalizedReason};
 pub use options::{JointMode, JointOptions, LocalizerOptions, Refinement};
 
-use crate::criterion::{Criterion, Exact, JointCache};
+use crate::criterion::{Criterion, Exact};
 use crate::crlb::dilution;
 use crate::network::{Network, NodeId};
 use crate::point::Point;
@@ -139,6 +155,7 @@ use crate::solve::global::{GlobalStats, Start, sides_hold, solve_bounded, solve_
 use crate::solve::mds::mds_start;
 use crate::triangle::{choose_among, choose_triangle, frame};
 use crate::{InitialTriangle, MethodError};
+use pipeline::Pipeline;
 use run::Run;
 
 /// The signature of [`solve_global`] and [`solve_bounded`].
@@ -164,18 +181,6 @@ pub struct Localizer<C = Exact> {
 /// The run [`Localizer::first_run`] keeps: its initial triangle, frame,
 /// result, and whether it ran the joint criterion (the second start runs
 /// the same decisions again, so it must too).
-/// What the runs of one localization share: the joint criterion's sets
-/// and the patch's verdicts per (i, o, p, q), each a function of the
-/// network's measurements alone (the patch of a reference is read off the
-/// network, never off estimates), so a later run asking again gets what
-/// it would compute.
-#[derive(Debug, Default)]
-struct Caches {
-    joint: JointCache,
-    patch: std::collections::HashMap<[NodeId; 4], crate::Verdict>,
-    single: run::SingleVerdicts,
-}
-
 struct Kept {
     tri: [NodeId; 3],
     placed: [Point; 3],
@@ -208,7 +213,7 @@ impl<C: Criterion> Localizer<C> {
     /// The decisions, with the incremental re-solves when `incremental`
     /// (and the options ask for them), the local refinement and polish.
     ///
-    /// `cache` holds the joint criterion's sets between runs: they are
+    /// `pipeline` holds the stages' caches between runs: they are
     /// functions of measurements alone, so the runs of one network share
     /// them bit for bit (the kept run's joint run and its second start
     /// check the same references).
@@ -219,18 +224,12 @@ impl<C: Criterion> Localizer<C> {
         placed: [Point; 3],
         incremental: bool,
         joint: bool,
-        cache: &mut Caches,
+        pipeline: &mut Pipeline<'_, C>,
     ) -> Localization {
         let mut run = Run::new(self, net, tri, placed);
         run.incremental &= incremental;
         run.joint |= joint;
-        run.joint_cache = std::mem::take(&mut cache.joint);
-        run.patch_verdicts = std::mem::take(&mut cache.patch);
-        run.single_verdicts = std::mem::take(&mut cache.single);
-        run.run();
-        cache.joint = std::mem::take(&mut run.joint_cache);
-        cache.patch = std::mem::take(&mut run.patch_verdicts);
-        cache.single = std::mem::take(&mut run.single_verdicts);
+        run.run(pipeline);
         let skipped = self.options.audit.then(|| run.skipped_decidable());
         run.polish();
         let mut out = run.finish();
@@ -250,7 +249,7 @@ impl<C: Criterion> Localizer<C> {
         &self,
         net: &Network,
         initial: InitialTriangle,
-        cache: &mut Caches,
+        cache: &mut Pipeline<'_, C>,
     ) -> Result<Kept, MethodError> {
         let tri = choose_triangle(net, initial)?;
         let placed = frame(net, tri).ok_or(MethodError::DegenerateTriangle(tri))?;
@@ -414,7 +413,7 @@ impl<C: Criterion> Localizer<C> {
         net: &Network,
         initial: InitialTriangle,
     ) -> Result<Localization, MethodError> {
-        let mut cache = Caches::default();
+        let mut cache = Pipeline::standard(&self.options);
         let Kept {
             tri,
             placed,

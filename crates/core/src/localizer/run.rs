@@ -1,21 +1,25 @@
-//! The worklist of one localization run: announce, visit, check, accept.
+//! The worklist of one localization run: announce, visit, accept. What a
+//! visit (and a dry worklist) tries is the [`Pipeline`]'s stages: the
+//! single checks ([`single`]), the joint criterion ([`joint`]) and the
+//! patch ([`patch`]).
 
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
+use super::pipeline::{Found, Pipeline};
 use super::place::Side;
-use super::screen::{Base, Candidate, Screen, norm, screen};
+use super::screen::{Candidate, norm};
 use super::{
     JointMode, Localization, LocalizeStats, Localizer, NodeStatus, Refinement, UnlocalizedReason,
 };
 use crate::bi_boundary::range_lower;
-use crate::criterion::{CheckCache, Criterion, JointCache};
+use crate::criterion::Criterion;
 use crate::estimate::{local_coordinates, onto_side, place};
 use crate::network::{Network, NodeId};
 use crate::point::{Point, orient};
-use crate::provenance::{JointUse, PatchUse, Provenance, Theorem};
+use crate::provenance::Provenance;
 use crate::solve::global::solve_global;
-use crate::{Decision, LocalConfig, Measurement, ThirdConstraint, Verdict};
+use crate::{LocalConfig, Measurement, ThirdConstraint, Verdict};
 
 /// What the run knows of one node.
 #[derive(Debug, Clone, Copy, Default)]
@@ -31,17 +35,6 @@ pub(super) struct NodeState {
     pub seen: bool,
     /// Some reference came out inconsistent.
     pub inconsistent: bool,
-    /// Criterion calls spent on it so far (against
-    /// [`LocalizerOptions::max_checks_per_node`](super::LocalizerOptions::max_checks_per_node)).
-    pub checks: u32,
-    /// Joint checks spent on it so far (against
-    /// [`JointOptions::max_checks_per_node`](super::JointOptions::max_checks_per_node)).
-    pub joint_checks: u32,
-    /// Patch checks spent on it so far (against
-    /// [`JointOptions::patch_checks_per_node`](super::JointOptions::patch_checks_per_node)).
-    pub patch_checks: u32,
-    /// The clock at its last try by the patch hook (0 = never).
-    pub patch_tried: u32,
     /// The clock and localized-neighbour count of its latest heap entry: a
     /// second entry with both equal would be popped after it and skipped
     /// as stale, so it is not pushed (a dense network's 2-hop
@@ -64,26 +57,11 @@ impl NodeState {
 mod joint;
 mod patch;
 mod references;
+mod single;
 
-/// A decided reference, ready to be accepted.
-type Found = (Candidate, LocalConfig, Decision, Point, Via);
-
-/// Which criterion decided a reference.
-#[derive(Debug, Clone)]
-enum Via {
-    /// The run's criterion (Theorems 1–2).
-    Single,
-    /// The joint criterion, with the neighbour w that excluded the side
-    /// (`None`: i's region cut by q alone was empty) and those whose cuts
-    /// came before it.
-    Joint(Option<JointUse>, Vec<JointUse>),
-    /// The propagation criterion, with the patch it excluded the side by.
-    Patch(PatchUse),
-}
-
-/// The single checks' decisions per (i, o, p, q) with the configuration
-/// asked ([`Run::single_verdicts`]).
-pub(super) type SingleVerdicts = std::collections::HashMap<[NodeId; 4], (LocalConfig, Decision)>;
+pub(super) use joint::JointStage;
+pub(super) use patch::PatchStage;
+pub(super) use single::SingleStage;
 
 pub(super) struct Run<'a, C: Criterion> {
     pub loc: &'a Localizer<C>,
@@ -111,21 +89,6 @@ pub(super) struct Run<'a, C: Criterion> {
     mark: Vec<u64>,
     mark_d: Vec<f64>,
     stamp: u64,
-    /// R_q of recent references (many nodes are checked against the same
-    /// one in quick succession).
-    cache: C::Cache,
-    /// The joint criterion's sets that do not depend on the node decided
-    /// (w's cut halves per (o, p, q, w), i's cut regions per
-    /// configuration), built once per localization.
-    pub(super) joint_cache: JointCache,
-    /// The patch's verdicts per (i, o, p, q) (functions of the network's
-    /// measurements alone, shared by the runs of one localization).
-    pub(super) patch_verdicts: std::collections::HashMap<[NodeId; 4], Verdict>,
-    /// The single checks' decisions per (i, o, p, q), with the
-    /// configuration each was decided on: a later search (a retry of the
-    /// node, another run of the same localization) that asks the same
-    /// configuration again gets the decision the criterion gave.
-    pub(super) single_verdicts: SingleVerdicts,
     /// Placed nodes, and the count at which the next incremental global
     /// re-solve runs ([`Refinement::Global`]).
     placed: usize,
@@ -133,7 +96,8 @@ pub(super) struct Run<'a, C: Criterion> {
     /// Whether the incremental re-solves run (with [`Refinement::Global`],
     /// except in the second start of [`Localizer::localize`](super::Localizer::localize)).
     pub(super) incremental: bool,
-    /// Whether the joint hook runs after undecided visits.
+    /// Whether the pipeline's escalating stages (the joint criterion, the
+    /// patch) run.
     pub(super) joint: bool,
 }
 
@@ -163,10 +127,6 @@ impl<'a, C: Criterion> Run<'a, C> {
             mark: vec![0; n],
             mark_d: vec![0.0; n],
             stamp: 0,
-            cache: C::Cache::default(),
-            joint_cache: JointCache::default(),
-            patch_verdicts: std::collections::HashMap::new(),
-            single_verdicts: SingleVerdicts::default(),
             incremental: loc.options.refinement == Refinement::Global,
             joint: loc.options.joint.mode == JointMode::Every,
             placed: 3,
@@ -227,158 +187,35 @@ impl<'a, C: Criterion> Run<'a, C> {
     /// whenever a reference of it appears, so when this returns no waiting
     /// node has an untried reference (within its budget and the bases of
     /// [`LocalizerOptions::max_base_neighbors`](super::LocalizerOptions::max_base_neighbors)).
-    pub fn run(&mut self) {
+    /// Each visit walks `pipeline`'s stages in order until one decides;
+    /// when the worklist runs dry they may decide a stalled node, whose
+    /// placement queues its neighbours again.
+    pub fn run(&mut self, pipeline: &mut Pipeline<'_, C>) {
+        pipeline.start(self.net.len());
         loop {
             while let Some((_, _, queued, i)) = self.heap.pop() {
                 let node = &self.nodes[i];
                 if node.placed.is_some() || node.last_visit >= queued {
                     continue;
                 }
-                self.visit(i);
+                self.visit(i, pipeline);
             }
-            // Dry: the patch may decide a stalled node, whose placement
-            // queues its neighbours again.
-            if !(self.joint && self.loc.options.joint.patch) {
-                break;
-            }
-            match self.decide_stalled() {
+            match pipeline.dry(self, self.joint) {
                 Some((i, found)) => self.accept(i, found),
                 None => break,
             }
         }
+        pipeline.finish(&mut self.stats);
     }
 
-    /// Tries the new references of `i`, clearly decisive ones at once, the
-    /// rest best-ranked first, and places `i` on the first decided one.
-    fn visit(&mut self, i: NodeId) {
+    /// Visits `i`: the first stage that decides it places it.
+    fn visit(&mut self, i: NodeId, pipeline: &mut Pipeline<'_, C>) {
         self.stats.visits += 1;
         let t = self.nodes[i].last_visit;
         self.nodes[i].last_visit = self.clock;
-        let mut cands = std::mem::take(&mut self.cands);
-        cands.clear();
-        let found = match self.new_references(i, t, &mut cands) {
-            Some(found) => Some(found),
-            None => self.decide_ranked(i, &mut cands),
-        };
-        let found = match found {
-            None if self.joint => self.decide_joint(i, t),
-            found => found,
-        };
-        self.cands = cands;
-        if let Some(found) = found {
+        if let Some(found) = pipeline.visit(self, i, t, self.joint) {
             self.accept(i, found);
         }
-    }
-
-    /// Enumerates the references of `i` with at least one member localized
-    /// after clock `t` into `cands`, screened and scored. A reference scoring
-    /// at least [`LocalizerOptions::early_score`](super::LocalizerOptions::early_score)
-    /// is checked at once (in dense networks it almost always decides, and
-    /// ranking everything would cost more than the check); the first one
-    /// that decides ends the enumeration and is returned.
-    fn new_references(&mut self, i: NodeId, t: u32, cands: &mut Vec<Candidate>) -> Option<Found> {
-        let net = self.net;
-        let opts = self.loc.options;
-        let stamp = self.mark_neighbors(i);
-        let mut base = std::mem::take(&mut self.base);
-        base.clear();
-        base.extend(net.neighbors(i).iter().filter_map(|&(j, d)| {
-            let step = self.nodes[j].step();
-            (step != 0).then_some((j, d, step))
-        }));
-        base.sort_unstable_by_key(|&(j, _, step)| (step, j));
-        base.truncate(opts.max_base_neighbors.max(2));
-        let mut found = None;
-        // Every pair of localized neighbours, in both orders: the regions
-        // of (o, p) and (p, o) are different outer approximations of the
-        // same set (p's uncertainty is swept, o's is not), and either may
-        // decide. The earlier-localized end as o is tried first.
-        let pairs = (0..base.len())
-            .flat_map(|a| (a + 1..base.len()).map(move |b| (a, b)))
-            .flat_map(|(a, b)| [(a, b, false), (b, a, true)]);
-        'pairs: for (a, b, swapped) in pairs {
-            let (o, oi, step_o) = base[a];
-            let (p, pi, step_p) = base[b];
-            let Some((op, oh, ph)) = self.usable_base(o, p) else {
-                continue;
-            };
-            let base_len = norm(ph[0] - oh[0], ph[1] - oh[1]);
-            let base_new = step_o.max(step_p) > t;
-            let geometry = Base::new(op, oi, pi);
-            for (q, oq, pq) in net.common_neighbors(o, p) {
-                let step_q = self.nodes[q].step();
-                if step_q == 0 || q == i || !(base_new || step_q > t) {
-                    continue;
-                }
-                self.nodes[i].seen = true;
-                self.stats.candidates += 1;
-                let Some(qh) = self.est(q) else { continue };
-                // q̂ must be clearly off line ô–p̂ to define a side.
-                let oq_len = norm(qh[0] - oh[0], qh[1] - oh[1]);
-                if !(orient(oh, ph, qh).abs() > 1e-9 * base_len * oq_len) {
-                    continue;
-                }
-                let Some(third) = self.third_constraint(q, i, stamp) else {
-                    // D_qi ≤ 0 excludes nothing.
-                    self.stats.screened += 1;
-                    continue;
-                };
-                let score = match screen(&geometry, oq, pq, third, self.eps) {
-                    Screen::SurelyAmbiguous => {
-                        self.stats.screened += 1;
-                        continue;
-                    }
-                    Screen::Score(s) => s,
-                };
-                let cand = Candidate {
-                    score,
-                    swapped,
-                    o,
-                    p,
-                    q,
-                    op,
-                    oq,
-                    pq,
-                    oi,
-                    pi,
-                    third,
-                };
-                if !swapped && score >= opts.early_score && self.within_budget(i) {
-                    if let Some(f) = self.check(i, &cand) {
-                        found = Some(f);
-                        break 'pairs;
-                    }
-                } else {
-                    cands.push(cand);
-                }
-            }
-        }
-        self.base = base;
-        found
-    }
-
-    /// Decides `i` from its candidate references, best score first (ties in
-    /// enumeration order), those with the base in localization order before
-    /// the swapped ones, within the node's budget of criterion calls;
-    /// references the budget leaves untried are counted
-    /// ([`LocalizeStats::over_budget`](super::LocalizeStats::over_budget)).
-    fn decide_ranked(&mut self, i: NodeId, cands: &mut [Candidate]) -> Option<Found> {
-        cands.sort_by(|a, b| a.swapped.cmp(&b.swapped).then(b.score.total_cmp(&a.score)));
-        for (k, cand) in cands.iter().enumerate() {
-            if !self.within_budget(i) {
-                self.stats.over_budget += (cands.len() - k) as u64;
-                return None;
-            }
-            if let Some(found) = self.check(i, cand) {
-                return Some(found);
-            }
-        }
-        None
-    }
-
-    /// Whether `i` may still be checked.
-    fn within_budget(&self, i: NodeId) -> bool {
-        (self.nodes[i].checks as usize) < self.loc.options.max_checks_per_node
     }
 
     /// Marks i's neighbours for O(1) lookup of d̂_qi; returns the stamp
@@ -465,52 +302,6 @@ impl<'a, C: Criterion> Run<'a, C> {
         )
     }
 
-    /// Runs the criterion on one reference; `Some` when it decides a side.
-    fn check(&mut self, i: NodeId, cand: &Candidate) -> Option<Found> {
-        let Ok(cfg) = self.config(i, cand) else {
-            self.stats.errors += 1;
-            return None;
-        };
-        self.stats.checks += 1;
-        self.nodes[i].checks += 1;
-        let key = [i, cand.o, cand.p, cand.q];
-        let decided = match self.single_verdicts.get(&key) {
-            Some(&(asked, decision)) if asked == cfg => Ok(decision),
-            _ => {
-                let decided = self.loc.criterion.decide_cached(&cfg, &mut self.cache);
-                if let Ok(decision) = decided {
-                    self.single_verdicts.insert(key, (cfg, decision));
-                }
-                decided
-            }
-        };
-        match decided {
-            Ok(decision) => match decision.verdict {
-                Verdict::Same | Verdict::Opposite => match self.estimate(i, cand, decision.verdict)
-                {
-                    Some(z) => Some((*cand, cfg, decision, z, Via::Single)),
-                    None => {
-                        self.stats.errors += 1;
-                        None
-                    }
-                },
-                Verdict::Ambiguous => {
-                    self.stats.ambiguous += 1;
-                    None
-                }
-                Verdict::Inconsistent => {
-                    self.stats.inconsistent += 1;
-                    self.nodes[i].inconsistent = true;
-                    None
-                }
-            },
-            Err(_) => {
-                self.stats.errors += 1;
-                None
-            }
-        }
-    }
-
     /// The placed neighbours of `i` with their measured distances: the
     /// anchors of its refinement.
     pub fn anchors_of(&self, i: NodeId, anchors: &mut Vec<(Point, f64)>) {
@@ -558,34 +349,16 @@ impl<'a, C: Criterion> Run<'a, C> {
         (z[0].is_finite() && z[1].is_finite()).then_some(z)
     }
 
-    fn accept(&mut self, i: NodeId, (cand, cfg, decision, z, via): Found) {
+    /// Places `i` as a stage decided it, at the next step.
+    fn accept(&mut self, i: NodeId, found: Found) {
+        let Found {
+            mut provenance,
+            estimate,
+        } = found;
         self.clock += 1;
-        self.nodes[i].placed = Some((z, self.clock));
-        self.provenance[i] = Some(Provenance {
-            reference: [cand.o, cand.p, cand.q],
-            theorem: match via {
-                Via::Joint(..) => Theorem::Three,
-                Via::Patch(_) => Theorem::Four,
-                Via::Single => Theorem::of(&cfg),
-            },
-            verdict: decision.verdict,
-            same: decision.same,
-            opposite: decision.opposite,
-            config: cfg,
-            step: self.clock,
-            joint: match &via {
-                Via::Joint(used, _) => *used,
-                Via::Single | Via::Patch(_) => None,
-            },
-            chain: match &via {
-                Via::Joint(_, chain) => chain.clone(),
-                Via::Single | Via::Patch(_) => Vec::new(),
-            },
-            patch: match via {
-                Via::Patch(used) => Some(used),
-                Via::Single | Via::Joint(..) => None,
-            },
-        });
+        self.nodes[i].placed = Some((estimate, self.clock));
+        provenance.step = self.clock;
+        self.provenance[i] = Some(provenance);
         self.announce(i);
         self.placed += 1;
         let opts = &self.loc.options;
@@ -619,7 +392,6 @@ impl<'a, C: Criterion> Run<'a, C> {
     }
 
     pub fn finish(self) -> Localization {
-        let reused_regions = self.cache.hits();
         let status = (0..self.net.len())
             .map(|i| {
                 let node = &self.nodes[i];
@@ -640,10 +412,7 @@ impl<'a, C: Criterion> Run<'a, C> {
             initial: self.tri,
             estimates: self.nodes.iter().map(NodeState::estimate).collect(),
             status,
-            stats: LocalizeStats {
-                reused_regions,
-                ..self.stats
-            },
+            stats: self.stats,
             global: None,
         }
     }

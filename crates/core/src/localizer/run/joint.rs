@@ -1,23 +1,62 @@
-//! The localizer's hook for the joint criterion ([`Joint`]): where a
-//! visit's single checks decided nothing, the node's references whose
+//! The joint criterion ([`Joint`]) as an escalating stage of the
+//! [`Pipeline`](crate::localizer::pipeline::Pipeline): where a visit's
+//! single checks decided nothing, the node's references whose
 //! neighbourhood changed since its last visit are tried with every w
 //! linked to o and p, localized or not
 //! ([`JointOptions::unlocalized_neighbors`](crate::localizer::JointOptions::unlocalized_neighbors);
 //! docs/coverage.md "Joint criterion").
 
-use super::{Found, Run, Via};
-use crate::criterion::{Criterion, Exact, Joint, JointNeighbor};
+use super::Run;
+use crate::criterion::{Criterion, Exact, Joint, JointCache, JointNeighbor};
+use crate::localizer::pipeline::{Found, Stage};
 use crate::localizer::screen::Candidate;
 use crate::network::NodeId;
-use crate::provenance::JointUse;
+use crate::provenance::{JointUse, Theorem};
 use crate::{Decision, ThirdConstraint, Verdict};
+
+/// The joint criterion as a stage. Its cache holds the criterion's sets
+/// that do not depend on the node decided (w's cut halves per
+/// (o, p, q, w), i's cut regions per configuration); its state, the joint
+/// checks spent per node (against
+/// [`JointOptions::max_checks_per_node`](crate::localizer::JointOptions::max_checks_per_node)).
+pub(in crate::localizer) struct JointStage;
+
+impl<C: Criterion> Stage<C> for JointStage {
+    type Cache = JointCache;
+    type State = Vec<u32>;
+
+    fn escalating(&self) -> bool {
+        true
+    }
+
+    fn start(&self, nodes: usize) -> Vec<u32> {
+        vec![0; nodes]
+    }
+
+    fn visit(
+        &self,
+        run: &mut Run<'_, C>,
+        i: NodeId,
+        since: u32,
+        cache: &mut JointCache,
+        checks: &mut Vec<u32>,
+    ) -> Option<Found> {
+        run.decide_joint(i, since, cache, checks)
+    }
+}
 
 impl<C: Criterion> Run<'_, C> {
     /// Tries the joint criterion on `i`'s references (base pairs of its
     /// localized neighbours, q a localized common neighbour of the base
     /// clearly off line ô–p̂) where o, p, q or some w was localized after
     /// clock `t`, within the node's joint budget; the first decision found.
-    pub(super) fn decide_joint(&mut self, i: NodeId, t: u32) -> Option<Found> {
+    fn decide_joint(
+        &mut self,
+        i: NodeId,
+        t: u32,
+        cache: &mut JointCache,
+        checks: &mut [u32],
+    ) -> Option<Found> {
         let opts = self.loc.options;
         let net = self.net;
         let joint = Joint {
@@ -61,10 +100,10 @@ impl<C: Criterion> Run<'_, C> {
                 )
             });
             ws.truncate(opts.joint.max_neighbors.max(1));
-            if self.nodes[i].joint_checks as usize >= opts.joint.max_checks_per_node {
+            if checks[i] as usize >= opts.joint.max_checks_per_node {
                 return None;
             }
-            self.nodes[i].joint_checks += 1;
+            checks[i] += 1;
             self.stats.joint_checks += 1;
             let cand = reference.cand;
             let Ok(cfg) = self.config(i, &cand) else {
@@ -72,7 +111,7 @@ impl<C: Criterion> Run<'_, C> {
                 continue;
             };
             let neighbors: Vec<JointNeighbor> = ws.iter().map(|&(_, n, _)| n).collect();
-            let Ok(d) = joint.decide_cached(&cfg, &neighbors, &mut self.joint_cache) else {
+            let Ok(d) = joint.decide_cached(&cfg, &neighbors, cache) else {
                 self.stats.errors += 1;
                 continue;
             };
@@ -94,10 +133,11 @@ impl<C: Criterion> Run<'_, C> {
                 node: ws[k].0,
                 neighbor: ws[k].1,
             };
-            let used = d.by.map(use_of);
-            let chain = d.chain.iter().map(|&k| use_of(k)).collect();
+            let mut found = Found::new(&cand, cfg, decision, Theorem::Three, z);
+            found.provenance.joint = d.by.map(use_of);
+            found.provenance.chain = d.chain.iter().map(|&k| use_of(k)).collect();
             self.stats.joint_decided += 1;
-            return Some((cand, cfg, decision, z, Via::Joint(used, chain)));
+            return Some(found);
         }
         None
     }

@@ -1,31 +1,78 @@
-//! The localizer's hook for the propagation criterion ([`Propagation`]):
-//! when the worklist runs dry, each waiting node with a base is tried
-//! once more with the patch of nodes around its reference
-//! (docs/coverage.md "The patch").
+//! The propagation criterion ([`Propagation`]) as an escalating stage of
+//! the [`Pipeline`](crate::localizer::pipeline::Pipeline): when the
+//! worklist runs dry, each waiting node with a base is tried once more
+//! with the patch of nodes around its reference (docs/coverage.md "The
+//! patch").
 
-use super::{Found, Run, Via};
-use crate::Decision;
+use std::collections::HashMap;
+
+use super::Run;
 use crate::criterion::{Criterion, Exact, Propagation};
 use crate::estimate::local_coordinates;
+use crate::localizer::pipeline::{Found, Stage};
 use crate::localizer::screen::Candidate;
 use crate::network::NodeId;
-use crate::provenance::{JointUse, PatchUse};
+use crate::provenance::{JointUse, PatchUse, Theorem};
+use crate::{Decision, Verdict};
+
+/// The patch as a stage. Its cache holds the verdict per (i, o, p, q)
+/// (a function of the network's measurements alone: the patch of a
+/// reference is read off the network, never off estimates).
+pub(in crate::localizer) struct PatchStage;
+
+/// What the patch keeps for one run, per node.
+pub(in crate::localizer) struct PatchState {
+    /// Patch checks spent (against
+    /// [`JointOptions::patch_checks_per_node`](crate::localizer::JointOptions::patch_checks_per_node)).
+    checks: Vec<u32>,
+    /// The clock at the node's last try (0 = never).
+    tried: Vec<u32>,
+}
+
+impl<C: Criterion> Stage<C> for PatchStage {
+    type Cache = HashMap<[NodeId; 4], Verdict>;
+    type State = PatchState;
+
+    fn escalating(&self) -> bool {
+        true
+    }
+
+    fn start(&self, nodes: usize) -> PatchState {
+        PatchState {
+            checks: vec![0; nodes],
+            tried: vec![0; nodes],
+        }
+    }
+
+    fn dry(
+        &self,
+        run: &mut Run<'_, C>,
+        cache: &mut Self::Cache,
+        state: &mut PatchState,
+    ) -> Option<(NodeId, Found)> {
+        run.decide_stalled(cache, state)
+    }
+}
 
 impl<C: Criterion> Run<'_, C> {
     /// One stalled node decided by the patch, if any: waiting nodes with
     /// two localized neighbours whose surroundings changed since their
     /// last try, the best-connected first.
-    pub(super) fn decide_stalled(&mut self) -> Option<(NodeId, Found)> {
+    fn decide_stalled(
+        &mut self,
+        verdicts: &mut HashMap<[NodeId; 4], Verdict>,
+        state: &mut PatchState,
+    ) -> Option<(NodeId, Found)> {
         let mut waiting: Vec<NodeId> = (0..self.net.len())
             .filter(|&i| {
                 let n = &self.nodes[i];
-                n.placed.is_none() && n.localized_neighbors >= 2 && self.patch_changed(i)
+                n.placed.is_none() && n.localized_neighbors >= 2 && self.patch_changed(i, state)
             })
             .collect();
         waiting.sort_by_key(|&i| (std::cmp::Reverse(self.nodes[i].localized_neighbors), i));
         for i in waiting {
-            self.nodes[i].patch_tried = self.clock;
-            if let Some(found) = self.decide_patch(i) {
+            state.tried[i] = self.clock;
+            if let Some(found) = self.decide_patch(i, verdicts, &mut state.checks) {
                 return Some((i, found));
             }
         }
@@ -34,8 +81,8 @@ impl<C: Criterion> Run<'_, C> {
 
     /// Whether a node within two hops of `i` was placed since `i`'s last
     /// patch try (its references and patches are made of such nodes).
-    fn patch_changed(&self, i: NodeId) -> bool {
-        let tried = self.nodes[i].patch_tried;
+    fn patch_changed(&self, i: NodeId, state: &PatchState) -> bool {
+        let tried = state.tried[i];
         if tried == 0 {
             return true;
         }
@@ -48,7 +95,12 @@ impl<C: Criterion> Run<'_, C> {
 
     /// Tries the propagation criterion on `i`'s references (as the joint
     /// hook enumerates them), within the node's patch budget.
-    fn decide_patch(&mut self, i: NodeId) -> Option<Found> {
+    fn decide_patch(
+        &mut self,
+        i: NodeId,
+        verdicts: &mut HashMap<[NodeId; 4], Verdict>,
+        checks: &mut [u32],
+    ) -> Option<Found> {
         let opts = self.loc.options;
         let net = self.net;
         let criterion = Propagation::default();
@@ -75,17 +127,13 @@ impl<C: Criterion> Run<'_, C> {
             // Asked before (this run or another of the same
             // network): the same patch, the same verdict.
             let key = [i, o, p, q];
-            if self
-                .patch_verdicts
-                .get(&key)
-                .is_some_and(|v| !v.is_decided())
-            {
+            if verdicts.get(&key).is_some_and(|v| !v.is_decided()) {
                 continue;
             }
-            if self.nodes[i].patch_checks as usize >= opts.joint.patch_checks_per_node {
+            if checks[i] as usize >= opts.joint.patch_checks_per_node {
                 return None;
             }
-            self.nodes[i].patch_checks += 1;
+            checks[i] += 1;
             self.stats.patch_checks += 1;
             let Ok(cfg) = self.config_implied(i, &cand, reference.implied) else {
                 self.stats.errors += 1;
@@ -97,14 +145,14 @@ impl<C: Criterion> Run<'_, C> {
                 self.stats.errors += 1;
                 continue;
             };
-            let verdict = match self.patch_verdicts.get(&key) {
+            let verdict = match verdicts.get(&key) {
                 Some(&v) => v,
                 None => {
                     let Ok(v) = criterion.decide(&cfg, &patch) else {
                         self.stats.errors += 1;
                         continue;
                     };
-                    self.patch_verdicts.insert(key, v);
+                    verdicts.insert(key, v);
                     v
                 }
             };
@@ -122,8 +170,9 @@ impl<C: Criterion> Run<'_, C> {
                 opposite: single.and_then(|s| s.opposite),
             };
             self.stats.patch_decided += 1;
-            let used = PatchUse { members, patch };
-            return Some((cand, cfg, decision, z, Via::Patch(used)));
+            let mut found = Found::new(&cand, cfg, decision, Theorem::Four, z);
+            found.provenance.patch = Some(PatchUse { members, patch });
+            return Some(found);
         }
         None
     }
