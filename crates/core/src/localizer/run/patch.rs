@@ -94,7 +94,7 @@ impl<C: Criterion> Run<'_, C> {
     }
 
     /// Tries the propagation criterion on `i`'s references (as the joint
-    /// hook enumerates them), within the node's patch budget.
+    /// stage enumerates them), within the node's patch budget.
     fn decide_patch(
         &mut self,
         i: NodeId,

@@ -1,4 +1,4 @@
-//! The references the joint and patch hooks try for a node: one home for
+//! The references the joint and patch stages try for a node: one home for
 //! their enumeration, so both see the same ones in the same order.
 
 use super::Run;
@@ -9,7 +9,7 @@ use crate::point::orient;
 use crate::provenance::JointUse;
 use crate::{Measurement, ThirdConstraint};
 
-/// A reference of a node for the joint and patch hooks.
+/// A reference of a node for the joint and patch stages.
 pub(super) struct Reference {
     /// o, p, q and their measured distances, as the single checks take them.
     pub cand: Candidate,
