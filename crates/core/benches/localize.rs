@@ -5,7 +5,7 @@
 
 use std::hint::black_box;
 
-use afala_core::localizer::{Localizer, LocalizerOptions};
+use afala_core::localizer::{Localizer, LocalizerOptions, Refinement};
 use afala_core::methods::{InitialTriangle, TriangleChoice};
 use afala_core::network::Network;
 use afala_verify::netgen::{ErrorModel, NetParams};
@@ -44,7 +44,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| black_box(loc.localize(black_box(&nets[0]), special(0)).unwrap()))
     });
     let plain = Localizer::new(LocalizerOptions {
-        refine: false,
+        refinement: Refinement::None,
         ..LocalizerOptions::default()
     });
     group.bench_function("n200_r30_eps0.2_no_refine", |b| {

@@ -7,7 +7,7 @@
 //! cargo run --release -p afala-core --example refinement_effect
 //! ```
 
-use afala_core::localizer::{Localizer, LocalizerOptions};
+use afala_core::localizer::{Localizer, LocalizerOptions, Refinement};
 use afala_core::point::dist;
 use afala_core::{InitialTriangle, Point};
 use afala_sim::align::RigidMotion;
@@ -19,7 +19,7 @@ fn main() {
         (
             "plain",
             LocalizerOptions {
-                refine: false,
+                refinement: Refinement::None,
                 polish_passes: 0,
                 ..d
             },

@@ -36,8 +36,6 @@
 // Negated float comparisons are deliberate: they reject NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use std::fmt;
-use std::str::FromStr;
 
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -67,40 +65,10 @@ pub enum TriangleChoice {
     Random,
 }
 
-impl TriangleChoice {
-    /// Both rules, in the order the paper's Fig. 5 shows them.
-    pub const ALL: [TriangleChoice; 2] = [TriangleChoice::Special, TriangleChoice::Random];
-
-    /// The rule's name: `special` or `random`.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            TriangleChoice::Special => "special",
-            TriangleChoice::Random => "random",
-        }
-    }
-}
-
-impl fmt::Display for TriangleChoice {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
-
-/// A name that is not `special` or `random`.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("unknown triangle rule {0:?} (expected special or random)")]
-pub struct UnknownTriangleChoice(pub String);
-
-impl FromStr for TriangleChoice {
-    type Err = UnknownTriangleChoice;
-
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        TriangleChoice::ALL
-            .into_iter()
-            .find(|c| c.as_str() == s)
-            .ok_or_else(|| UnknownTriangleChoice(s.to_owned()))
-    }
-}
+crate::names::by_name!(TriangleChoice, "triangle rule", {
+    Special => "special",
+    Random => "random",
+});
 
 /// The initial triangle: chosen by rule, or given by the caller.
 ///
@@ -341,6 +309,15 @@ mod tests {
 
     fn e(a: NodeId, b: NodeId, distance: f64) -> Edge {
         Edge { a, b, distance }
+    }
+
+    #[test]
+    fn names_agree_with_serde() {
+        for c in TriangleChoice::ALL {
+            assert_eq!(c.as_str().parse::<TriangleChoice>(), Ok(c));
+            let json = serde_json::to_string(&c).unwrap();
+            assert_eq!(json, format!("{:?}", c.as_str()));
+        }
     }
 
     fn choose(choice: TriangleChoice, seed: u64, range: Option<f64>) -> InitialTriangle {

@@ -31,7 +31,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let initial = inst.initial(TriangleChoice::Special, seed);
     for mode in [Refinement::None, Refinement::Local, Refinement::Global] {
         let opts = LocalizerOptions {
-            refine: mode != Refinement::None,
             refinement: mode,
             ..LocalizerOptions::default()
         };
@@ -171,7 +170,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 pub fn entry_points(inst: &Instance, seed: u64) -> Result<(), Box<dyn std::error::Error>> {
     let truth = &inst.scenario.positions;
     let opts = LocalizerOptions {
-        refine: false,
         refinement: Refinement::None,
         ..LocalizerOptions::default()
     };

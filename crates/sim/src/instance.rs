@@ -17,7 +17,7 @@ use afala_core::network::{Edge, EdgeSpec, ErrorBound, Network, NetworkSpec};
 
 use crate::SimError;
 use afala_core::crlb::ErrorVariance;
-use afala_core::localizer::{JointMode, JointOptions, LocalizerOptions, Refinement};
+use afala_core::settings::AfalaSettings;
 
 use crate::accuracy::{BoundMemo, CrlbAbsent, Noise, accuracy_memo};
 use crate::align::RigidMotion;
@@ -106,17 +106,9 @@ pub struct Instance {
     /// of a simplicial Cholesky factor, grows much faster than the
     /// localization's: 6 min at 10,000 nodes of the scaling bench).
     pub crlb_max_nodes: usize,
-    /// `afala`'s estimation after the decisions (default: global).
-    pub refinement: Refinement,
-    /// On which runs `afala` uses the joint criterion where the single
-    /// checks are ambiguous ([`JointMode`]; default `Kept`).
-    pub joint: JointMode,
-    /// Whether `afala`'s joint runs decide stalled nodes through their
-    /// patch ([`JointOptions::patch`]; default true).
-    pub patch: bool,
-    /// `afala`'s initial triangles, at most
-    /// ([`LocalizerOptions::initial_triangles`]).
-    pub initial_triangles: usize,
+    /// The `afala` method's settings (the other methods ignore them;
+    /// default: the localizer's).
+    pub afala: AfalaSettings,
     /// The Cramér–Rao bounds computed so far, shared by the methods run
     /// on this instance.
     bounds: BoundMemo,
@@ -209,10 +201,7 @@ impl Instance {
             network,
             heights,
             crlb_max_nodes: DEFAULT_CRLB_MAX_NODES,
-            refinement: Refinement::default(),
-            joint: JointOptions::default().mode,
-            patch: JointOptions::default().patch,
-            initial_triangles: LocalizerOptions::default().initial_triangles,
+            afala: AfalaSettings::default(),
             bounds: BoundMemo::default(),
         }
     }
@@ -326,18 +315,7 @@ impl Instance {
         choice: TriangleChoice,
         triangle_seed: u64,
     ) -> Result<Run, SimError> {
-        let options = LocalizerOptions {
-            refine: self.refinement != Refinement::None,
-            refinement: self.refinement,
-            joint: JointOptions {
-                mode: self.joint,
-                patch: self.patch,
-                ..JointOptions::default()
-            },
-            initial_triangles: self.initial_triangles,
-            ..LocalizerOptions::default()
-        };
-        let method = kind.build_options(self.config.radius(), options);
+        let method = kind.build_options(self.config.radius(), self.afala.into());
         self.run_method(method.as_ref(), self.initial(choice, triangle_seed))
     }
 

@@ -19,9 +19,9 @@ use std::time::{Duration, Instant};
 
 use serde::{Deserialize, Serialize};
 
-use afala_core::localizer::{JointMode, JointOptions, Refinement};
 use afala_core::methods::{Point, TriangleChoice};
 use afala_core::network::NodeId;
+use afala_core::settings::AfalaSettings;
 
 use crate::SimError;
 use crate::accuracy::CrlbAbsent;
@@ -51,12 +51,9 @@ pub struct SimulateParams {
     pub seed: u64,
     /// Side of the square.
     pub side: f64,
-    /// `afala`'s estimation after the certified decisions.
-    pub refine: Refinement,
-    /// `afala`'s initial triangles, at most
-    /// ([`afala_core::localizer::LocalizerOptions::initial_triangles`]).
-    #[serde(default = "default_initial_triangles")]
-    pub initial_triangles: usize,
+    /// The `afala` method's settings (the other methods ignore them).
+    #[serde(flatten)]
+    pub afala: AfalaSettings,
     /// Largest rigid subgraph whose Cramér–Rao bound is computed.
     pub crlb_max_nodes: usize,
     /// Per-node ranges uniform in `[radius_min, radius]`, told to the
@@ -67,26 +64,6 @@ pub struct SimulateParams {
     /// default is the paper's model).
     #[serde(default)]
     pub ranging: Ranging,
-    /// Where `afala`'s joint criterion runs ([`JointMode`]; default: the
-    /// kept run, as `afala localize`).
-    #[serde(default = "default_joint")]
-    pub joint: JointMode,
-    /// Whether `afala`'s joint runs decide stalled nodes through their
-    /// patch (theorem 4; default true).
-    #[serde(default = "default_patch")]
-    pub patch: bool,
-}
-
-fn default_initial_triangles() -> usize {
-    afala_core::localizer::LocalizerOptions::default().initial_triangles
-}
-
-fn default_joint() -> JointMode {
-    JointOptions::default().mode
-}
-
-fn default_patch() -> bool {
-    JointOptions::default().patch
 }
 
 impl SimulateParams {
@@ -104,13 +81,10 @@ impl SimulateParams {
             method: MethodKind::Afala,
             seed: 0,
             side: DEFAULT_SIDE,
-            refine: Refinement::default(),
-            initial_triangles: default_initial_triangles(),
+            afala: AfalaSettings::default(),
             crlb_max_nodes: crate::instance::DEFAULT_CRLB_MAX_NODES,
             radius_min: None,
             ranging: Ranging::default(),
-            joint: default_joint(),
-            patch: default_patch(),
         }
     }
 
@@ -150,11 +124,8 @@ impl SimulateParams {
             ));
         }
         let mut instance = Instance::generate(&self.config(), self.seed)?;
-        instance.refinement = self.refine;
-        instance.initial_triangles = self.initial_triangles;
+        instance.afala = self.afala;
         instance.crlb_max_nodes = self.crlb_max_nodes;
-        instance.joint = self.joint;
-        instance.patch = self.patch;
         let start = Instant::now();
         let run = instance.run(self.method, self.triangle, self.seed)?;
         let total = start.elapsed();
@@ -203,10 +174,10 @@ pub struct SimParamsReport {
     pub triangle: TriangleChoice,
     /// Method name.
     pub method: &'static str,
-    /// `afala`'s estimation after the decisions.
-    pub refine: Refinement,
-    /// `afala`'s initial triangles, at most.
-    pub initial_triangles: usize,
+    /// The `afala` method's settings (`refine`, `initial_triangles`, and
+    /// `joint` and `patch` when not the defaults).
+    #[serde(flatten)]
+    pub afala: AfalaSettings,
     /// Seed.
     pub seed: u64,
     /// Side.
@@ -221,12 +192,6 @@ pub struct SimParamsReport {
     /// The ranging model, when not the paper's.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub ranging: Option<Ranging>,
-    /// Where `afala`'s joint criterion ran, when not the default.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub joint: Option<JointMode>,
-    /// `false` when `afala`'s patch was off (absent: on, the default).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub patch: Option<bool>,
 }
 
 /// One node of the simulate report.
@@ -303,16 +268,13 @@ impl Simulation {
                 eps: config.eps(),
                 triangle: p.triangle,
                 method: p.method.name(),
-                refine: p.refine,
-                initial_triangles: p.initial_triangles,
+                afala: p.afala,
                 seed: p.seed,
                 side: p.side,
                 initial: self.run.outcome.initial,
                 links: self.instance.network.edge_count(),
                 radius_min: p.radius_min,
                 ranging: (!p.ranging.is_paper()).then_some(p.ranging),
-                joint: (p.joint != default_joint()).then_some(p.joint),
-                patch: (p.patch != default_patch()).then_some(p.patch),
             },
             nodes: (0..truth.len())
                 .map(|i| SimNodeReport {

@@ -34,8 +34,8 @@ fn afala_with(
     patch: bool,
 ) -> (Accuracy, f64, GlobalStats) {
     let mut inst = Instance::generate(&InstanceConfig::new(100, radius, delta), seed).unwrap();
-    inst.joint = joint;
-    inst.patch = patch;
+    inst.afala.joint = joint;
+    inst.afala.patch = patch;
     let run = inst
         .run(MethodKind::Afala, TriangleChoice::Special, seed)
         .unwrap();

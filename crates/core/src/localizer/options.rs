@@ -9,33 +9,6 @@ use crate::solve::global::GlobalOptions;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct LocalizerOptions {
-    /// Refine each new estimate by least squares over all its localized
-    /// neighbours, keeping the decided side ([`crate::estimate::refine`]).
-    ///
-    /// On by default, from these measurements (mean error over localized
-    /// non-initial nodes after the best rigid fit of the initial triangle;
-    /// 20 networks each, uniform nodes in 100 × 100, errors N(0, ε²) clipped
-    /// to ±ε, special triangle; `cargo run --release -p afala-core --example refinement_effect`).
-    /// "plain" is bilateration only, "refined" adds this refinement,
-    /// "polish 2" adds two [`LocalizerOptions::polish_passes`] (the
-    /// default):
-    ///
-    /// | n | r | ε | localized | plain | refined | polish 2 |
-    /// |---|---|---|---|---|---|---|
-    /// | 100 | 30 | 0.2 | 1.000 | 2.92 | 0.239 | 0.222 |
-    /// | 100 | 20 | 0.2 | 0.934 | 7.22 | 0.733 | 0.704 |
-    /// | 100 | 30 | 1.0 | 1.000 | 5.16 | 1.348 | 1.247 |
-    /// | 150 | 20 | 0.5 | 0.995 | 8.08 | 1.145 | 1.098 |
-    /// | 200 | 30 | 0.2 | 1.000 | 3.15 | 0.160 | 0.148 |
-    /// | 100 | 40 | 2.0 | 1.000 | 5.74 | 1.667 | 1.478 |
-    ///
-    /// Plain bilateration chains errors from node to node (each estimate
-    /// inherits its base's errors); refinement against every localized
-    /// neighbour cuts the mean error 4–20×, polishing another 4–11 %. The
-    /// localized fraction is the same (decisions never read estimates), and
-    /// the certified sides are kept, so flips are unaffected. Both cost a few
-    /// percent of the run time (the certified criterion dominates).
-    pub refine: bool,
     /// Gauss–Newton iterations of the refinement.
     pub refine_iterations: usize,
     /// Besides the bilateration on its certified base, a newly placed node
@@ -62,7 +35,7 @@ pub struct LocalizerOptions {
     /// always decides; ranking everything costs more than the check).
     pub early_score: f64,
     /// Passes of side-preserving re-refinement after localization ends
-    /// (needs `refine`): every placed node, in localization order, is
+    /// (none with [`Refinement::None`]): every placed node, in localization order, is
     /// refined again against all its localized neighbours' current
     /// estimates; a move is kept only if it keeps the certified side of the
     /// node *and* of every node whose reference contains it. Initial nodes
@@ -141,30 +114,11 @@ pub enum JointMode {
     Every,
 }
 
-impl JointMode {
-    /// The name the CLI and Python take: `off`, `kept`, `every`.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            JointMode::Off => "off",
-            JointMode::Kept => "kept",
-            JointMode::Every => "every",
-        }
-    }
-}
-
-impl std::str::FromStr for JointMode {
-    type Err = String;
-
-    /// Parses `off`, `kept` or `every`; the error says what is accepted.
-    fn from_str(s: &str) -> Result<Self, String> {
-        match s {
-            "off" => Ok(JointMode::Off),
-            "kept" => Ok(JointMode::Kept),
-            "every" => Ok(JointMode::Every),
-            _ => Err(format!("joint mode {s:?}: expected off, kept or every")),
-        }
-    }
-}
+crate::names::by_name!(JointMode, "joint mode", {
+    Off => "off",
+    Kept => "kept",
+    Every => "every",
+});
 
 /// When and how much the localizer runs the joint criterion
 /// ([`crate::criterion::Joint`]): on the runs [`JointOptions::mode`]
@@ -251,26 +205,60 @@ impl Default for JointOptions {
 
 /// Estimation after the certified decisions. None of them reads back into
 /// a decision; all keep every certified side.
+///
+/// Per-node refinement cuts the mean error of plain bilateration 4–20×
+/// and polishing another 4–11 % (bilateration chains errors from node to
+/// node; refinement against every localized neighbour does not), at the
+/// same localized fraction: decisions never read estimates
+/// (`cargo run --release -p afala-core --example refinement_effect`;
+/// docs/accuracy.md).
+///
+/// ```
+/// use afala_core::localizer::{LocalizerOptions, Refinement};
+///
+/// assert_eq!(LocalizerOptions::default().refinement, Refinement::Global);
+/// assert_eq!("local".parse::<Refinement>(), Ok(Refinement::Local));
+/// assert_eq!(Refinement::None.as_str(), "none");
+/// ```
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "snake_case")]
 pub enum Refinement {
-    /// Bilateration only (`refine` and `polish_passes` are ignored).
-    None,
-    /// Per-node refinement when placed and polishing at the end, as set by
-    /// [`LocalizerOptions::refine`] and [`LocalizerOptions::polish_passes`].
-    Local,
     /// `Local`, then the joint side-keeping least-squares solve of all
     /// rigidly determined nodes ([`crate::solve::global`]), also run
     /// incrementally while the first nodes are placed: positions near the
     /// Cramér–Rao bound (docs/accuracy.md).
     #[default]
+    #[cfg_attr(
+        feature = "clap",
+        value(help = "Per-node refinement, polishing, then the joint side-keeping \
+                      least-squares solve of all rigidly determined nodes")
+    )]
     Global,
+    /// Each new estimate refined by least squares over all its localized
+    /// neighbours, keeping the decided side ([`crate::estimate::refine`];
+    /// [`LocalizerOptions::refine_iterations`]), and polishing at the end
+    /// ([`LocalizerOptions::polish_passes`]).
+    #[cfg_attr(
+        feature = "clap",
+        value(help = "Per-node refinement and polishing only (the estimates before the \
+                      global solve existed)")
+    )]
+    Local,
+    /// Bilateration only (`polish_passes` is ignored).
+    #[cfg_attr(feature = "clap", value(help = "Bilateration only"))]
+    None,
 }
+
+crate::names::by_name!(Refinement, "refine", {
+    Global => "global",
+    Local => "local",
+    None => "none",
+});
 
 impl Default for LocalizerOptions {
     fn default() -> Self {
         Self {
-            refine: true,
             refine_iterations: 10,
             placement_bases: 4,
             max_checks_per_node: 1024,

@@ -13,7 +13,7 @@ impl<C: Criterion> Run<'_, C> {
     /// [`LocalizerOptions::polish_passes`]).
     pub fn polish(&mut self) {
         let opts = self.loc.options;
-        if opts.polish_passes == 0 || !opts.refine || opts.refinement == Refinement::None {
+        if opts.polish_passes == 0 || opts.refinement == Refinement::None {
             return;
         }
         let n = self.net.len();

@@ -537,7 +537,7 @@ impl<'a, C: Criterion> Run<'a, C> {
         if !(z[0].is_finite() && z[1].is_finite()) {
             return None;
         }
-        if self.loc.options.refine && self.loc.options.refinement != Refinement::None {
+        if self.loc.options.refinement != Refinement::None {
             let mut anchors = std::mem::take(&mut self.anchors);
             self.anchors_of(i, &mut anchors);
             let refined = self.refine_from_starts(

@@ -10,8 +10,6 @@
 //! ```
 
 use crate::localizer::{LocalizerOptions, Refinement};
-use std::fmt;
-use std::str::FromStr;
 
 use serde::{Deserialize, Serialize};
 
@@ -43,25 +41,20 @@ pub enum MethodKind {
     RobustQuad,
 }
 
-impl MethodKind {
-    /// Every method, in the order tables and charts list them.
-    pub const ALL: [MethodKind; 5] = [
-        MethodKind::Afala,
-        MethodKind::AfalaGrid,
-        MethodKind::Tla,
-        MethodKind::Sela,
-        MethodKind::RobustQuad,
-    ];
+// In the order tables and charts list them.
+crate::names::by_name!(MethodKind, "method", {
+    Afala => "afala",
+    AfalaGrid => "afala-grid",
+    Tla => "tla",
+    Sela => "sela",
+    RobustQuad => "robust-quad",
+});
 
-    /// The name used on the command line and in outputs.
+impl MethodKind {
+    /// The name used on the command line and in outputs
+    /// ([`MethodKind::as_str`]).
     pub fn name(self) -> &'static str {
-        match self {
-            MethodKind::Afala => "afala",
-            MethodKind::AfalaGrid => "afala-grid",
-            MethodKind::Tla => "tla",
-            MethodKind::Sela => "sela",
-            MethodKind::RobustQuad => "robust-quad",
-        }
+        self.as_str()
     }
 
     /// The method, for a network with communication range `range` (SELA
@@ -76,7 +69,6 @@ impl MethodKind {
         self.build_options(
             range,
             LocalizerOptions {
-                refine: refinement != Refinement::None,
                 refinement,
                 ..LocalizerOptions::default()
             },
@@ -96,26 +88,8 @@ impl MethodKind {
     }
 }
 
-impl fmt::Display for MethodKind {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
 /// A method name that is not one of [`MethodKind::ALL`].
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("unknown method {0:?}: expected one of afala, afala-grid, tla, sela, robust-quad")]
-pub struct UnknownMethod(pub String);
-
-impl FromStr for MethodKind {
-    type Err = UnknownMethod;
-    fn from_str(s: &str) -> Result<Self, UnknownMethod> {
-        MethodKind::ALL
-            .into_iter()
-            .find(|m| m.name() == s)
-            .ok_or_else(|| UnknownMethod(s.to_owned()))
-    }
-}
+pub type UnknownMethod = crate::names::UnknownName;
 
 #[cfg(test)]
 mod tests {
@@ -126,6 +100,8 @@ mod tests {
         for m in MethodKind::ALL {
             assert_eq!(m.name().parse::<MethodKind>().unwrap(), m);
             assert_eq!(m.build(30.0).name(), m.name());
+            let json = serde_json::to_string(&m).unwrap();
+            assert_eq!(json, format!("{:?}", m.as_str()));
         }
         assert!("nope".parse::<MethodKind>().is_err());
     }

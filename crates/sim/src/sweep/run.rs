@@ -58,10 +58,7 @@ pub fn run_task(
     let point = &spec.points[p];
     let seed = instance_seed(base_seed, point.index as u64, k as u64);
     let mut inst = Instance::generate(&point.config, seed)?;
-    inst.refinement = spec.refinement;
-    inst.joint = spec.joint;
-    inst.patch = spec.patch;
-    inst.initial_triangles = spec.initial_triangles;
+    inst.afala = spec.afala;
     Ok(combos(spec, methods)
         .iter()
         .map(|&(t, m)| {

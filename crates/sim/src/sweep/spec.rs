@@ -3,8 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use afala_core::localizer::Refinement;
 use afala_core::methods::TriangleChoice;
+use afala_core::settings::AfalaSettings;
 
 use crate::instance::InstanceConfig;
 
@@ -81,15 +81,12 @@ pub struct SweepSpec {
     pub points: Vec<SweepPoint>,
     /// Triangle rules run on every instance.
     pub triangles: Vec<TriangleChoice>,
-    /// `afala`'s estimation after the decisions.
-    pub refinement: Refinement,
-    /// On which runs `afala` uses the joint criterion ([`crate::instance::Instance::joint`]).
-    pub joint: afala_core::localizer::JointMode,
-    /// Whether `afala`'s joint runs decide stalled nodes through their
-    /// patch ([`crate::instance::Instance::patch`]).
-    pub patch: bool,
-    /// `afala`'s initial triangles, at most ([`crate::instance::Instance::initial_triangles`]).
-    pub initial_triangles: usize,
+    /// The `afala` method's settings on every instance
+    /// ([`crate::instance::Instance::afala`]; flattened: a partial file
+    /// carries `refine` and `initial_triangles`, and `joint` and `patch`
+    /// when not the defaults).
+    #[serde(flatten)]
+    pub afala: AfalaSettings,
 }
 
 impl SweepSpec {
@@ -126,11 +123,7 @@ impl SweepSpec {
                     x_label: "measurement error δ (units)".into(),
                     points,
                     triangles: vec![TriangleChoice::Random, TriangleChoice::Special],
-                    refinement: Refinement::default(),
-                    joint: afala_core::localizer::JointOptions::default().mode,
-                    patch: afala_core::localizer::JointOptions::default().patch,
-                    initial_triangles: afala_core::localizer::LocalizerOptions::default()
-                        .initial_triangles,
+                    afala: AfalaSettings::default(),
                 }
             }
             Figure::Fig6 => {
@@ -147,11 +140,7 @@ impl SweepSpec {
                     x_label: "measurement error δ (units)".into(),
                     points,
                     triangles: special,
-                    refinement: Refinement::default(),
-                    joint: afala_core::localizer::JointOptions::default().mode,
-                    patch: afala_core::localizer::JointOptions::default().patch,
-                    initial_triangles: afala_core::localizer::LocalizerOptions::default()
-                        .initial_triangles,
+                    afala: AfalaSettings::default(),
                 }
             }
             Figure::Fig7 => {
@@ -166,11 +155,7 @@ impl SweepSpec {
                     x_label: "number of nodes n (in 100 × 100 units²)".into(),
                     points,
                     triangles: special,
-                    refinement: Refinement::default(),
-                    joint: afala_core::localizer::JointOptions::default().mode,
-                    patch: afala_core::localizer::JointOptions::default().patch,
-                    initial_triangles: afala_core::localizer::LocalizerOptions::default()
-                        .initial_triangles,
+                    afala: AfalaSettings::default(),
                 }
             }
             Figure::Fig8 => {
@@ -187,10 +172,7 @@ impl SweepSpec {
                     x_label: "maximum motion d_max (units per time unit)".into(),
                     points,
                     triangles: special,
-                    refinement: Refinement::default(),
-                    joint: afala_core::localizer::JointOptions::default().mode,
-                    patch: afala_core::localizer::JointOptions::default().patch,
-                    initial_triangles: afala_core::localizer::LocalizerOptions::default().initial_triangles,
+                    afala: AfalaSettings::default(),
                 }
             }
         }
