@@ -18,12 +18,11 @@ use std::io::{Read, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use afala_core::localizer::{JointOptions, Localization, Localizer, LocalizerOptions};
+use afala_core::localizer::{Localization, Localizer, Refinement};
 use afala_core::methods::{InitialTriangle, TriangleChoice};
 use afala_core::network::{Network, NetworkSpec};
 use afala_core::report::{LocalizeReport, ReportSettings, TriangleRule};
-
-use crate::refine::{JointArgs, RefineArg};
+use afala_core::settings::AfalaSettings;
 
 /// Arguments of `afala localize`.
 #[derive(Debug, clap::Args)]
@@ -53,33 +52,22 @@ pub struct Args {
     /// Seed for the triangle choice.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// Estimation after the certified decisions: `global` (joint
-    /// side-keeping least squares, the default), `local` (per-node
-    /// refinement and polishing only) or `none` (bilateration only).
-    #[arg(long, value_enum, default_value = "global")]
-    pub refine: RefineArg,
+    /// `--refine`, `--initial-triangles`, `--joint`, `--no-patch`.
+    #[command(flatten)]
+    pub afala: AfalaSettings,
     /// Same as `--refine none` (kept for old scripts).
     #[arg(long)]
     pub no_refine: bool,
-    #[command(flatten)]
-    pub joint: JointArgs,
-    /// Initial triangles `afala` tries, at most, when a run from the
-    /// rule's triangle leaves nodes unlocalized: each further one among
-    /// nodes no run localized; the run localizing the most is kept if its
-    /// dilution is within the limit (1: the paper's single triangle;
-    /// docs/coverage.md).
-    #[arg(long, value_name = "N", default_value_t = LocalizerOptions::default().initial_triangles as u64,
-          value_parser = clap::value_parser!(u64).range(1..))]
-    pub initial_triangles: u64,
 }
 
 impl Args {
-    fn refinement(&self) -> RefineArg {
+    /// The settings, with `--no-refine` read as `--refine none`.
+    fn settings(&self) -> AfalaSettings {
+        let mut settings = self.afala;
         if self.no_refine {
-            RefineArg::None
-        } else {
-            self.refine
+            settings.refine = Refinement::None;
         }
+        settings
     }
 }
 
@@ -107,18 +95,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
             range: args.range,
         },
     };
-    let options = LocalizerOptions {
-        refine: args.refinement() != RefineArg::None,
-        refinement: args.refinement().mode(),
-        joint: JointOptions {
-            mode: args.joint.joint,
-            patch: args.joint.patch(),
-            ..JointOptions::default()
-        },
-        initial_triangles: args.initial_triangles as usize,
-        ..LocalizerOptions::default()
-    };
-    let result = Localizer::new(options)
+    let result = Localizer::new(args.settings().into())
         .localize(&net, initial)
         .map_err(|e| e.to_string())?;
     let settings = ReportSettings {
@@ -129,7 +106,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         },
         range: args.range,
         seed: args.seed,
-        refine: args.refinement().mode(),
+        refine: args.settings().refine,
     };
     let out = LocalizeReport::new(&settings, &net, &result);
     if result.stats.inconsistent > 0 {

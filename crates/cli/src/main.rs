@@ -11,7 +11,6 @@ use clap::{Parser, Subcommand};
 
 mod check;
 mod localize;
-mod refine;
 mod simulate;
 mod sweep;
 

@@ -27,17 +27,15 @@ use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use afala_core::localizer::LocalizerOptions;
 use afala_core::methods::TriangleChoice;
 use afala_core::network::NodeId;
+use afala_core::settings::AfalaSettings;
 use afala_sim::methods::MethodKind;
 use afala_sim::metrics::flipped_nodes;
 use afala_sim::plot::{NetworkPicture, network_figure};
 use afala_sim::ranging::{AltitudeSpread, LosLaw, LosLawParseError, Ranging};
 use afala_sim::scenario::DEFAULT_SIDE;
 use afala_sim::simulate::SimulateParams;
-
-use crate::refine::{JointArgs, RefineArg};
 
 /// Arguments of `afala simulate`.
 #[derive(Debug, clap::Args)]
@@ -78,17 +76,9 @@ pub struct Args {
     /// Draw the network (true vs estimated positions) as .svg or .png.
     #[arg(long, value_name = "PATH.svg|PATH.png")]
     pub plot: Option<PathBuf>,
-    /// `afala`'s estimation after the certified decisions.
-    #[arg(long, value_enum, default_value = "global")]
-    pub refine: RefineArg,
-    /// Initial triangles `afala` tries, at most, when a run from the
-    /// rule's triangle leaves nodes unlocalized: each further one among
-    /// nodes no run localized; the run localizing the most is kept if its
-    /// dilution is within the limit (1: the paper's single triangle;
-    /// docs/coverage.md).
-    #[arg(long, value_name = "N", default_value_t = LocalizerOptions::default().initial_triangles as u64,
-          value_parser = clap::value_parser!(u64).range(1..))]
-    pub initial_triangles: u64,
+    /// `--refine`, `--initial-triangles`, `--joint`, `--no-patch`.
+    #[command(flatten)]
+    pub afala: AfalaSettings,
     /// Compute the Cramér–Rao bound only up to this many rigid nodes (it
     /// costs far more than the localization at large n).
     #[arg(long, value_name = "N", default_value_t = afala_sim::instance::DEFAULT_CRLB_MAX_NODES)]
@@ -119,8 +109,6 @@ pub struct Args {
     /// and the method is told E. Needs --altitude-spread.
     #[arg(long, value_name = "E", requires = "altitude_spread")]
     pub altitude_eps: Option<f64>,
-    #[command(flatten)]
-    pub joint: JointArgs,
 }
 
 /// `constant` or `affine:A,B` ([`LosLaw`]'s `FromStr`, shared with Python).
@@ -140,8 +128,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         method: args.method,
         seed: args.seed,
         side: args.side,
-        refine: args.refine.mode(),
-        initial_triangles: args.initial_triangles as usize,
+        afala: args.afala,
         crlb_max_nodes: args.crlb_max_nodes,
         radius_min: args.radius_min,
         ranging: Ranging {
@@ -151,8 +138,6 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
             altitude: AltitudeSpread::from_options(args.altitude_spread, args.altitude_eps)
                 .map_err(|e| e.to_string())?,
         },
-        joint: args.joint.joint,
-        patch: args.joint.patch(),
     };
     let sim = params.run().map_err(|e| e.to_string())?;
     let json = serde_json::to_string(&sim.report()).map_err(|e| e.to_string())?;

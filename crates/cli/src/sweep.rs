@@ -19,11 +19,9 @@ use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use afala_core::localizer::LocalizerOptions;
+use afala_core::settings::AfalaSettings;
 use afala_sim::methods::MethodKind;
 use afala_sim::sweep::{self, Figure, Partial, Row, Shard, SweepSpec};
-
-use crate::refine::{JointArgs, RefineArg};
 
 /// Arguments of `afala sweep`.
 #[derive(Debug, clap::Args)]
@@ -60,19 +58,9 @@ pub struct Args {
     /// of the CSV and charts; combine all N with `afala sweep merge`.
     #[arg(long, value_name = "K/N", value_parser = parse_shard)]
     pub shard: Option<Shard>,
-    /// `afala`'s estimation after the certified decisions.
-    #[arg(long, value_enum, default_value = "global")]
-    pub refine: RefineArg,
+    /// `--refine`, `--initial-triangles`, `--joint`, `--no-patch`.
     #[command(flatten)]
-    pub joint: JointArgs,
-    /// Initial triangles `afala` tries, at most, when a run from the
-    /// rule's triangle leaves nodes unlocalized: each further one among
-    /// nodes no run localized; the run localizing the most is kept if its
-    /// dilution is within the limit (1: the paper's single triangle;
-    /// docs/coverage.md).
-    #[arg(long, value_name = "N", default_value_t = LocalizerOptions::default().initial_triangles as u64,
-          value_parser = clap::value_parser!(u64).range(1..))]
-    pub initial_triangles: u64,
+    pub afala: AfalaSettings,
 }
 
 /// Subcommands of `afala sweep`.
@@ -128,10 +116,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
     let number = args.figure.ok_or("--figure is required")?;
     let figure = Figure::from_number(number).ok_or("--figure must be 5, 6, 7 or 8")?;
     let mut spec = SweepSpec::paper(figure);
-    spec.refinement = args.refine.mode();
-    spec.joint = args.joint.joint;
-    spec.patch = args.joint.patch();
-    spec.initial_triangles = args.initial_triangles as usize;
+    spec.afala = args.afala;
     let methods = if args.methods.is_empty() {
         MethodKind::ALL.to_vec()
     } else {

@@ -238,9 +238,13 @@ fn no_flips_and_every_provenance_rechecks() {
                         seed,
                         range: Some(r),
                     };
-                    let refine = (k + e + m) % 2 == 0;
+                    let refinement = if (k + e + m) % 2 == 0 {
+                        Refinement::Global
+                    } else {
+                        Refinement::None
+                    };
                     let loc = Localizer::new(LocalizerOptions {
-                        refine,
+                        refinement,
                         ..LocalizerOptions::default()
                     });
                     let Ok(result) = loc.localize(&net, initial) else {

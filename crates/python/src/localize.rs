@@ -7,14 +7,14 @@ use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
 
-use afala_core::localizer::{JointOptions, Localizer, LocalizerOptions, NodeStatus, Refinement};
+use afala_core::localizer::{Localizer, NodeStatus};
 use afala_core::methods::{InitialTriangle, TriangleChoice};
 use afala_core::network::{Edge, EdgeBound, EdgeSpec, ErrorBound, Network, NetworkSpec};
 use afala_core::report::{LocalizeReport, ReportSettings, TriangleRule};
 
 use crate::arrays::{float_pairs, floats, from_json, id_pairs, json_value, points};
 use crate::errors::value_error;
-use crate::options::refine_mode;
+use crate::options::SettingsKwargs;
 
 /// The result of [`localize`]: estimates, per-node status, provenance and
 /// the full report.
@@ -242,7 +242,13 @@ pub fn localize(
         }
         (from_json::<NetworkSpec>(n, "network")?, "<network>")
     };
-    let refine = refine_mode(refine)?;
+    let afala = SettingsKwargs {
+        refine,
+        joint,
+        patch,
+        initial_triangles,
+    }
+    .parse()?;
     let (initial, rule) = match triangle {
         Some(t) => initial_triangle(t, seed, range)?,
         None => (
@@ -259,22 +265,11 @@ pub fn localize(
         triangle: rule,
         range,
         seed,
-        refine,
-    };
-    let options = LocalizerOptions {
-        refine: refine != Refinement::None,
-        refinement: refine,
-        joint: JointOptions {
-            mode: crate::options::joint_mode(joint)?,
-            patch,
-            ..JointOptions::default()
-        },
-        initial_triangles: crate::options::initial_triangles(initial_triangles)?,
-        ..LocalizerOptions::default()
+        refine: afala.refine,
     };
     let report = py.detach(|| {
         let net = Network::from_spec(&spec).map_err(|e| e.to_string())?;
-        let result = Localizer::new(options)
+        let result = Localizer::new(afala.into())
             .localize(&net, initial)
             .map_err(|e| e.to_string())?;
         Ok::<_, String>((LocalizeReport::new(&settings, &net, &result), result.status))

@@ -1,16 +1,46 @@
-//! Options shared by several functions, parsed as the CLI parses them.
+//! The `afala` method's settings from keyword arguments, parsed as the
+//! CLI parses its flags: the one parser of `afala.localize`,
+//! `afala.simulate` and `afala.sweep_shard`.
 
 use pyo3::prelude::*;
 use pyo3::types::PyBool;
 
 use afala_core::localizer::{JointMode, JointOptions, LocalizerOptions, Refinement};
+use afala_core::settings::AfalaSettings;
 
 use crate::errors::value_error;
+
+/// The keyword arguments of [`AfalaSettings`], as a function received them
+/// (`None`: not given, or given as Python's `None`). A new setting is one
+/// field here, one line in [`SettingsKwargs::parse`], and the keyword in
+/// each function's signature.
+pub struct SettingsKwargs<'a, 'py> {
+    /// `refine`: "global", "local", "none", True or False.
+    pub refine: Option<&'a Bound<'py, PyAny>>,
+    /// `joint`: "kept", "every", "off", True or False.
+    pub joint: Option<&'a Bound<'py, PyAny>>,
+    /// `patch`: whether the patch decides stalled nodes.
+    pub patch: bool,
+    /// `initial_triangles`: at least 1.
+    pub initial_triangles: Option<usize>,
+}
+
+impl SettingsKwargs<'_, '_> {
+    /// The settings, or a ValueError naming the keyword.
+    pub fn parse(self) -> PyResult<AfalaSettings> {
+        Ok(AfalaSettings {
+            refine: refine_mode(self.refine)?,
+            initial_triangles: initial_triangles(self.initial_triangles)?,
+            joint: joint_mode(self.joint)?,
+            patch: self.patch,
+        })
+    }
+}
 
 /// The initial_triangles argument, as the CLI's `--initial-triangles`: at
 /// least 1; `None` is the default
 /// ([`LocalizerOptions::initial_triangles`]).
-pub fn initial_triangles(value: Option<usize>) -> PyResult<usize> {
+fn initial_triangles(value: Option<usize>) -> PyResult<usize> {
     match value {
         None => Ok(LocalizerOptions::default().initial_triangles),
         Some(0) => Err(value_error(
@@ -22,7 +52,7 @@ pub fn initial_triangles(value: Option<usize>) -> PyResult<usize> {
 
 /// The refine argument, as the CLI's `--refine`: "global" (the default, also
 /// True), "local", or "none" (also False); `None` is the default.
-pub fn refine_mode(refine: Option<&Bound<'_, PyAny>>) -> PyResult<Refinement> {
+fn refine_mode(refine: Option<&Bound<'_, PyAny>>) -> PyResult<Refinement> {
     let Some(refine) = refine.filter(|r| !r.is_none()) else {
         return Ok(Refinement::default());
     };
@@ -46,7 +76,7 @@ pub fn refine_mode(refine: Option<&Bound<'_, PyAny>>) -> PyResult<Refinement> {
 
 /// The joint argument, as the CLI's `--joint`: "kept" (the default),
 /// "every" (also True) or "off" (also False); `None` is the default.
-pub fn joint_mode(joint: Option<&Bound<'_, PyAny>>) -> PyResult<JointMode> {
+fn joint_mode(joint: Option<&Bound<'_, PyAny>>) -> PyResult<JointMode> {
     let Some(joint) = joint.filter(|j| !j.is_none()) else {
         return Ok(JointOptions::default().mode);
     };

@@ -14,7 +14,7 @@ use afala_sim::simulate::{SimulateParams, SimulateReport};
 
 use crate::arrays::{json_value, pairs, points, vector};
 use crate::errors::value_error;
-use crate::options::refine_mode;
+use crate::options::SettingsKwargs;
 
 /// A simulated network (truth and measurements) and one method's result.
 #[pyclass(frozen, module = "afala")]
@@ -232,8 +232,13 @@ pub fn simulate(
         method,
         seed,
         side,
-        refine: refine_mode(refine)?,
-        initial_triangles: crate::options::initial_triangles(initial_triangles)?,
+        afala: SettingsKwargs {
+            refine,
+            joint,
+            patch,
+            initial_triangles,
+        }
+        .parse()?,
         crlb_max_nodes,
         radius_min,
         ranging: Ranging {
@@ -243,8 +248,6 @@ pub fn simulate(
             altitude: AltitudeSpread::from_options(altitude_spread, altitude_eps)
                 .map_err(value_error)?,
         },
-        joint: crate::options::joint_mode(joint)?,
-        patch,
     };
     let sim = py.detach(|| params.run()).map_err(value_error)?;
     let net = &sim.instance.network;

@@ -12,14 +12,15 @@ use afala_sim::methods::MethodKind;
 use afala_sim::sweep::{self, Figure, Partial, Shard, SweepSpec};
 
 use crate::errors::value_error;
-use crate::options::refine_mode;
+use crate::options::SettingsKwargs;
 
 /// Runs shard `shard` (from 0) of `count` of the paper's figure `figure`
 /// (5–8) and writes its partial file into `out`
 /// (`fig{N}.shard-K-of-N.json`); returns the file's path. Arguments as
 /// `afala sweep --figure N --shard K/N` (`methods`: names, default all;
 /// `threads`: worker threads, default all cores; `refine` as `--refine`;
-/// `joint` as `--joint`, `initial_triangles` as `--initial-triangles`).
+/// `joint` as `--joint`, `patch=False` as `--no-patch`,
+/// `initial_triangles` as `--initial-triangles`).
 /// The GIL is released while it runs.
 ///
 /// >>> import afala, tempfile
@@ -28,7 +29,7 @@ use crate::options::refine_mode;
 /// >>> afala.sweep_merge(parts, out=d).endswith("fig7.csv")
 /// True
 #[pyfunction]
-#[pyo3(signature = (figure, shard, count, *, instances=100, seed=1, methods=None, out=PathBuf::from("."), threads=None, refine=None, joint=None, initial_triangles=None))]
+#[pyo3(signature = (figure, shard, count, *, instances=100, seed=1, methods=None, out=PathBuf::from("."), threads=None, refine=None, joint=None, patch=true, initial_triangles=None))]
 #[allow(clippy::too_many_arguments)] // mirrors `afala sweep`'s options
 pub fn sweep_shard(
     py: Python<'_>,
@@ -42,6 +43,7 @@ pub fn sweep_shard(
     threads: Option<usize>,
     refine: Option<&Bound<'_, PyAny>>,
     joint: Option<&Bound<'_, PyAny>>,
+    patch: bool,
     initial_triangles: Option<usize>,
 ) -> PyResult<String> {
     let figure = Figure::from_number(figure)
@@ -56,9 +58,13 @@ pub fn sweep_shard(
             .map_err(value_error)?,
     };
     let mut spec = SweepSpec::paper(figure);
-    spec.refinement = refine_mode(refine)?;
-    spec.joint = crate::options::joint_mode(joint)?;
-    spec.initial_triangles = crate::options::initial_triangles(initial_triangles)?;
+    spec.afala = SettingsKwargs {
+        refine,
+        joint,
+        patch,
+        initial_triangles,
+    }
+    .parse()?;
     py.detach(|| {
         std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
         let go = || sweep::run_shard(&spec, &methods, instances, seed, shard, &|| {});

@@ -220,6 +220,7 @@ def sweep_shard(
     threads: Optional[int] = None,
     refine: Optional[Refine] = None,
     joint: Optional[Union[bool, str]] = None,
+    patch: bool = True,
     initial_triangles: Optional[int] = None,
 ) -> str:
     """Run shard ``shard`` of ``count`` of a figure; returns the partial file's path."""
