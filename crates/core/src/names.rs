@@ -17,8 +17,6 @@
 //! assert_eq!(err.to_string(), r#"joint mode "all": expected off, kept or every"#);
 //! ```
 
-use std::fmt;
-
 /// A name that is none of an enum's names.
 ///
 /// ```
@@ -27,7 +25,8 @@ use std::fmt;
 /// assert_eq!(err.given, "acute");
 /// assert_eq!(err.to_string(), r#"triangle rule "acute": expected special or random"#);
 /// ```
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{what} {given:?}: expected {}", or_list(.expected))]
 pub struct UnknownName {
     /// What was being named ("joint mode").
     pub what: &'static str,
@@ -37,22 +36,14 @@ pub struct UnknownName {
     pub expected: &'static [&'static str],
 }
 
-impl fmt::Display for UnknownName {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} {:?}: expected ", self.what, self.given)?;
-        let (last, rest) = self.expected.split_last().unwrap_or((&"", &[]));
-        for (k, name) in rest.iter().enumerate() {
-            f.write_str(if k == 0 { "" } else { ", " })?;
-            f.write_str(name)?;
-        }
-        if !rest.is_empty() {
-            f.write_str(" or ")?;
-        }
-        f.write_str(last)
+/// `a`, `a or b`, `a, b or c`.
+fn or_list(names: &[&str]) -> String {
+    match names.split_last() {
+        None => String::new(),
+        Some((last, [])) => (*last).to_owned(),
+        Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
     }
 }
-
-impl std::error::Error for UnknownName {}
 
 /// Declares the names of an enum's variants: `by_name!(Enum, "what", {
 /// Variant => "name", … })` implements `Enum::ALL` (in the order given),

@@ -197,7 +197,10 @@ mod tests {
         assert_eq!(serde_json::from_str::<AfalaSettings>(&json).unwrap(), all);
         let old: AfalaSettings = serde_json::from_str(r#"{"refinement":"local"}"#).unwrap();
         assert_eq!(old.refine, Refinement::Local);
-        assert_eq!(serde_json::from_str::<AfalaSettings>("{}").unwrap(), default);
+        assert_eq!(
+            serde_json::from_str::<AfalaSettings>("{}").unwrap(),
+            default
+        );
     }
 
     #[test]
@@ -226,11 +229,17 @@ mod tests {
     fn by_name_enums_agree_with_serde() {
         for r in Refinement::ALL {
             assert_eq!(r.as_str().parse::<Refinement>(), Ok(r));
-            assert_eq!(serde_json::to_string(&r).unwrap(), format!("{:?}", r.as_str()));
+            assert_eq!(
+                serde_json::to_string(&r).unwrap(),
+                format!("{:?}", r.as_str())
+            );
         }
         for j in JointMode::ALL {
             assert_eq!(j.as_str().parse::<JointMode>(), Ok(j));
-            assert_eq!(serde_json::to_string(&j).unwrap(), format!("{:?}", j.as_str()));
+            assert_eq!(
+                serde_json::to_string(&j).unwrap(),
+                format!("{:?}", j.as_str())
+            );
         }
         let err = "full".parse::<Refinement>().unwrap_err();
         assert_eq!(
@@ -286,7 +295,9 @@ mod tests {
         fn bad_values_are_refused_with_the_names() {
             let err = parse(&["--joint=all"]).unwrap_err().to_string();
             assert!(err.contains("expected off, kept or every"), "{err}");
-            let err = parse(&["--initial-triangles", "0"]).unwrap_err().to_string();
+            let err = parse(&["--initial-triangles", "0"])
+                .unwrap_err()
+                .to_string();
             assert!(err.contains("--initial-triangles"), "{err}");
             assert!(parse(&["--refine", "full"]).is_err());
         }

@@ -36,7 +36,6 @@
 // Negated float comparisons are deliberate: they reject NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};

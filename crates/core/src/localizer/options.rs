@@ -241,8 +241,10 @@ pub enum Refinement {
     /// ([`LocalizerOptions::polish_passes`]).
     #[cfg_attr(
         feature = "clap",
-        value(help = "Per-node refinement and polishing only (the estimates before the \
-                      global solve existed)")
+        value(
+            help = "Per-node refinement and polishing only (the estimates before the \
+                      global solve existed)"
+        )
     )]
     Local,
     /// Bilateration only (`polish_passes` is ignored).
