@@ -210,7 +210,7 @@ impl Default for JointOptions {
 /// and polishing another 4–11 % (bilateration chains errors from node to
 /// node; refinement against every localized neighbour does not), at the
 /// same localized fraction: decisions never read estimates
-/// (`cargo run --release -p afala-core --example refinement_effect`;
+/// (`cargo run --release -p afala-experiments --bin refinement_effect`;
 /// docs/accuracy.md).
 ///
 /// ```
