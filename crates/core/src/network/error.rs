@@ -1,5 +1,6 @@
 //! [`NetworkError`]: why a network was rejected.
 
+use afala_geom::ShortFloat;
 use thiserror::Error;
 
 use super::NodeId;
@@ -133,7 +134,10 @@ pub enum NetworkError {
         node: NodeId,
     },
     /// A distance is NaN, infinite or negative.
-    #[error("edge {index} ({a}, {b}) has distance {distance}: it must be a finite number >= 0")]
+    #[error(
+        "edge {index} ({a}, {b}) has distance {}: it must be a finite number >= 0",
+        ShortFloat(*.distance)
+    )]
     BadDistance {
         /// Position of the edge in the input.
         index: usize,
@@ -143,6 +147,25 @@ pub enum NetworkError {
         b: NodeId,
         /// The value given.
         distance: f64,
+    },
+    /// A distance beyond [`afala_geom::MAX_VALUE`], the project's input
+    /// limit: the geometry squares distances, so it would overflow (and
+    /// no triangle could fix a frame) instead of failing here.
+    #[error(
+        "edge {index} ({a}, {b}) has distance {}: it must be at most {max:e}",
+        ShortFloat(*.distance)
+    )]
+    DistanceTooLarge {
+        /// Position of the edge in the input.
+        index: usize,
+        /// First end.
+        a: NodeId,
+        /// Second end.
+        b: NodeId,
+        /// The value given.
+        distance: f64,
+        /// The limit, [`afala_geom::MAX_VALUE`].
+        max: f64,
     },
     /// The same pair was given twice with different distances.
     #[error(

@@ -1,6 +1,7 @@
 //! [`Network`]: nodes, measured distances on edges, and the error bound ε.
 
 mod error;
+mod from_distances;
 mod spec;
 #[cfg(test)]
 mod tests;
@@ -78,8 +79,9 @@ impl Network {
     /// # Errors
     /// [`NetworkError`] naming the first offending item: the bound, then the
     /// node count, then per edge in input order unknown ids, self edges and
-    /// bad distances, then the first repeated edge whose distance conflicts
-    /// with an earlier one.
+    /// bad distances (NaN, infinite, negative, or beyond
+    /// [`afala_geom::MAX_VALUE`]), then the first repeated edge whose
+    /// distance conflicts with an earlier one.
     pub fn new(nodes: usize, eps: f64, edges: &[Edge]) -> Result<Self, NetworkError> {
         Self::with_bound(nodes, ErrorBound::Eps { eps }, edges)
     }
@@ -258,6 +260,15 @@ impl Network {
                     a,
                     b,
                     distance: e.distance,
+                });
+            }
+            if e.distance > afala_geom::MAX_VALUE {
+                return Err(NetworkError::DistanceTooLarge {
+                    index,
+                    a,
+                    b,
+                    distance: e.distance,
+                    max: afala_geom::MAX_VALUE,
                 });
             }
             degree[a] += 1;

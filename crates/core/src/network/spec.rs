@@ -202,7 +202,8 @@ impl From<Edge> for EdgeSpec {
 ///
 /// Unknown fields are rejected, and so is an error bound given twice or
 /// half-given, so a misspelt key (`"altitude"`, `"range"`) is an error
-/// rather than silently ignored:
+/// rather than silently ignored. An `"error_model"` replaces the bound: ε
+/// is then the largest deviation the model allows from a reading.
 ///
 /// ```
 /// use afala_core::network::{ErrorBound, NetworkSpec};
@@ -265,6 +266,24 @@ struct SpecWire {
     altitudes: Option<Vec<crate::altitude::Altitude>>,
 }
 
+/// The ε of a network whose error model replaces it: the largest
+/// deviation the model allows from any plain reading (the edges with their
+/// own bound keep it), so every use of ε outside the edges' intervals (the
+/// frame's d̂_op > ε, the screen's spread) stays on the safe side. 0 when
+/// no reading is usable: the network then names the bad edge or model.
+fn model_eps(model: &crate::error_model::ErrorModel, edges: &[EdgeSpec]) -> f64 {
+    edges
+        .iter()
+        .filter(|e| matches!(e.bound(), Ok(None)))
+        .filter_map(|e| match model.interval(e.distance) {
+            Ok(crate::Measurement::Interval([lo, hi])) => {
+                Some((e.distance - lo).max(hi - e.distance))
+            }
+            _ => None,
+        })
+        .fold(0.0, f64::max)
+}
+
 /// The network's error bound given twice, or half of it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
 #[error("give the error bound as \"eps\", or as \"e_max\" with \"d_max\" (not both)")]
@@ -274,9 +293,12 @@ impl TryFrom<SpecWire> for NetworkSpec {
     type Error = SpecBoundError;
 
     fn try_from(w: SpecWire) -> Result<Self, SpecBoundError> {
-        let bound = match (w.eps, w.e_max, w.d_max) {
-            (Some(eps), None, None) => ErrorBound::Eps { eps },
-            (None, Some(e_max), Some(d_max)) => ErrorBound::Motion { e_max, d_max },
+        let bound = match (w.eps, w.e_max, w.d_max, &w.error_model) {
+            (Some(eps), None, None, _) => ErrorBound::Eps { eps },
+            (None, Some(e_max), Some(d_max), _) => ErrorBound::Motion { e_max, d_max },
+            (None, None, None, Some(model)) => ErrorBound::Eps {
+                eps: model_eps(model, &w.edges),
+            },
             _ => return Err(SpecBoundError),
         };
         Ok(Self {

@@ -162,6 +162,69 @@ fn rejects_bad_distances() {
 }
 
 #[test]
+fn rejects_distances_beyond_the_input_limit_naming_the_edge() {
+    let mut edges = triangle();
+    edges.push(e(2, 1, 1e300));
+    let err = Network::new(3, 0.1, &edges).unwrap_err();
+    assert_eq!(
+        err,
+        NetworkError::DistanceTooLarge {
+            index: 3,
+            a: 2,
+            b: 1,
+            distance: 1e300,
+            max: afala_geom::MAX_VALUE,
+        }
+    );
+    // Named, and short: not the 301 digits of `{}`.
+    assert_eq!(
+        err.to_string(),
+        "edge 3 (2, 1) has distance 1e300: it must be at most 1e150"
+    );
+    assert!(Network::new(2, 0.1, &[e(0, 1, afala_geom::MAX_VALUE)]).is_ok());
+}
+
+#[test]
+fn from_distances_is_new_without_edge_literals() {
+    let triples = [(0, 1, 10.0), (1, 2, 11.0), (2, 0, 12.0)];
+    assert_eq!(
+        Network::from_distances(3, 0.1, triples),
+        Network::new(3, 0.1, &triangle())
+    );
+    assert!(matches!(
+        Network::from_distances(3, 0.1, [(0, 1, f64::NAN)]),
+        Err(NetworkError::BadDistance { index: 0, .. })
+    ));
+}
+
+#[test]
+fn an_error_model_replaces_eps() {
+    let json = r#"{"nodes":3,"error_model":{"law":{"affine":{"a":0.1,"b":0.01}}},
+        "edges":[{"a":0,"b":1,"distance":10.0},{"a":1,"b":2,"distance":20.0},
+        {"a":0,"b":2,"distance":15.0,"eps":0.05}]}"#;
+    let spec: NetworkSpec = serde_json::from_str(json).unwrap();
+    let net = Network::from_spec(&spec).unwrap();
+    // ε is the largest deviation the model allows from a plain reading:
+    // here on the longest one, 20 (its interval reaches (20 + 0.1) / 0.99).
+    let Some(Measurement::Interval([_, hi])) = net.measurement(1, 2) else {
+        panic!("the model gives an interval")
+    };
+    assert_eq!(net.eps(), hi - 20.0);
+    // Every plain edge keeps the model's interval, the own bound its own.
+    let Some(Measurement::Interval([lo, hi])) = net.measurement(0, 2) else {
+        panic!("an own bound gives an interval")
+    };
+    assert!((lo - 14.95).abs() < 1e-12 && (hi - 15.05).abs() < 1e-12);
+    // Written back with that ε, the network reads the same.
+    let again = serde_json::to_string(&net.to_spec()).unwrap();
+    let back = Network::from_spec(&serde_json::from_str(&again).unwrap()).unwrap();
+    assert_eq!(back, net);
+    // Without a model, a bound is still required.
+    let bare = r#"{"nodes":2,"edges":[{"a":0,"b":1,"distance":5.0}]}"#;
+    assert!(serde_json::from_str::<NetworkSpec>(bare).is_err());
+}
+
+#[test]
 fn rejects_conflicting_duplicates_naming_both() {
     let mut edges = triangle();
     edges.push(e(2, 1, 11.5));
