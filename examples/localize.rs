@@ -22,7 +22,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     // Edges longer than 4/5 of the largest measured distance.
     let initial = InitialTriangle::special(None);
-    let result = Localizer::default().localize(&net, initial)?;
+    let result = Localizer::default().localize_from(&net, initial)?;
     println!(
         "initial triangle {:?}; localized {} of {} nodes",
         result.initial,

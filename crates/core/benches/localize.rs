@@ -29,7 +29,7 @@ fn bench(c: &mut Criterion) {
     };
     let loc = Localizer::default();
     for (k, net) in nets.iter().enumerate() {
-        let r = loc.localize(net, special(k as u64)).expect("triangle");
+        let r = loc.localize_from(net, special(k as u64)).expect("triangle");
         eprintln!(
             "network {k}: {} edges, localized {}/{}; {:?}",
             net.edge_count(),
@@ -41,19 +41,25 @@ fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("localize");
     group.sample_size(30);
     group.bench_function("n200_r30_eps0.2", |b| {
-        b.iter(|| black_box(loc.localize(black_box(&nets[0]), special(0)).unwrap()))
+        b.iter(|| black_box(loc.localize_from(black_box(&nets[0]), special(0)).unwrap()))
     });
     let plain = Localizer::new(LocalizerOptions {
         refine: false,
         ..LocalizerOptions::default()
     });
     group.bench_function("n200_r30_eps0.2_no_refine", |b| {
-        b.iter(|| black_box(plain.localize(black_box(&nets[0]), special(0)).unwrap()))
+        b.iter(|| {
+            black_box(
+                plain
+                    .localize_from(black_box(&nets[0]), special(0))
+                    .unwrap(),
+            )
+        })
     });
     group.bench_function("n200_r30_eps0.2_four_networks", |b| {
         b.iter(|| {
             for (k, net) in nets.iter().enumerate() {
-                black_box(loc.localize(net, special(k as u64)).unwrap());
+                black_box(loc.localize_from(net, special(k as u64)).unwrap());
             }
         })
     });

@@ -55,7 +55,7 @@ fn main() {
                 .expect("valid parameters");
             for (k, (_, opts)) in variants.iter().enumerate() {
                 let initial = InitialTriangle::special(Some(r)).with_seed(seed);
-                let Ok(res) = Localizer::new(*opts).localize(&t.network, initial) else {
+                let Ok(res) = Localizer::new(*opts).localize_from(&t.network, initial) else {
                     continue;
                 };
                 let tri = res.initial;

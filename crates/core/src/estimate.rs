@@ -113,7 +113,7 @@ pub fn place(o: Point, p: Point, side: f64, x: f64, y: f64) -> Point {
 ///     edges.push(Edge { a, b, distance: d });
 /// } }
 /// let net = Network::new(4, 0.05, &edges)?;
-/// let res = Localizer::default().localize(&net, InitialTriangle::Given([0, 1, 2]))?;
+/// let res = Localizer::default().localize_from(&net, InitialTriangle::Given([0, 1, 2]))?;
 /// let prov = res.provenance(3).unwrap();
 /// assert!(side_holds(&res.estimates, 3, Some(prov)));
 /// // Mirror node 3 across line 0-1: its side no longer holds.

@@ -26,7 +26,7 @@
 //!     Edge { a: 0, b: 2, distance: 10.0 * s }, Edge { a: 1, b: 3, distance: 10.0 * s },
 //! ])?;
 //! let result = Localizer::new(LocalizerOptions::default())
-//!     .localize(&net, InitialTriangle::Given([0, 1, 2]))?;
+//!     .localize_from(&net, InitialTriangle::Given([0, 1, 2]))?;
 //! let settings = ReportSettings { input: "square".into(), triangle: TriangleRule::Given,
 //!                                 range: None, seed: 0, refine: Refinement::Global };
 //! let json = serde_json::to_string(&LocalizeReport::new(&settings, &net, &result))?;

@@ -128,9 +128,25 @@ pub enum InitialTriangle {
 }
 
 impl InitialTriangle {
+    /// The rules [`Localizer::localize`](crate::localizer::Localizer::localize)
+    /// tries in turn, the next only when the previous one finds no
+    /// triangle: the paper's special triangle (range: the largest measured
+    /// distance), then any triangle that can fix a frame, both with seed 0.
+    /// A small real network often has no acute triangle with every edge
+    /// beyond 4/5 of its longest link.
+    ///
+    /// ```
+    /// use afala_core::InitialTriangle;
+    /// let [first, then] = InitialTriangle::DEFAULT_RULES;
+    /// assert_eq!(first, InitialTriangle::special(None));
+    /// assert_eq!(then, InitialTriangle::random(0));
+    /// ```
+    pub const DEFAULT_RULES: [InitialTriangle; 2] =
+        [InitialTriangle::special(None), InitialTriangle::random(0)];
+
     /// The paper's special triangle for communication range `range` (`None`:
     /// the largest measured distance), seed 0.
-    pub fn special(range: Option<f64>) -> Self {
+    pub const fn special(range: Option<f64>) -> Self {
         InitialTriangle::Choose {
             choice: TriangleChoice::Special,
             seed: 0,
@@ -139,7 +155,7 @@ impl InitialTriangle {
     }
 
     /// Any mutually connected triple, drawn with `seed`.
-    pub fn random(seed: u64) -> Self {
+    pub const fn random(seed: u64) -> Self {
         InitialTriangle::Choose {
             choice: TriangleChoice::Random,
             seed,

@@ -53,7 +53,7 @@ fn localize_with(
         seed,
         range: None,
     };
-    Localizer::new(opts).localize(net, initial).ok()
+    Localizer::new(opts).localize_from(net, initial).ok()
 }
 
 fn localize(net: &Network, mode: Refinement, seed: u64, iterative: bool) -> Option<Localization> {

@@ -155,7 +155,7 @@ fn per_edge_bounds_never_flip() {
                 seed,
                 range: Some(r),
             };
-            let Ok(result) = Localizer::default().localize(&net, initial) else {
+            let Ok(result) = Localizer::default().localize_from(&net, initial) else {
                 continue;
             };
             localized += result.localized();

@@ -55,7 +55,7 @@ fn special(seed: u64, r: f64) -> InitialTriangle {
 fn localizes_a_dense_network_without_flips() {
     let (truth, net) = random_network(100, 30.0, 0.2, ErrorModel::Uniform, 1);
     let result = Localizer::default()
-        .localize(&net, special(1, 30.0))
+        .localize_from(&net, special(1, 30.0))
         .unwrap();
     assert!(flips(&truth, &result).is_empty());
     assert!(result.fraction() > 0.5, "{:?}", result.stats);
@@ -77,8 +77,8 @@ fn deterministic_given_a_seed() {
         seed: 4,
         range: None,
     };
-    let a = Localizer::default().localize(&net, tri).unwrap();
-    let b = Localizer::default().localize(&net, tri).unwrap();
+    let a = Localizer::default().localize_from(&net, tri).unwrap();
+    let b = Localizer::default().localize_from(&net, tri).unwrap();
     assert_eq!(a, b);
 }
 
@@ -106,9 +106,9 @@ fn region_cache_changes_nothing_but_the_work() {
             seed,
             range: Some(30.0),
         };
-        let cached = Localizer::default().localize(&net, tri).unwrap();
+        let cached = Localizer::default().localize_from(&net, tri).unwrap();
         let plain = Localizer::with_criterion(Uncached(Exact::default()), Default::default())
-            .localize(&net, tri)
+            .localize_from(&net, tri)
             .unwrap();
         assert_eq!(plain.stats.reused_regions, 0);
         assert!(cached.stats.reused_regions > 0, "{:?}", cached.stats);
@@ -141,7 +141,7 @@ fn unlocalized_reasons() {
     }
     let net = Network::new(5, 0.1, &edges).unwrap();
     let r = Localizer::default()
-        .localize(&net, InitialTriangle::Given([0, 1, 2]))
+        .localize_from(&net, InitialTriangle::Given([0, 1, 2]))
         .unwrap();
     assert_eq!(r.localized(), 3);
     assert_eq!(
@@ -196,7 +196,7 @@ fn inconsistent_measurements_are_reported() {
     ];
     let net = Network::new(4, 0.1, &edges).unwrap();
     let r = Localizer::default()
-        .localize(&net, InitialTriangle::Given([0, 1, 2]))
+        .localize_from(&net, InitialTriangle::Given([0, 1, 2]))
         .unwrap();
     assert_eq!(
         r.reason(3),
@@ -243,7 +243,7 @@ fn no_flips_and_every_provenance_rechecks() {
                         refine,
                         ..LocalizerOptions::default()
                     });
-                    let Ok(result) = loc.localize(&net, initial) else {
+                    let Ok(result) = loc.localize_from(&net, initial) else {
                         continue;
                     };
                     runs += 1;
@@ -286,7 +286,7 @@ fn huge_and_tiny_scales_stay_finite() {
             seed: 0,
             range: None,
         };
-        match Localizer::default().localize(&net, tri) {
+        match Localizer::default().localize_from(&net, tri) {
             Ok(r) => {
                 for z in r.estimates.iter().flatten() {
                     assert!(z[0].is_finite() && z[1].is_finite(), "scale {scale}: {z:?}");
@@ -332,9 +332,9 @@ proptest::proptest! {
         let mut results = Vec::new();
         for choice in [TriangleChoice::Special, TriangleChoice::Random] {
             results.push(Localizer::default()
-                .localize(&net, InitialTriangle::Choose { choice, seed, range: None }));
+                .localize_from(&net, InitialTriangle::Choose { choice, seed, range: None }));
         }
-        results.push(Localizer::default().localize(&net, InitialTriangle::Given([0, 1, 2])));
+        results.push(Localizer::default().localize_from(&net, InitialTriangle::Given([0, 1, 2])));
         for r in results.into_iter().flatten() {
             for z in r.estimates.iter().flatten() {
                 proptest::prop_assert!(z[0].is_finite() && z[1].is_finite(), "{z:?}");
@@ -357,7 +357,7 @@ fn afala_method_matches_the_localizer() {
         range: Some(25.0),
     };
     let outcome = Afala::default().localize(&net, initial).unwrap();
-    let result = Localizer::default().localize(&net, initial).unwrap();
+    let result = Localizer::default().localize_from(&net, initial).unwrap();
     assert_eq!(outcome, result.to_outcome());
     assert_eq!(Afala::default().name(), "afala");
 }
@@ -442,7 +442,7 @@ fn adversarial_triangles_give_typed_errors() {
         .unwrap();
     let loc = Localizer::default();
     assert_eq!(
-        loc.localize(&net, InitialTriangle::Given([0, 1, 30]))
+        loc.localize_from(&net, InitialTriangle::Given([0, 1, 30]))
             .unwrap_err(),
         MethodError::UnknownNode {
             node: 30,
@@ -450,18 +450,18 @@ fn adversarial_triangles_give_typed_errors() {
         }
     );
     assert_eq!(
-        loc.localize(&net, InitialTriangle::Given([0, 0, 1]))
+        loc.localize_from(&net, InitialTriangle::Given([0, 0, 1]))
             .unwrap_err(),
         MethodError::BadTriangle([0, 0, 1])
     );
     assert!(matches!(
-        loc.localize(&net, InitialTriangle::Given([0, far, 1])),
+        loc.localize_from(&net, InitialTriangle::Given([0, far, 1])),
         Err(MethodError::BadTriangle(_))
     ));
     // No edges at all: no triangle for either rule.
     let empty = Network::new(5, 0.1, &[]).unwrap();
     for choice in [TriangleChoice::Special, TriangleChoice::Random] {
-        let r = loc.localize(
+        let r = loc.localize_from(
             &empty,
             InitialTriangle::Choose {
                 choice,
@@ -487,7 +487,7 @@ fn measurements_outside_eps_are_survivable() {
         seed: 1,
         range: None,
     };
-    let result = Localizer::default().localize(&net, initial).unwrap();
+    let result = Localizer::default().localize_from(&net, initial).unwrap();
     assert_eq!(result.estimates.len(), 120);
 }
 
@@ -512,8 +512,8 @@ fn known_per_node_ranges_keep_the_promise() {
         let known = t.network.clone().with_ranges(t.ranges.clone()).unwrap();
         let initial = InitialTriangle::random(seed);
         let (Ok(a), Ok(b)) = (
-            Localizer::default().localize(&known, initial),
-            Localizer::default().localize(&t.network, initial),
+            Localizer::default().localize_from(&known, initial),
+            Localizer::default().localize_from(&t.network, initial),
         ) else {
             continue;
         };
@@ -587,10 +587,10 @@ fn further_initial_triangles_localize_more_and_never_flip() {
                 ..LocalizerOptions::default()
             })
         };
-        let Ok(one) = with(1).localize(&net, special(seed, 20.0)) else {
+        let Ok(one) = with(1).localize_from(&net, special(seed, 20.0)) else {
             continue;
         };
-        let many = with(8).localize(&net, special(seed, 20.0)).unwrap();
+        let many = with(8).localize_from(&net, special(seed, 20.0)).unwrap();
         assert_eq!(one.stats.further_triangles, 0);
         assert!(many.localized() >= one.localized(), "seed {seed}");
         if many.stats.further_triangles == 0 {
@@ -616,7 +616,7 @@ fn further_initial_triangles_localize_more_and_never_flip() {
             }
         }
         let given = InitialTriangle::Given(one.initial);
-        let fixed = with(8).localize(&net, given).unwrap();
+        let fixed = with(8).localize_from(&net, given).unwrap();
         assert_eq!(fixed.stats.further_triangles, 0);
         assert_eq!(fixed.initial, one.initial);
     }
@@ -651,7 +651,7 @@ fn the_dilution_limit_chooses_among_whole_runs() {
                 },
                 ..LocalizerOptions::default()
             };
-            Localizer::new(options).localize(&net, special(seed, 20.0))
+            Localizer::new(options).localize_from(&net, special(seed, 20.0))
         };
         let with = |k, limit| with_cap(k, limit, 500);
         let Ok(one) = with(1, 3.0) else { continue };
@@ -699,7 +699,7 @@ fn the_joint_run_of_the_kept_run_adds_nodes_and_keeps_the_promise() {
                 refinement: Refinement::Local,
                 ..LocalizerOptions::default()
             };
-            Localizer::new(options).localize(&net, special(seed, 20.0))
+            Localizer::new(options).localize_from(&net, special(seed, 20.0))
         };
         let Ok(off) = with(JointMode::Off, 3.0) else {
             continue;
@@ -739,7 +739,7 @@ fn localize_with_joint(
         refinement: Refinement::Local,
         ..LocalizerOptions::default()
     };
-    Localizer::new(options).localize(net, special(seed, 20.0))
+    Localizer::new(options).localize_from(net, special(seed, 20.0))
 }
 
 /// No node of `loc` is flipped, and every provenance re-checks and reads

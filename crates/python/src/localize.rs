@@ -275,7 +275,7 @@ pub fn localize(
     let report = py.detach(|| {
         let net = Network::from_spec(&spec).map_err(|e| e.to_string())?;
         let result = Localizer::new(options)
-            .localize(&net, initial)
+            .localize_from(&net, initial)
             .map_err(|e| e.to_string())?;
         Ok::<_, String>((LocalizeReport::new(&settings, &net, &result), result.status))
     });

@@ -35,7 +35,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             refinement: mode,
             ..LocalizerOptions::default()
         };
-        let res = Localizer::new(opts).localize(&inst.network, initial)?;
+        let res = Localizer::new(opts).localize_from(&inst.network, initial)?;
         let out = res.to_outcome();
         let acc = accuracy(
             truth,
@@ -176,7 +176,7 @@ pub fn entry_points(inst: &Instance, seed: u64) -> Result<(), Box<dyn std::error
         ..LocalizerOptions::default()
     };
     let res = Localizer::new(opts)
-        .localize(&inst.network, inst.initial(TriangleChoice::Special, seed))?;
+        .localize_from(&inst.network, inst.initial(TriangleChoice::Special, seed))?;
     let mut rows = Vec::new();
     for i in 0..truth.len() {
         let Some(p) = res.provenance(i) else { continue };

@@ -24,7 +24,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let truth = &inst.scenario.positions;
     let n = truth.len();
     let initial = inst.initial(TriangleChoice::Special, seed);
-    let res = Localizer::default().localize(&inst.network, initial)?;
+    let res = Localizer::default().localize_from(&inst.network, initial)?;
     let est = &res.estimates;
     let ids: Vec<usize> = (0..n).filter(|&i| est[i].is_some()).collect();
     let placed: Vec<Point> = ids.iter().filter_map(|&i| est[i]).collect();

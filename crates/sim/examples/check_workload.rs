@@ -80,7 +80,7 @@ fn main() {
     };
     let localizer = Localizer::with_criterion(recorder, LocalizerOptions::default());
     let result = localizer
-        .localize(&inst.network, inst.initial(TriangleChoice::Special, seed))
+        .localize_from(&inst.network, inst.initial(TriangleChoice::Special, seed))
         .expect("localization");
     let cfgs = localizer.criterion().seen.borrow().clone();
     println!(
@@ -121,7 +121,7 @@ fn main() {
         println!("LRU {cap}: {hits} hits");
     }
     let cached = Localizer::default()
-        .localize(&inst.network, inst.initial(TriangleChoice::Special, seed))
+        .localize_from(&inst.network, inst.initial(TriangleChoice::Special, seed))
         .expect("localization");
     println!(
         "the localizer's own RegionCache (16 entries): {} reuses",

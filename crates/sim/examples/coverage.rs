@@ -187,7 +187,7 @@ fn main() {
                             .map(|(criterion, opts)| {
                                 let t0 = Instant::now();
                                 let loc = Localizer::with_criterion(*criterion, *opts);
-                                let Ok(res) = loc.localize(&inst.network, initial) else {
+                                let Ok(res) = loc.localize_from(&inst.network, initial) else {
                                     return Sums::default();
                                 };
                                 let seconds = t0.elapsed().as_secs_f64();

@@ -443,7 +443,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let seed = instance_seed(base, point.index as u64, k);
             let inst = Instance::generate(&point.config, seed).ok()?;
             let initial = inst.initial(TriangleChoice::Special, seed);
-            let res = Localizer::default().localize(&inst.network, initial).ok()?;
+            let res = Localizer::default().localize_from(&inst.network, initial).ok()?;
             let net = &inst.network;
             let truth = &inst.scenario.positions;
             let c = Constraints::of(net);

@@ -54,7 +54,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let initial = inst.initial(TriangleChoice::Special, seed);
             let net = &inst.network;
             let ratio = |opts: LocalizerOptions| -> Option<(f64, Vec<Option<[f64; 2]>>)> {
-                let res = Localizer::new(opts).localize(net, initial).ok()?;
+                let res = Localizer::new(opts).localize_from(net, initial).ok()?;
                 let out = res.to_outcome();
                 let acc = accuracy_with(
                     &inst.scenario.positions,

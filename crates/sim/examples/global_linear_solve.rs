@@ -45,7 +45,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let started = Instant::now();
     let res = Localizer::new(opts)
-        .localize(&inst.network, inst.initial(TriangleChoice::Special, seed))?;
+        .localize_from(&inst.network, inst.initial(TriangleChoice::Special, seed))?;
     println!(
         "local localization: {} of {n} nodes in {:.2} s",
         res.localized(),

@@ -20,7 +20,7 @@
 //! let initial = InitialTriangle::Choose {
 //!     choice: TriangleChoice::Special, seed: 1, range: Some(tn.params.radius),
 //! };
-//! let loc = Localizer::default().localize(&tn.network, initial).unwrap();
+//! let loc = Localizer::default().localize_from(&tn.network, initial).unwrap();
 //! let by = judge(&tn.positions, &tn.network, &loc, true).unwrap();
 //! assert_eq!(by.one + by.two + by.three + by.four + 3, loc.localized());
 //! ```
@@ -166,7 +166,9 @@ mod tests {
             seed: 1,
             range: Some(tn.params.radius),
         };
-        let mut loc = Localizer::default().localize(&tn.network, initial).unwrap();
+        let mut loc = Localizer::default()
+            .localize_from(&tn.network, initial)
+            .unwrap();
         assert!(judge(&tn.positions, &tn.network, &loc, true).is_ok());
         let i = (0..tn.network.len())
             .find(|&i| loc.provenance(i).is_some())

@@ -80,7 +80,7 @@ fn check(tn: &TrueNetwork, net: &Network) -> Result<[usize; 2], TestCaseError> {
         seed: tn.params.seed,
         range: Some(tn.params.radius),
     };
-    let Ok(loc) = Localizer::new(options).localize(net, initial) else {
+    let Ok(loc) = Localizer::new(options).localize_from(net, initial) else {
         return Ok([0, 0]);
     };
     let by = judge(&tn.positions, net, &loc, true)

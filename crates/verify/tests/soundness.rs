@@ -151,7 +151,7 @@ fn check_network(
             ..LocalizerOptions::default()
         },
     };
-    let Ok(loc) = Localizer::new(options).localize(net, initial) else {
+    let Ok(loc) = Localizer::new(options).localize_from(net, initial) else {
         return Ok(None);
     };
     let by = judge(&tn.positions, net, &loc, false)
@@ -380,7 +380,9 @@ fn zero_lower_ends_are_not_errors() {
             seed: params.seed,
             range: Some(params.radius),
         };
-        let loc = Localizer::default().localize(&tn.network, initial).unwrap();
+        let loc = Localizer::default()
+            .localize_from(&tn.network, initial)
+            .unwrap();
         assert_eq!(loc.stats.errors, 0, "{:?}", loc.stats);
         assert!(flips(&tn.positions, &loc.to_outcome()).is_empty());
     }

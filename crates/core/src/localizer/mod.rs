@@ -102,7 +102,7 @@
 //!     }
 //! }
 //! let net = Network::new(pts.len(), 0.05, &edges)?;
-//! let result = Localizer::default().localize(&net, InitialTriangle::Given([0, 1, 2]))?;
+//! let result = Localizer::default().localize_from(&net, InitialTriangle::Given([0, 1, 2]))?;
 //! assert!(matches!(result.status[0], NodeStatus::Initial));
 //! for i in 3..pts.len() {
 //!     if let Some(prov) = result.provenance(i) {
@@ -184,23 +184,46 @@ struct Kept {
 }
 
 impl Default for Localizer<Exact> {
-    /// [`Exact`] with [`LocalizerOptions::default`].
+    /// [`Localizer::default_criterion`] with [`LocalizerOptions::default`]:
+    /// the same localizer as [`Localizer::new`]`(LocalizerOptions::default())`.
+    ///
+    /// ```
+    /// use afala_core::localizer::{Localizer, LocalizerOptions};
+    /// let a = Localizer::default();
+    /// let b = Localizer::with_criterion(Localizer::default_criterion(), LocalizerOptions::default());
+    /// assert_eq!(format!("{a:?}"), format!("{b:?}"));
+    /// ```
     fn default() -> Self {
         Self::new(LocalizerOptions::default())
     }
 }
 
 impl Localizer<Exact> {
-    /// A localizer with the certified [`Exact`] criterion, S bisected once
-    /// where a check is ambiguous ([`Exact::sliced`]; `Exact::default`
-    /// bisects twice): the patch on stalled nodes ([`JointOptions::patch`])
-    /// decides what the second bisection added, at less cost
-    /// (docs/coverage.md, "The patch").
+    /// A localizer with [`Localizer::default_criterion`] and `options`.
     pub fn new(options: LocalizerOptions) -> Self {
         Self {
-            criterion: Exact::default().sliced(1),
+            criterion: Self::default_criterion(),
             options,
         }
+    }
+
+    /// The localizer's criterion: the certified [`Exact`] with S bisected
+    /// once where a check is ambiguous ([`Exact::sliced`]`(1)`), where
+    /// `Exact::default` (the one-configuration check) bisects twice. In a
+    /// localization the patch on stalled nodes ([`JointOptions::patch`])
+    /// decides what the second bisection would add, at less cost
+    /// (docs/coverage.md, "The patch"). [`Localizer::default`] and
+    /// [`Localizer::new`] use it; [`Localizer::with_criterion`] uses the
+    /// one it is given.
+    ///
+    /// ```
+    /// use afala_core::criterion::Exact;
+    /// use afala_core::localizer::Localizer;
+    /// assert_eq!(Localizer::default_criterion().slice_depth, 1);
+    /// assert_eq!(Exact::default().slice_depth, 2);
+    /// ```
+    pub fn default_criterion() -> Exact {
+        Exact::default().sliced(1)
     }
 }
 
@@ -378,7 +401,9 @@ impl<C: Criterion> Localizer<C> {
         }
     }
 
-    /// A localizer with another criterion.
+    /// A localizer with another criterion, used as given: pass
+    /// [`Localizer::default_criterion`] for the one [`Localizer::default`]
+    /// uses (`Exact::default()` bisects S once more per ambiguous check).
     pub fn with_criterion(criterion: C, options: LocalizerOptions) -> Self {
         Self { criterion, options }
     }
@@ -389,7 +414,7 @@ impl<C: Criterion> Localizer<C> {
     }
 
     /// The criterion (for instance to read what an instrumented criterion
-    /// recorded during [`Localizer::localize`]).
+    /// recorded during [`Localizer::localize_from`]).
     ///
     /// ```
     /// use afala_core::criterion::{Criterion, Exact};
@@ -401,6 +426,38 @@ impl<C: Criterion> Localizer<C> {
         &self.criterion
     }
 
+    /// Localizes `net` from the default initial triangle
+    /// ([`InitialTriangle::DEFAULT_RULES`]): the paper's special triangle
+    /// (every edge longer than 4/5 of the largest measured distance, acute,
+    /// seed 0) and, when the network has none, any triangle that can fix a
+    /// frame, drawn with seed 0. Pick the rule yourself with
+    /// [`Localizer::localize_from`].
+    ///
+    /// ```
+    /// use afala_core::localizer::Localizer;
+    /// use afala_core::network::Network;
+    /// // A right triangle: not acute, so the special rule finds none and
+    /// // the random rule is used.
+    /// let net = Network::from_distances(3, 0.1, [(0, 1, 10.0), (1, 2, 10.0), (0, 2, 200f64.sqrt())])?;
+    /// let result = Localizer::default().localize(&net)?;
+    /// assert_eq!(result.initial, [0, 2, 1]);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`MethodError::NoTriangle`] when no rule finds a triangle.
+    pub fn localize(&self, net: &Network) -> Result<Localization, MethodError> {
+        let [first, rest @ ..] = InitialTriangle::DEFAULT_RULES;
+        let mut result = self.localize_from(net, first);
+        for rule in rest {
+            match result {
+                Err(MethodError::NoTriangle(_)) => result = self.localize_from(net, rule),
+                _ => break,
+            }
+        }
+        result
+    }
+
     /// Localizes `net` from the initial triangle `initial`.
     ///
     /// Deterministic: the same network, options and seed give the same
@@ -409,7 +466,7 @@ impl<C: Criterion> Localizer<C> {
     /// # Errors
     /// [`MethodError`] when no usable initial triangle exists (see
     /// [`choose_triangle`]).
-    pub fn localize(
+    pub fn localize_from(
         &self,
         net: &Network,
         initial: InitialTriangle,

@@ -40,7 +40,7 @@ impl Method for Afala {
         initial: InitialTriangle,
     ) -> Result<Outcome, MethodError> {
         Ok(Localizer::new(self.options)
-            .localize(network, initial)?
+            .localize_from(network, initial)?
             .to_outcome())
     }
 }

@@ -90,7 +90,7 @@ impl TryFrom<u8> for Theorem {
 ///     edges.push(Edge { a, b, distance: d });
 /// } }
 /// let net = Network::new(4, 0.05, &edges)?;
-/// let result = Localizer::default().localize(&net, InitialTriangle::Given([0, 1, 2]))?;
+/// let result = Localizer::default().localize_from(&net, InitialTriangle::Given([0, 1, 2]))?;
 /// let prov = result.provenance(3).expect("node 3 is localized");
 /// assert_eq!(prov.reference, [0, 1, 2]);
 /// assert!(prov.recheck()?);                 // Exact agrees again

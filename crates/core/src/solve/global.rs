@@ -35,8 +35,8 @@
 //! } }
 //! let net = Network::new(pts.len(), 0.05, &edges)?;
 //! let local = LocalizerOptions { refinement: Refinement::Local, ..Default::default() };
-//! let a = Localizer::new(local).localize(&net, InitialTriangle::Given([0, 1, 2]))?;
-//! let b = Localizer::default().localize(&net, InitialTriangle::Given([0, 1, 2]))?;
+//! let a = Localizer::new(local).localize_from(&net, InitialTriangle::Given([0, 1, 2]))?;
+//! let b = Localizer::default().localize_from(&net, InitialTriangle::Given([0, 1, 2]))?;
 //! let stats = b.global.as_ref().expect("the default runs the global solve");
 //! assert!(stats.final_cost <= stats.initial_cost);
 //! assert!(stats.not_rigid.is_empty());
