@@ -8,7 +8,7 @@
 
 use std::fmt;
 
-use afala_geom::Band;
+use afala_geom::{Band, ShortFloat};
 use serde::de::{self, SeqAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use thiserror::Error;
@@ -49,11 +49,12 @@ pub enum MeasurementError {
     #[error("must be a finite number, got {0}")]
     NotFinite(f64),
     /// A value is negative.
-    #[error("must not be negative, got {0}")]
+    #[error("must not be negative, got {}", ShortFloat(*.0))]
     Negative(f64),
     /// A value exceeds [`afala_geom::MAX_VALUE`].
     #[error(
-        "= {0} is too large: values above 1e150 would overflow the geometry's squared distances"
+        "= {} is too large: values above 1e150 would overflow the geometry's squared distances",
+        ShortFloat(*.0)
     )]
     TooLarge(f64),
     /// An interval whose lower end exceeds its upper end.

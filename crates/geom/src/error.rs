@@ -14,7 +14,7 @@ pub enum GeomError {
         value: f64,
     },
     /// A parameter that must be ≥ 0 (or > 0) is not.
-    #[error("{what} must be {requirement}, got {value}")]
+    #[error("{what} must be {requirement}, got {}", crate::ShortFloat(*.value))]
     OutOfRange {
         /// Which parameter.
         what: &'static str,

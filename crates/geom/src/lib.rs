@@ -41,6 +41,7 @@ mod margin;
 mod planar;
 mod region;
 mod ring;
+mod short_float;
 mod side;
 mod swept_ring;
 #[cfg(test)]
@@ -55,6 +56,7 @@ pub use error::{GeomError, MAX_VALUE};
 pub use planar::apex;
 pub use region::{Construction, Region};
 pub use ring::Ring;
+pub use short_float::ShortFloat;
 pub use side::Side;
 pub use swept_ring::SweptRing;
 pub use tolerance::Tolerance;
