@@ -7,7 +7,7 @@
 //! holds it; the decision is whether `i` lies on the same side of line o–p
 //! as `q` or on the opposite side.
 
-use afala_geom::Band;
+use afala_geom::{Band, ShortFloat};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -30,7 +30,8 @@ pub enum ThirdConstraint {
 
 /// The measured distances and error bound of one local configuration.
 ///
-/// Build it with [`LocalConfig::new`] (every distance a reading ± ε),
+/// Build it with [`LocalConfig::builder`] (every field named),
+/// [`LocalConfig::new`] (every distance a reading ± ε),
 /// [`LocalConfig::from_measurements`] (any mix of readings and intervals)
 /// or, naming every field, from a [`ConfigLine`] (`LocalConfig::try_from`);
 /// all validate every value. The fields stay public for reading.
@@ -152,6 +153,12 @@ pub enum ConfigError {
         "missing the third constraint: give \"qi\" (q and i are neighbours) or \"range_lower\" (they are not)"
     )]
     MissingThirdConstraint,
+    /// A distance was not given to the [`LocalConfigBuilder`](crate::LocalConfigBuilder).
+    #[error("missing {field}: every one of op, oq, pq, oi and pi is needed")]
+    MissingField {
+        /// Name of the missing field.
+        field: &'static str,
+    },
     /// Both `qi` and `range_lower` were given.
     #[error(
         "give exactly one of \"qi\" (q and i are neighbours) and \"range_lower\" (they are not), not both"
@@ -167,7 +174,8 @@ pub enum ConfigError {
     },
     /// A distance or ε is larger than [`LocalConfig::MAX_VALUE`].
     #[error(
-        "{field} = {value} is too large: values above {max:e} would overflow the geometry's squared distances"
+        "{field} = {} is too large: values above {max:e} would overflow the geometry's squared distances",
+        ShortFloat(*.value)
     )]
     TooLarge {
         /// Name of the offending field.
@@ -178,7 +186,7 @@ pub enum ConfigError {
         max: f64,
     },
     /// A distance or ε is negative.
-    #[error("{field} must not be negative, got {value}")]
+    #[error("{field} must not be negative, got {}", ShortFloat(*.value))]
     Negative {
         /// Name of the offending field.
         field: &'static str,

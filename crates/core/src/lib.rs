@@ -20,6 +20,7 @@ pub mod batch;
 pub mod bi_boundary;
 pub mod check;
 mod config;
+mod config_builder;
 pub mod criterion;
 pub mod crlb;
 mod error;
@@ -39,6 +40,7 @@ pub mod triangle;
 mod verdict;
 
 pub use config::{ConfigError, ConfigLine, LocalConfig, ThirdConstraint};
+pub use config_builder::LocalConfigBuilder;
 pub use error::MethodError;
 pub use measurement::{Measurement, MeasurementError};
 pub use outcome::Outcome;
