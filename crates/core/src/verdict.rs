@@ -1,5 +1,7 @@
 //! [`Verdict`] and [`Decision`]: the outcome of one side decision.
 
+use std::fmt;
+
 use afala_geom::DistanceBounds;
 use serde::{Deserialize, Serialize};
 
@@ -42,6 +44,19 @@ impl Verdict {
             (false, false) => Verdict::Ambiguous,
             (true, true) => Verdict::Inconsistent,
         }
+    }
+}
+
+impl fmt::Display for Verdict {
+    /// The check protocol's name ([`Verdict::as_str`]).
+    ///
+    /// ```
+    /// use afala_core::Verdict;
+    /// assert_eq!(Verdict::Opposite.to_string(), "opposite");
+    /// assert_eq!(format!("{:>9}", Verdict::Same), "     same");
+    /// ```
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.pad(self.as_str())
     }
 }
 

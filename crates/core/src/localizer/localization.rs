@@ -2,6 +2,8 @@
 //! node is left out ([`UnlocalizedReason`]) and the run's counters
 //! ([`LocalizeStats`]).
 
+use std::fmt;
+
 use serde::{Deserialize, Serialize};
 
 use crate::Outcome;
@@ -36,6 +38,13 @@ impl UnlocalizedReason {
     }
 }
 
+impl fmt::Display for UnlocalizedReason {
+    /// The snake_case name ([`UnlocalizedReason::as_str`]).
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.pad(self.as_str())
+    }
+}
+
 /// The state of one node after localization.
 // Most nodes are `Localized`, so the provenance (its configuration holds six
 // measurements, each a reading or an interval) is stored inline: boxing it
@@ -50,6 +59,34 @@ pub enum NodeStatus {
     Localized(Provenance),
     /// Not placed.
     Unlocalized(UnlocalizedReason),
+}
+
+impl fmt::Display for NodeStatus {
+    /// `initial triangle`, the certified side (`opposite of q = 2 across
+    /// o–p = 0–1, theorem 1`: the node relative to q across line o–p) or
+    /// `unlocalized (always_ambiguous)`.
+    ///
+    /// ```
+    /// use afala_core::localizer::{NodeStatus, UnlocalizedReason};
+    /// assert_eq!(NodeStatus::Initial.to_string(), "initial triangle");
+    /// let why = NodeStatus::Unlocalized(UnlocalizedReason::AlwaysAmbiguous);
+    /// assert_eq!(why.to_string(), "unlocalized (always_ambiguous)");
+    /// ```
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            NodeStatus::Initial => f.write_str("initial triangle"),
+            NodeStatus::Localized(p) => {
+                let [o, pp, q] = p.reference;
+                write!(
+                    f,
+                    "{} of q = {q} across o–p = {o}–{pp}, theorem {}",
+                    p.verdict,
+                    u8::from(p.theorem)
+                )
+            }
+            NodeStatus::Unlocalized(why) => write!(f, "unlocalized ({why})"),
+        }
+    }
 }
 
 /// Counters of one run, for diagnostics and tuning.
@@ -124,7 +161,33 @@ pub struct NodeView<'a> {
     pub status: &'a NodeStatus,
 }
 
-/// The result of [`Localizer::localize`](super::Localizer::localize).
+impl fmt::Display for NodeView<'_> {
+    /// `node 3 at (11.001, -9.002): opposite of q = 2 across o–p = 0–1,
+    /// theorem 1`, or `node 5: unlocalized (always_ambiguous)`: the id,
+    /// the estimate (3 decimals unless a precision is given) and the
+    /// [`NodeStatus`].
+    ///
+    /// ```
+    /// use afala_core::localizer::{NodeStatus, NodeView};
+    /// let node = NodeView { id: 0, estimate: Some([0.0, 1.26]), status: &NodeStatus::Initial };
+    /// assert_eq!(node.to_string(), "node 0 at (0.000, 1.260): initial triangle");
+    /// assert_eq!(format!("{node:.1}"), "node 0 at (0.0, 1.3): initial triangle");
+    /// ```
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let digits = f.precision().unwrap_or(3);
+        match self.estimate {
+            Some([x, y]) => write!(
+                f,
+                "node {} at ({x:.digits$}, {y:.digits$}): {}",
+                self.id, self.status
+            ),
+            None => write!(f, "node {}: {}", self.id, self.status),
+        }
+    }
+}
+
+/// The result of [`Localizer::localize`](super::Localizer::localize) and
+/// [`Localizer::localize_from`](super::Localizer::localize_from).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Localization {
     /// The initial triangle (o, p, q).
@@ -185,7 +248,10 @@ impl Localization {
     /// use afala_core::InitialTriangle;
     /// let e = |a, b, distance| Edge { a, b, distance };
     /// let net = Network::new(4, 0.1, &[e(0, 1, 10.0), e(0, 2, 8.0), e(1, 2, 6.0), e(2, 3, 1.0)])?;
-    /// let result = Localizer::default().localize(&net, InitialTriangle::given(0, 1, 2))?;
+    /// let result = Localizer::default().localize_from(&net, InitialTriangle::given(0, 1, 2))?;
+    /// for node in result.nodes() {
+    ///     println!("{node}"); // node 3: unlocalized (too_few_localized_neighbors)
+    /// }
     /// let initial = result.nodes().filter(|n| matches!(n.status, NodeStatus::Initial)).count();
     /// assert_eq!(initial, 3);
     /// let last = result.nodes().last().unwrap();
