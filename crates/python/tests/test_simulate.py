@@ -56,7 +56,7 @@ def test_bad_parameters_raise():
         afala.simulate(nodes=50, radius=30, delta=-1.0)
 
 
-# Realistic ranging (issue 14): the CLI's options of the same names.
+# Realistic ranging (error models, LOS laws): the CLI's options of the same names.
 RANGING = [
     (
         {"error_model": "affine:0.1,0.01", "nlos_fraction": 0.1, "nlos_bias": 1.0},

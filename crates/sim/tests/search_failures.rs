@@ -1,7 +1,7 @@
 //! The two r = 20 networks of Fig. 6 (δ ≤ 1) where the global solve used
 //! to stop in a local minimum of higher cost than the least-squares
 //! optimum near the truth (docs/accuracy.md, "Against the least-squares
-//! oracle"): both must now be within the issue 10 target (RMS/CRLB ≤ 2, no
+//! oracle"): both must now be within the accuracy target (RMS/CRLB ≤ 2, no
 //! node more than r/2 off after the fit), the search at the oracle's cost;
 //! the r = 30 network where one node sat in a second minimum that least
 //! squares cannot tell from the right one, which the bounded solve's
@@ -50,7 +50,7 @@ fn afala_with(
         ..LocalizerOptions::default()
     };
     let res = Localizer::new(options)
-        .localize(&inst.network, inst.initial(TriangleChoice::Special, seed))
+        .localize_from(&inst.network, inst.initial(TriangleChoice::Special, seed))
         .unwrap();
     assert_eq!(res.estimates, run.outcome.estimates);
     (acc, ratio, res.global.expect("the global solve ran"))

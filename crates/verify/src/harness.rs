@@ -116,7 +116,7 @@ impl<'a> Floats<'a> {
 /// whenever bounds are reported they are ordered, finite and symmetric in
 /// their arguments up to rounding, and mirroring preserves them. In
 /// interval mode (the first byte's `/ 3` is odd) every distance is an
-/// asymmetric band `[d − |a|, d + |b|]` (issue 14) and the configuration
+/// asymmetric band `[d − |a|, d + |b|]` (a per-edge bound) and the configuration
 /// spells each field as an interval.
 pub fn region_bounds(data: &[u8]) {
     let (v, tolerance) = region_inputs(data);
@@ -222,7 +222,7 @@ pub fn region_bounds(data: &[u8]) {
 /// the bytes (node count, ε, edges with distances), which reaches the
 /// localizer far more often than random JSON does; with bit 1 also set,
 /// each edge reads a tag and may carry its own bound (`eps`, `below`/
-/// `above` or an interval, issue 14). No panic; a localized node has a
+/// `above` or an interval). No panic; a localized node has a
 /// finite estimate and its recorded configuration matches the network.
 pub fn network(data: &[u8]) {
     let Some((net, mode)) = network_input(data) else {
@@ -330,7 +330,7 @@ fn network_properties(net: &Network, mode: u8) {
         },
         InitialTriangle::Given([0, 1, 2]),
     ] {
-        let Ok(loc) = Localizer::default().localize(net, initial) else {
+        let Ok(loc) = Localizer::default().localize_from(net, initial) else {
             continue;
         };
         for (i, s) in loc.status.iter().enumerate() {

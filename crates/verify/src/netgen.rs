@@ -41,7 +41,7 @@ pub enum ErrorModel {
         /// Pin both parts at their bounds.
         pinned: bool,
     },
-    /// Each edge with its own bound (issue 14): the ±ε network re-measured
+    /// Each edge with its own bound: the ±ε network re-measured
     /// by [`TrueNetwork::with_edge_bounds`], asymmetric bounds up to 2ε on
     /// either side and a fraction `nlos` of links reading long by up to 2ε.
     EdgeBounds {
@@ -63,7 +63,7 @@ pub enum ErrorModel {
     },
 }
 
-/// The nodes' heights (issue 14, 2.5-D).
+/// The nodes' heights (2.5-D: distances are 3-D readings).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub enum Heights {
     /// All in one plane: readings are horizontal distances.

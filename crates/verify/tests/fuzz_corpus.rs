@@ -44,7 +44,7 @@ fn network_corpus() {
     run("network", harness::network);
 }
 
-/// The seeds of the interval and altitude forms (issue 14) reach the
+/// The seeds of the interval and altitude forms of the input reach the
 /// localizer: their
 /// networks are accepted, carry per-edge intervals, and localize nodes
 /// beyond the initial triangle, so the fuzzer starts from inputs that
@@ -69,7 +69,7 @@ fn interval_seeds_reach_the_localizer() {
             range: None,
         };
         let loc = Localizer::default()
-            .localize(&net, initial)
+            .localize_from(&net, initial)
             .unwrap_or_else(|e| panic!("{seed}: {e}"));
         let placed = loc.estimates.iter().flatten().count();
         assert!(placed > 3, "{seed}: only {placed} nodes placed");

@@ -14,7 +14,7 @@
 //!   ambiguous. What holds there is non-contradiction: from a truth, both
 //!   labellings are sound, so they never decide opposite sides.
 //! - Every pair may be given as an interval around its true distance
-//!   instead of a reading (issue 14); the same invariances hold.
+//!   instead of a reading; the same invariances hold.
 //! - Scaling every distance and ε by k scales the bounds by k, within the
 //!   tolerance-relative looseness (τ = ε/400 per region, so 4τ·k), and the
 //!   verdict is unchanged outside that band.

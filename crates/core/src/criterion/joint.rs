@@ -1,5 +1,5 @@
 //! [`Joint`]: Theorems 1–2 extended to other nodes w at once
-//! (issue #11, docs/geometry.md §9).
+//! (docs/geometry.md §9).
 //!
 //! In the frame of (o, p) with q above, each w linked to o and p (localized
 //! or not: nothing here reads an estimate of w) lies in `R_w^± = Ring(o, b_ow) ∩ SR(S, b_pw) ∩ H^±`; its measurement to

@@ -1,5 +1,5 @@
 //! [`Propagation`]: i's side decided by the rigidity of the patch around
-//! it (issue #11, docs/geometry.md §10).
+//! it (docs/geometry.md §10).
 //!
 //! [`Joint`](super::Joint) sees every w through its own measurements to
 //! o, p, q and i, so each region is a ring intersection several ε wide.

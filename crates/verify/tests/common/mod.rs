@@ -18,7 +18,7 @@ pub struct TruthCase {
     /// Theorem 1 (no q–i edge) with D_qi = |q − i| − slack·ε − 1e-9·scale.
     pub theorem1: bool,
     pub slack: f64,
-    /// Fields given as intervals instead of readings (issue 14): `(w, t)`
+    /// Fields given as intervals instead of readings: `(w, t)`
     /// is the interval `[d − t·w·ε, d + (1 − t)·w·ε]` around the true d, of
     /// width w·ε (w ∈ [0, 4], so up to twice a reading's) with the truth at
     /// the fraction t of it (often an end: t ∈ {0, 1}). `None`: a reading.
