@@ -12,29 +12,8 @@ pub struct LocalizerOptions {
     /// Refine each new estimate by least squares over all its localized
     /// neighbours, keeping the decided side ([`crate::estimate::refine`]).
     ///
-    /// On by default, from these measurements (mean error over localized
-    /// non-initial nodes after the best rigid fit of the initial triangle;
-    /// 20 networks each, uniform nodes in 100 × 100, errors N(0, ε²) clipped
-    /// to ±ε, special triangle; `cargo run --release -p afala-core --example refinement_effect`).
-    /// "plain" is bilateration only, "refined" adds this refinement,
-    /// "polish 2" adds two [`LocalizerOptions::polish_passes`] (the
-    /// default):
-    ///
-    /// | n | r | ε | localized | plain | refined | polish 2 |
-    /// |---|---|---|---|---|---|---|
-    /// | 100 | 30 | 0.2 | 1.000 | 2.92 | 0.239 | 0.222 |
-    /// | 100 | 20 | 0.2 | 0.934 | 7.22 | 0.733 | 0.704 |
-    /// | 100 | 30 | 1.0 | 1.000 | 5.16 | 1.348 | 1.247 |
-    /// | 150 | 20 | 0.5 | 0.995 | 8.08 | 1.145 | 1.098 |
-    /// | 200 | 30 | 0.2 | 1.000 | 3.15 | 0.160 | 0.148 |
-    /// | 100 | 40 | 2.0 | 1.000 | 5.74 | 1.667 | 1.478 |
-    ///
-    /// Plain bilateration chains errors from node to node (each estimate
-    /// inherits its base's errors); refinement against every localized
-    /// neighbour cuts the mean error 4–20×, polishing another 4–11 %. The
-    /// localized fraction is the same (decisions never read estimates), and
-    /// the certified sides are kept, so flips are unaffected. Both cost a few
-    /// percent of the run time (the certified criterion dominates).
+    /// On by default; measured in docs/accuracy.md ("Local refinement and
+    /// polish").
     pub refine: bool,
     /// Gauss–Newton iterations of the refinement.
     pub refine_iterations: usize,
@@ -106,8 +85,7 @@ pub struct LocalizerOptions {
     /// The limit is read only for runs of at most this many localized
     /// nodes; a larger run from a further triangle is kept by its count
     /// alone. The dilution is a sparse Cramér–Rao bound, which costs far
-    /// more than the localization on large graphs (0.9 s at 1,000 nodes,
-    /// 7.9 s at 3,000, against 0.13 s and 0.37 s to localize them;
+    /// more than the localization on large graphs (measured in
     /// docs/performance.md). Default 500.
     pub dilution_max_nodes: usize,
 }
@@ -179,8 +157,8 @@ pub struct JointOptions {
     /// Joint checks per node over one run, at most. Default 2: with the
     /// patch on stalled nodes ([`JointOptions::patch`]) the coverage of
     /// 16 checks is reached with 2 at much less cost (docs/coverage.md,
-    /// "The patch"; 16 was the smallest budget meeting issue 11's δ = 2
-    /// and δ = 3 targets without it).
+    /// "The patch"; without the patch, 16 was the smallest budget that
+    /// reached the coverage targets at δ = 2 and δ = 3).
     pub max_checks_per_node: usize,
     /// Joint neighbours w tried per reference, at most (those linked to
     /// the node first, then the localized ones, the most recent first).

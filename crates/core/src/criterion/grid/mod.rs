@@ -52,12 +52,10 @@
 //! circles per region, each evaluated in O(1) per column from a shared table
 //! of cos/sin t_k); a region spans about 6(d̂_o· + d̂_p·)/d̂_op columns (the
 //! x-extent of two crossing annuli is 2ε(d̂_o· + d̂_p·)/d̂_op, so the column
-//! count does not depend on ε) with 2–4 samples per column. Measured over
-//! 2000 random configurations with distances 5–57 (release build, shared
-//! machine): about 22 columns and 39 samples per region at both ε = 0.02
-//! and ε = 0.2 (at most about 250), and 30–40 µs per decision, split
-//! between the columns and the all-pairs comparison. A base with d̂_op small against d̂_o·, d̂_p·
-//! costs more: samples grow like 1/d̂_op and pairs like 1/d̂_op².
+//! count does not depend on ε) with 2–4 samples per column (counts and
+//! times measured in docs/performance.md, "The grid criterion's samples").
+//! A base with d̂_op small against d̂_o·, d̂_p· costs more: samples grow
+//! like 1/d̂_op and pairs like 1/d̂_op².
 //!
 //! # Decision (Algorithm 1, lines 12 and 21–22)
 //!
