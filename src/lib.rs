@@ -11,60 +11,81 @@
 //! library user who only localizes turns the defaults off
 //! (`default-features = false`) and compiles neither.
 //!
-//! ## Localize measured data
+//! ## A first program
 //!
-//! Build a [`Network`] of measured distances, localize it, read why each node
-//! is where it is:
+//! Measured distances in, every node's certified side out, and one side
+//! decided by hand (the README's program, with `afala = { …,
+//! default-features = false }`):
 //!
 //! ```
-//! use afala::{Edge, InitialTriangle, Localizer, Network, NodeStatus};
+//! use afala::{Criterion, Exact, LocalConfig, Localizer, Network, Verdict};
 //!
-//! // Measured distances (here: exact distances of a small layout), ε = 0.1.
-//! let pts = [[0.0, 0.0], [20.0, 0.0], [9.0, 16.0], [11.0, -9.0], [25.0, 12.0], [-6.0, 14.0]];
-//! let mut edges = Vec::new();
-//! for a in 0..pts.len() {
-//!     for b in a + 1..pts.len() {
-//!         let d = afala::core::point::dist(pts[a], pts[b]);
-//!         if d <= 26.0 {
-//!             edges.push(Edge { a, b, distance: d });
-//!         }
+//! fn main() -> Result<(), afala::Error> {
+//!     let pts = [[0.0, 0.0], [20.0, 0.0], [9.0, 16.0], [11.0, -9.0], [25.0, 12.0], [-6.0, 14.0_f64]];
+//!     let d = |a: usize, b: usize| (pts[a][0] - pts[b][0]).hypot(pts[a][1] - pts[b][1]);
+//!     let triples = (0..6).flat_map(|a| (a + 1..6).map(move |b| (a, b)))
+//!         .filter(|&(a, b)| d(a, b) <= 26.0).map(|(a, b)| (a, b, d(a, b)));
+//!     let net = Network::from_distances(pts.len(), 0.1, triples)?;
+//!     let loc = Localizer::default().localize(&net)?;
+//!     for node in loc.nodes() {
+//!         println!("{node}");
 //!     }
+//!     let cfg = LocalConfig::builder().eps(0.2).op(20.1).oq(18.0).pq(15.2).oi(17.3).pi(12.0)
+//!         .range_lower(19.5).build()?;
+//!     let decision = Exact::default().decide(&cfg)?;
+//!     println!("{}", decision.verdict);
+//!     assert_eq!(decision.verdict, Verdict::Opposite);
+//!     assert!(Network::from_distances(3, 0.1, [(0, 1, f64::NAN)]).is_err());
+//!     Ok(())
 //! }
-//! let net = Network::new(pts.len(), 0.1, &edges)?;
-//!
-//! let result = Localizer::default().localize(&net, InitialTriangle::random(1))?;
-//! println!("initial triangle {:?}, {} of {} localized", result.initial, result.localized(), net.len());
-//! for node in result.nodes() {
-//!     match node.status {
-//!         NodeStatus::Localized(p) => {
-//!             // Same/Opposite: the node relative to q across line o–p, certified.
-//!             println!("{}: {:?} {:?} of {:?} (theorem {:?})", node.id, node.estimate, p.verdict, p.reference, p.theorem);
-//!             assert!(p.recheck()?); // the stored configuration re-checks
-//!         }
-//!         NodeStatus::Initial => println!("{}: {:?} (initial triangle)", node.id, node.estimate),
-//!         NodeStatus::Unlocalized(why) => println!("{}: unlocalized, {why:?}", node.id),
-//!     }
-//! }
-//! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
+//!
+//! What it uses:
+//!
+//! * [`Network::from_distances`] validates the `(a, b, distance)` triples
+//!   and the bound ε: a NaN, negative or absurdly large distance is an
+//!   error naming the edge, never a wrong answer.
+//! * [`Localizer::default`] is the certified [`Exact`] criterion
+//!   ([`Localizer::default_criterion`]) with [`LocalizerOptions::default`];
+//!   [`Localizer::localize`] starts from the paper's special triangle and
+//!   falls back to a random one when there is none
+//!   ([`InitialTriangle::DEFAULT_RULES`]); [`Localizer::localize_from`]
+//!   takes the [`InitialTriangle`] you choose.
+//! * Each node prints as `node 3 at (x, y): opposite of q = 2 across o–p =
+//!   0–1, theorem 1` ([`NodeView`]): localized nodes are on the side the
+//!   theorem certifies whenever every measurement is within ±ε. Its
+//!   [`Provenance`] holds the configuration, which re-checks.
+//! * [`LocalConfig::builder`] names the five distances o–p, o–q, p–q, o–i,
+//!   p–i and what is known of q–i ([`qi`](LocalConfigBuilder::qi) when
+//!   measured, Theorem 2; [`range_lower`](LocalConfigBuilder::range_lower)
+//!   when q and i are not neighbours, Theorem 1); any distance may be an
+//!   interval `[lo, hi]`. [`Criterion::decide`] gives the [`Verdict`]
+//!   (`same`, `opposite`, `ambiguous`, `inconsistent`) with the certified
+//!   bounds it was decided from; the [`check`] protocol answers such
+//!   configurations as JSON lines.
+//! * [`Error`] takes every library error, so `?` works throughout.
+//!
+//! Options live in [`LocalizerOptions`] ([`Refinement`], [`JointOptions`]
+//! with [`JointMode`], [`GlobalOptions`]); the defaults are the ones the
+//! goldens and docs/accuracy.md measure.
 //!
 //! ## Decide one side
 //!
-//! One local configuration: o, p fix a line, q is placed, i is to be placed;
-//! five measured distances, the bound ε, and what is known of q–i:
+//! One local configuration: o, p fix a line, q is placed, i is to be
+//! placed; five measured distances (readings ± ε or intervals), and what
+//! is known of q–i:
 //!
 //! ```
-//! use afala::{ConfigLine, Criterion, Exact, LocalConfig, Verdict};
-//! let cfg = LocalConfig::try_from(ConfigLine {
-//!     eps: Some(0.2), op: 20.1.into(), oq: 18.0.into(), pq: 15.2.into(),
-//!     oi: 17.3.into(), pi: 12.0.into(), // or any of them an interval: [lo, hi].into()
-//!     qi: None, range_lower: Some(19.5), // q and i are not neighbours: Theorem 1
-//! })?;
+//! use afala::{Criterion, Exact, LocalConfig, Verdict};
+//! let cfg = LocalConfig::builder()
+//!     .eps(0.2).op(20.1).oq(18.0).pq(15.2).oi([17.1, 17.5]).pi(12.0)
+//!     .range_lower(19.5) // q and i are not neighbours: Theorem 1
+//!     .build()?;
 //! let decision = Exact::default().decide(&cfg)?;
 //! assert_eq!(decision.verdict, Verdict::Opposite);
 //! // The certified bounds it was decided from: q's side is too close for D_qi.
 //! assert!(decision.same.unwrap().max < 19.5);
-//! # Ok::<(), afala::ConfigError>(())
+//! # Ok::<(), afala::Error>(())
 //! ```
 //!
 //! ## Align estimates to known positions
@@ -89,17 +110,24 @@ pub use afala_geom as geom;
 #[cfg(feature = "sim")]
 pub use afala_sim as sim;
 
+mod error;
+
+pub use error::Error;
+
+pub use afala_core::check;
 pub use afala_core::criterion::{Criterion, Exact, Grid};
 pub use afala_core::localizer::{
-    Localization, LocalizeStats, Localizer, LocalizerOptions, NodeStatus, NodeView,
-    UnlocalizedReason,
+    JointMode, JointOptions, Localization, LocalizeStats, Localizer, LocalizerOptions, NodeStatus,
+    NodeView, Refinement, UnlocalizedReason,
 };
 pub use afala_core::methods::{Method, MethodKind};
 pub use afala_core::network::{Edge, ErrorBound, Network, NetworkError, NetworkSpec, NodeId};
 pub use afala_core::provenance::{Provenance, Theorem};
+pub use afala_core::solve::global::GlobalOptions;
 pub use afala_core::{
-    ConfigError, ConfigLine, Decision, InitialTriangle, LocalConfig, Measurement, MethodError,
-    Outcome, Point, RigidMotion, ThirdConstraint, TriangleChoice, Verdict,
+    ConfigError, ConfigLine, Decision, InitialTriangle, LocalConfig, LocalConfigBuilder,
+    Measurement, MeasurementError, MethodError, Outcome, Point, RigidMotion, ThirdConstraint,
+    TriangleChoice, Verdict,
 };
 pub use afala_geom::{DistanceBounds, Tolerance};
 
