@@ -13,15 +13,16 @@
 //! input format of `afala check`, so decisions can be re-checked with
 //! `jq -c '.nodes[].provenance.config | select(.)' out.json | afala check`.
 
-use std::fmt::Write as _;
 use std::io::{Read, Write};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use afala_core::localizer::{JointOptions, Localization, Localizer, LocalizerOptions};
 use afala_core::methods::{InitialTriangle, TriangleChoice};
 use afala_core::network::{Network, NetworkSpec};
 use afala_core::report::{LocalizeReport, ReportSettings, TriangleRule};
+use afala_geom::ShortFloat;
+use afala_sim::plot::{EstimatePicture, estimate_figure};
 
 use crate::refine::{JointArgs, RefineArg};
 
@@ -36,8 +37,9 @@ pub struct Args {
     /// no `--plot` is given.
     #[arg(long, value_name = "PATH|-")]
     pub json: Option<String>,
-    /// Draw the estimates as SVG (measured links between localized nodes,
-    /// initial triangle in blue).
+    /// Draw the estimates as SVG (the simulator's network picture without
+    /// ground truth: measured links between localized nodes, initial
+    /// triangle in blue).
     #[arg(long, value_name = "PATH.svg")]
     pub plot: Option<PathBuf>,
     /// Initial triangle rule.
@@ -119,7 +121,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         ..LocalizerOptions::default()
     };
     let result = Localizer::new(options)
-        .localize(&net, initial)
+        .localize_from(&net, initial)
         .map_err(|e| e.to_string())?;
     let settings = ReportSettings {
         input: args.input.display().to_string(),
@@ -148,7 +150,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         (None, Some(_)) => {}
     }
     if let Some(path) = &args.plot {
-        std::fs::write(path, svg(&net, &result)).map_err(|e| format!("{}: {e}", path.display()))?;
+        plot(path, &net, &result)?;
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -173,79 +175,20 @@ fn read_input(path: &PathBuf) -> Result<String, String> {
     }
 }
 
-/// A plain SVG of the estimates: measured links between localized nodes in
-/// grey, localized nodes as red dots with their ids, the initial triangle in
-/// blue. Unlocalized nodes have no position and are listed in the title.
-fn svg(net: &Network, result: &Localization) -> String {
-    let pts: Vec<(usize, [f64; 2])> = result
-        .estimates
-        .iter()
-        .enumerate()
-        .filter_map(|(i, e)| e.map(|z| (i, z)))
-        .collect();
-    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-    for (_, z) in &pts {
-        for k in 0..2 {
-            lo[k] = lo[k].min(z[k]);
-            hi[k] = hi[k].max(z[k]);
-        }
-    }
-    let span = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-9);
-    let (size, pad) = (800.0, 40.0);
-    let k = (size - 2.0 * pad) / span;
-    // y grows upwards in the network frame, downwards in SVG.
-    let map = |z: [f64; 2]| (pad + (z[0] - lo[0]) * k, size - pad - (z[1] - lo[1]) * k);
-    let mut s = String::new();
-    let _ = writeln!(
-        s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{size}" height="{h}" viewBox="0 0 {size} {h}">"#,
-        h = size + 30.0
-    );
-    let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
-    let _ = writeln!(
-        s,
-        r#"<text x="10" y="{y}" font-family="sans-serif" font-size="14">afala localize: {} of {} nodes localized (ε = {}), network frame</text>"#,
-        result.localized(),
-        net.len(),
-        net.eps(),
-        y = size + 20.0
-    );
-    for e in net.edges() {
-        if let (Some(a), Some(b)) = (result.estimates[e.a], result.estimates[e.b]) {
-            let (a, b) = (map(a), map(b));
-            let _ = writeln!(
-                s,
-                r##"<line x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" stroke="#ccc" stroke-width="0.5"/>"##,
-                a.0, a.1, b.0, b.1
-            );
-        }
-    }
-    let t = result.initial;
-    let tri: Vec<String> = t
-        .iter()
-        .filter_map(|&v| result.estimates[v])
-        .map(|z| {
-            let m = map(z);
-            format!("{:.2},{:.2}", m.0, m.1)
-        })
-        .collect();
-    let _ = writeln!(
-        s,
-        r##"<polygon points="{}" fill="none" stroke="#1f4fd1" stroke-width="2"/>"##,
-        tri.join(" ")
-    );
-    for (i, z) in &pts {
-        let m = map(*z);
-        let color = if t.contains(i) { "#1f4fd1" } else { "#d62728" };
-        let _ = writeln!(
-            s,
-            r#"<circle cx="{:.2}" cy="{:.2}" r="3" fill="{color}"/><text x="{:.2}" y="{:.2}" font-family="sans-serif" font-size="9">{i}</text>"#,
-            m.0,
-            m.1,
-            m.0 + 4.0,
-            m.1 - 4.0
-        );
-    }
-    s.push_str("</svg>\n");
-    s
+/// The estimates drawn with the simulator's network picture (no ground
+/// truth: [`EstimatePicture`]), the title saying how many were localized.
+fn plot(path: &Path, net: &Network, result: &Localization) -> Result<(), String> {
+    let links: Vec<(usize, usize)> = net.edges().map(|e| (e.a, e.b)).collect();
+    let pic = EstimatePicture {
+        title: format!(
+            "afala localize: {} of {} nodes localized (ε = {})",
+            result.localized(),
+            net.len(),
+            ShortFloat(net.eps())
+        ),
+        estimates: &result.estimates,
+        initial: result.initial,
+        links: &links,
+    };
+    estimate_figure(path, &pic).map_err(|e| e.to_string())
 }

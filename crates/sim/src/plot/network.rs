@@ -1,9 +1,12 @@
 //! The network picture of the paper's Fig. 4: true positions, estimates,
 //! the initial triangle and the nodes a method flipped.
 
+use std::error::Error;
+use std::ops::Range;
 use std::path::Path;
 
 use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 use afala_core::methods::Point;
@@ -34,20 +37,21 @@ pub struct NetworkPicture<'a> {
     pub flipped: &'a [NodeId],
 }
 
-// The look of each layer, shared by the picture and its legend.
-const LINK: ShapeStyle = line(palette::LINK, 1);
+// The look of each layer, shared by the pictures (this one and
+// `EstimatePicture`) and their legends.
+pub(super) const LINK: ShapeStyle = line(palette::LINK, 1);
 /// A 1-pixel light grey line is hard to see at legend size.
-const LINK_SWATCH: ShapeStyle = line(palette::LINK, 3);
+pub(super) const LINK_SWATCH: ShapeStyle = line(palette::LINK, 3);
 const JOIN: ShapeStyle = line(palette::JOIN, 1);
 const TRUTH: Marker = Marker::Dot(palette::TRUTH, 3);
-const ESTIMATE: Marker = Marker::Cross(palette::ESTIMATE, 4, 2);
-const UNLOCALIZED: Marker = Marker::Ring(palette::UNLOCALIZED, 4, 2);
-const INITIAL_EDGE: ShapeStyle = line(palette::INITIAL, 2);
-const INITIAL: Marker = Marker::Dot(palette::INITIAL, 6);
+pub(super) const ESTIMATE: Marker = Marker::Cross(palette::ESTIMATE, 4, 2);
+pub(super) const UNLOCALIZED: Marker = Marker::Ring(palette::UNLOCALIZED, 4, 2);
+pub(super) const INITIAL_EDGE: ShapeStyle = line(palette::INITIAL, 2);
+pub(super) const INITIAL: Marker = Marker::Dot(palette::INITIAL, 6);
 const FLIPPED: Marker = Marker::Ring(palette::FLIPPED, 9, 2);
 
 /// Height of the legend strip under the chart.
-const LEGEND_HEIGHT: u32 = 64;
+pub(super) const LEGEND_HEIGHT: u32 = 64;
 
 /// Draws the network like the paper's Fig. 4: true positions (green),
 /// estimates (red crosses) joined to them by black lines, unlocalized nodes
@@ -91,20 +95,7 @@ impl Figure for NetworkPicture<'_> {
         let (_, h) = root.dim_in_pixel();
         // The legend goes in a strip under the chart, so it hides no node.
         let (root, legend_area) = root.split_vertically(h.saturating_sub(LEGEND_HEIGHT));
-        let mut chart = ChartBuilder::on(&root)
-            .caption(&pic.title, (FAMILY, 20))
-            .margin(12)
-            .x_label_area_size(45)
-            .y_label_area_size(55)
-            .build_cartesian_2d(lo..hi, lo..hi)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc("x (units)")
-            .y_desc("y (units)")
-            .label_style((FAMILY, 15))
-            .axis_desc_style((FAMILY, 16))
-            .draw()?;
+        let chart = chart(&root, &pic.title, (lo..hi, lo..hi), ("x (units)", "y (units)"))?;
         let area = chart.plotting_area();
         let t = |i: NodeId| (pic.truth[i][0], pic.truth[i][1]);
         let n = pic.truth.len();
@@ -157,6 +148,34 @@ impl Figure for NetworkPicture<'_> {
         root.present()?;
         Ok(())
     }
+}
+
+/// The chart of a network picture on `root`: its title, the ranges `x` ×
+/// `y` and the axes' names, no mesh (shared with `EstimatePicture`).
+pub(super) fn chart<'a, DB: DrawingBackend>(
+    root: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    (x, y): (Range<f64>, Range<f64>),
+    (x_desc, y_desc): (&str, &str),
+) -> Result<ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>, Box<dyn Error>>
+where
+    DB::ErrorType: 'static,
+{
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, (FAMILY, 20))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(55)
+        .build_cartesian_2d(x, y)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .label_style((FAMILY, 15))
+        .axis_desc_style((FAMILY, 16))
+        .draw()?;
+    Ok(chart)
 }
 
 /// The square shown: the deployment square plus any estimate outside it,
