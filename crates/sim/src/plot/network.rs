@@ -95,7 +95,12 @@ impl Figure for NetworkPicture<'_> {
         let (_, h) = root.dim_in_pixel();
         // The legend goes in a strip under the chart, so it hides no node.
         let (root, legend_area) = root.split_vertically(h.saturating_sub(LEGEND_HEIGHT));
-        let chart = chart(&root, &pic.title, (lo..hi, lo..hi), ("x (units)", "y (units)"))?;
+        let chart = chart(
+            &root,
+            &pic.title,
+            (lo..hi, lo..hi),
+            ("x (units)", "y (units)"),
+        )?;
         let area = chart.plotting_area();
         let t = |i: NodeId| (pic.truth[i][0], pic.truth[i][1]);
         let n = pic.truth.len();
