@@ -79,8 +79,7 @@ pub struct LocalizerOptions {
     /// The limit is read only for runs of at most this many localized
     /// nodes; a larger run from a further triangle is kept by its count
     /// alone. The dilution is a sparse Cramér–Rao bound, which costs far
-    /// more than the localization on large graphs (0.9 s at 1,000 nodes,
-    /// 7.9 s at 3,000, against 0.13 s and 0.37 s to localize them;
+    /// more than the localization on large graphs (measured in
     /// docs/performance.md). Default 500.
     pub dilution_max_nodes: usize,
 }
@@ -133,8 +132,8 @@ pub struct JointOptions {
     /// Joint checks per node over one run, at most. Default 2: with the
     /// patch on stalled nodes ([`JointOptions::patch`]) the coverage of
     /// 16 checks is reached with 2 at much less cost (docs/coverage.md,
-    /// "The patch"; 16 was the smallest budget meeting issue 11's δ = 2
-    /// and δ = 3 targets without it).
+    /// "The patch"; without the patch, 16 was the smallest budget that
+    /// reached the coverage targets at δ = 2 and δ = 3).
     pub max_checks_per_node: usize,
     /// Joint neighbours w tried per reference, at most (those linked to
     /// the node first, then the localized ones, the most recent first).
