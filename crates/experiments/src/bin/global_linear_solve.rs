@@ -2,7 +2,7 @@
 //! direct one (the whole normal matrix factored at every step) and the
 //! iterative one (conjugate gradients preconditioned by a sparse
 //! subgraph's factor, the default above `GlobalOptions::direct_max_nodes`).
-//! Both start from the same `local` localization; the example prints each
+//! Both start from the same `local` localization; the binary prints each
 //! one's time, iterations, cost and RMS error after the rigid fit.
 //!
 //! ```text
