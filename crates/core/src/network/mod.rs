@@ -1,7 +1,8 @@
 //! [`Network`]: nodes, measured distances on edges, and the error bound ε.
 
 mod error;
-mod from_distances;
+mod plain;
+mod ranges;
 mod spec;
 #[cfg(test)]
 mod tests;
@@ -13,7 +14,6 @@ pub use spec::{
 
 use crate::Measurement;
 use crate::altitude::{NodeAltitude, horizontal_estimate, horizontal_floor, horizontal_interval};
-use crate::point::{Point, dist};
 
 /// An edge's own bound and the interval it gives.
 type OwnBound = (EdgeBound, [f64; 2]);
@@ -84,34 +84,6 @@ impl Network {
     /// distance conflicts with an earlier one.
     pub fn new(nodes: usize, eps: f64, edges: &[Edge]) -> Result<Self, NetworkError> {
         Self::with_bound(nodes, ErrorBound::Eps { eps }, edges)
-    }
-
-    /// The network of a known layout: exact distances between every pair
-    /// within `range`, told the bound `eps`. For examples, tests and quick
-    /// trials; measured data goes through [`Network::new`].
-    ///
-    /// ```
-    /// use afala_core::network::Network;
-    /// let net = Network::from_positions(&[[0.0, 0.0], [3.0, 4.0], [30.0, 0.0]], 10.0, 0.1)?;
-    /// assert_eq!(net.distance(0, 1), Some(5.0));
-    /// assert_eq!(net.distance(0, 2), None); // out of range
-    /// # Ok::<(), afala_core::network::NetworkError>(())
-    /// ```
-    ///
-    /// # Errors
-    /// See [`Network::new`] (a NaN position gives a bad distance).
-    pub fn from_positions(points: &[Point], range: f64, eps: f64) -> Result<Self, NetworkError> {
-        let mut edges = Vec::new();
-        for a in 0..points.len() {
-            for b in a + 1..points.len() {
-                let d = dist(points[a], points[b]);
-                // A NaN distance is kept, to be rejected by name.
-                if d <= range || d.is_nan() {
-                    edges.push(Edge { a, b, distance: d });
-                }
-            }
-        }
-        Self::new(points.len(), eps, &edges)
     }
 
     /// Builds a network with an [`ErrorBound`] (ε directly or e_max + d_max).
@@ -352,70 +324,6 @@ impl Network {
             ranges: None,
             bands: (!own.is_empty()).then_some(bands),
             altitudes: None,
-        })
-    }
-
-    /// The same network with known communication ranges, one per node
-    /// (neighbours iff d ≤ min(r_i, r_j)). Theorem 1 then bounds the
-    /// distance of two non-neighbours by min(r_q, r_i), which is at least
-    /// the bi-boundary estimate.
-    ///
-    /// ```
-    /// use afala_core::network::{Edge, Network, NetworkError};
-    /// let net = Network::new(3, 0.1, &[Edge { a: 0, b: 1, distance: 6.0 }])?;
-    /// let net = net.with_ranges(vec![10.0, 7.0, 9.0])?;
-    /// assert_eq!(net.range(1), Some(7.0));
-    /// // A 6.0 link cannot exist if node 1 only reaches 5.
-    /// let short = Network::new(3, 0.1, &[Edge { a: 0, b: 1, distance: 6.0 }])?;
-    /// assert!(matches!(short.with_ranges(vec![10.0, 5.0, 9.0]), Err(NetworkError::EdgeBeyondRange { .. })));
-    /// # Ok::<(), NetworkError>(())
-    /// ```
-    ///
-    /// # Errors
-    /// [`NetworkError::RangeCount`], [`NetworkError::BadRange`] (not a
-    /// positive finite number), or [`NetworkError::EdgeBeyondRange`] (an
-    /// edge with d̂ − ε > min(r_a, r_b)), naming the first offender.
-    pub fn with_ranges(mut self, ranges: Vec<f64>) -> Result<Self, NetworkError> {
-        if ranges.len() != self.len() {
-            return Err(NetworkError::RangeCount {
-                given: ranges.len(),
-                nodes: self.len(),
-            });
-        }
-        for (node, &value) in ranges.iter().enumerate() {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(NetworkError::BadRange { node, value });
-            }
-        }
-        for e in self.edges() {
-            let range = ranges[e.a].min(ranges[e.b]);
-            let lower = match self.measurement(e.a, e.b) {
-                Some(Measurement::Interval([lo, _])) => lo,
-                _ => e.distance - self.eps,
-            };
-            if lower > range {
-                return Err(NetworkError::EdgeBeyondRange {
-                    a: e.a,
-                    b: e.b,
-                    distance: e.distance,
-                    range,
-                    eps: self.eps,
-                });
-            }
-        }
-        self.ranges = Some(ranges);
-        Ok(self)
-    }
-
-    /// The communication range of `node`, when the network knows it, as
-    /// Theorem 1 may use it: with altitudes, the horizontal allowance
-    /// `√(r² − M_q²)` rounded down ([`crate::altitude`]; links are made by
-    /// 3-D distance).
-    pub fn range(&self, node: NodeId) -> Option<f64> {
-        let r = self.ranges.as_ref()?.get(node).copied()?;
-        Some(match &self.altitudes {
-            Some(alt) => horizontal_floor(r, alt.nodes.max_difference(node)),
-            None => r,
         })
     }
 
