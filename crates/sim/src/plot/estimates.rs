@@ -48,7 +48,7 @@ pub struct EstimatePicture<'a> {
 /// };
 /// let path = std::env::temp_dir().join(format!("afala-doc-est-{}.svg", std::process::id()));
 /// estimate_figure(&path, &pic)?;
-/// assert!(std::fs::read_to_string(&path)?.contains("not localized (1)"));
+/// assert!(std::fs::read_to_string(&path)?.contains("not localized (1, not drawn)"));
 /// # std::fs::remove_file(&path).ok();
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
