@@ -125,8 +125,7 @@ def test_shard_options_equal_the_cli_shard(tmp_path, afala_bin, kwargs, flags):
     spec = json.loads(pathlib.Path(part).read_text())["spec"]
     # A bool joint is recorded as its mode.
     mode = {True: "every", False: "off"}
-    want = ({"refinement": "local"} if "refine" in kwargs else
-            {k: mode[v] if k == "joint" and isinstance(v, bool) else v for k, v in kwargs.items()})
+    want = {k: mode[v] if k == "joint" and isinstance(v, bool) else v for k, v in kwargs.items()}
     assert {k: spec[k] for k in want} == want
     with pytest.raises(ValueError, match="refine"):
         afala.sweep_shard(7, 0, 2, out=tmp_path, refine="later", **args)
