@@ -43,8 +43,8 @@
 
 use thiserror::Error;
 
-use crate::methods::Point;
 use crate::network::{Network, NodeId};
+use crate::point::Point;
 use crate::solve::sparse::{SparseError, SpdPattern};
 
 /// Why the bound is absent.
@@ -422,7 +422,7 @@ pub fn dilution(net: &Network, est: &[Option<Point>]) -> Result<f64, CrlbError> 
     let mut widths = Vec::new();
     for e in net.edges() {
         if members.get(e.a) == Some(&true) && members.get(e.b) == Some(&true) {
-            let band = crate::solve::consistency::link_band(net, e.a, e.b);
+            let band = crate::network::link_band(net, e.a, e.b);
             links.push((e.a, e.b));
             widths.push(band.map_or(0.0, |b| b.half_width()));
         }

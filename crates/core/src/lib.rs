@@ -18,11 +18,11 @@
 pub mod altitude;
 pub mod batch;
 pub mod bi_boundary;
+pub mod bilateration;
 pub mod check;
 mod config;
 pub mod criterion;
 pub mod crlb;
-mod error;
 pub mod error_model;
 pub mod estimate;
 pub mod localizer;
@@ -39,10 +39,9 @@ pub mod triangle;
 mod verdict;
 
 pub use config::{ConfigError, ConfigLine, LocalConfig, ThirdConstraint};
-pub use error::MethodError;
 pub use measurement::{Measurement, MeasurementError};
 pub use outcome::Outcome;
 pub use point::Point;
 pub use rigid::RigidMotion;
-pub use triangle::{InitialTriangle, TriangleChoice};
+pub use triangle::{InitialTriangle, MethodError, TriangleChoice};
 pub use verdict::{Decision, Verdict};

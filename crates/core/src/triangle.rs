@@ -43,7 +43,6 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
-use crate::error::MethodError;
 use crate::network::{Network, NodeId};
 use crate::point::Point;
 
@@ -100,6 +99,34 @@ impl FromStr for TriangleChoice {
             .find(|c| c.as_str() == s)
             .ok_or_else(|| UnknownTriangleChoice(s.to_owned()))
     }
+}
+
+/// Why a method could not run at all.
+///
+/// ```
+/// use afala_core::{MethodError, TriangleChoice};
+/// let e = MethodError::NoTriangle(TriangleChoice::Special);
+/// assert_eq!(e.to_string(), "no initial triangle satisfies the special rule in this network");
+/// ```
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum MethodError {
+    /// No triangle satisfies the requested rule.
+    #[error("no initial triangle satisfies the {0} rule in this network")]
+    NoTriangle(TriangleChoice),
+    /// The given initial triangle is not mutually connected or repeats a node.
+    #[error("nodes {0:?} do not form a mutually connected triangle of distinct nodes")]
+    BadTriangle([NodeId; 3]),
+    /// The given triangle names a node that does not exist.
+    #[error("initial triangle names node {node}, but ids run 0..{nodes}")]
+    UnknownNode {
+        /// The id.
+        node: NodeId,
+        /// Number of nodes.
+        nodes: usize,
+    },
+    /// The given triangle cannot fix a frame (d̂_op ≤ ε, or collinear).
+    #[error("initial triangle {0:?} is degenerate: it cannot fix a frame")]
+    DegenerateTriangle([NodeId; 3]),
 }
 
 /// The initial triangle: chosen by rule, or given by the caller.
@@ -248,7 +275,7 @@ pub fn frame(net: &Network, [o, p, q]: [NodeId; 3]) -> Option<[Point; 3]> {
     if !(op > net.eps()) || op <= 0.0 {
         return None;
     }
-    let (x, y) = crate::estimate::local_coordinates(op, oq, pq);
+    let (x, y) = crate::bilateration::local_coordinates(op, oq, pq);
     let scale = op.max(oq).max(pq);
     // q must be clearly off the axis so that its side is well defined.
     if !(y > 1e-9 * scale) {

@@ -8,7 +8,7 @@
 //! cargo run --release -p afala-sim --example accuracy_diag -- NODES RADIUS DELTA SEED
 //! ```
 
-use afala_core::estimate::local_coordinates;
+use afala_core::bilateration::local_coordinates;
 use afala_core::localizer::{Localizer, LocalizerOptions, Refinement};
 use afala_core::methods::{Outcome, Point, TriangleChoice};
 use afala_core::provenance::Theorem;

@@ -15,7 +15,7 @@ use afala_geom::{Band, DistanceBounds, Region, Tolerance};
 
 use super::RegionCache;
 use super::exact::{Exact, excluded, near_side};
-use crate::estimate::circle_intersection;
+use crate::bilateration::circle_intersection;
 use crate::{ConfigError, LocalConfig, ThirdConstraint};
 
 /// Which sides (same, opposite) a test is about.

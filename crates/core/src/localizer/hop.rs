@@ -27,11 +27,12 @@
 use super::Localization;
 use super::place::{Side, alternatives, anchors_of, local_cost, refine_best};
 use crate::Verdict;
-use crate::estimate::{local_coordinates, place, refine, side_holds};
+use crate::bilateration::{local_coordinates, place};
+use crate::estimate::{refine, side_holds};
+use crate::network::link_band;
 use crate::network::{Network, NodeId};
 use crate::point::{Point, dist, orient};
 use crate::provenance::Provenance;
-use crate::solve::consistency::link_band;
 use crate::solve::global::{GlobalOptions, GlobalStats, sides_hold, solve_bounded, solve_global};
 
 /// The side node `i` must be on at `est`: its verdict against its recorded

@@ -20,8 +20,9 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::run::Run;
+use crate::bilateration::{local_coordinates, on_side, place, side_margin};
 use crate::criterion::Criterion;
-use crate::estimate::{local_coordinates, on_side, place, refine, side_margin};
+use crate::estimate::refine;
 use crate::network::{Network, NodeId};
 use crate::point::{Point, dist, orient};
 

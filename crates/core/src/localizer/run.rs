@@ -9,8 +9,8 @@ use super::{
     JointMode, Localization, LocalizeStats, Localizer, NodeStatus, Refinement, UnlocalizedReason,
 };
 use crate::bi_boundary::range_lower;
+use crate::bilateration::{local_coordinates, onto_side, place};
 use crate::criterion::{CheckCache, Criterion, JointCache};
-use crate::estimate::{local_coordinates, onto_side, place};
 use crate::network::{Network, NodeId};
 use crate::point::{Point, orient};
 use crate::provenance::{JointUse, PatchUse, Provenance, Theorem};

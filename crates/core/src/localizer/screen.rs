@@ -21,7 +21,7 @@
 //! assert_eq!(loose, Screen::SurelyAmbiguous);
 //! ```
 
-use crate::estimate::local_coordinates;
+use crate::bilateration::local_coordinates;
 use crate::network::NodeId;
 use crate::{Measurement, ThirdConstraint};
 

@@ -231,8 +231,11 @@ fn place(o: Point, p: Point, q: Point, cfg: &LocalConfig, verdict: Verdict) -> O
         Verdict::Opposite => -side_q.signum(),
         Verdict::Ambiguous | Verdict::Inconsistent => return None,
     };
-    let (x, y) =
-        crate::estimate::local_coordinates(cfg.op.estimate(), cfg.oi.estimate(), cfg.pi.estimate());
+    let (x, y) = crate::bilateration::local_coordinates(
+        cfg.op.estimate(),
+        cfg.oi.estimate(),
+        cfg.pi.estimate(),
+    );
     let y = sign * y;
     let out = [o[0] + x * u[0] + y * v[0], o[1] + x * u[1] + y * v[1]];
     (out[0].is_finite() && out[1].is_finite()).then_some(out)

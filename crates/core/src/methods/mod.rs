@@ -6,10 +6,9 @@ use crate::network::Network;
 
 // The vocabulary every method speaks, re-exported from its homes so that a
 // method's imports stay in one place.
-pub use crate::error::MethodError;
 pub use crate::outcome::Outcome;
 pub use crate::point::Point;
-pub use crate::triangle::{InitialTriangle, TriangleChoice};
+pub use crate::triangle::{InitialTriangle, MethodError, TriangleChoice};
 pub use registry::{MethodKind, UnknownMethod};
 
 /// A network localization method.

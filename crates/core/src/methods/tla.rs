@@ -290,7 +290,7 @@ pub(crate) fn bilaterate(o: Point, p: Point, d_o: f64, d_p: f64) -> Option<(Poin
         return None;
     }
     let (ux, uy) = (ux / base, uy / base);
-    let (x, y) = crate::estimate::local_coordinates(base, d_o, d_p);
+    let (x, y) = crate::bilateration::local_coordinates(base, d_o, d_p);
     let left = [o[0] + x * ux - y * uy, o[1] + x * uy + y * ux];
     let right = [o[0] + x * ux + y * uy, o[1] + x * uy - y * ux];
     Some((left, right))

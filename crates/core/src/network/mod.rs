@@ -1,11 +1,13 @@
 //! [`Network`]: nodes, measured distances on edges, and the error bound ε.
 
 mod error;
+mod link;
 mod spec;
 #[cfg(test)]
 mod tests;
 
 pub use error::NetworkError;
+pub use link::link_band;
 pub use spec::{
     BoundFormError, Edge, EdgeBound, EdgeSpec, ErrorBound, NetworkSpec, NodeId, SpecBoundError,
 };

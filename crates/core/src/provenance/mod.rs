@@ -6,8 +6,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::bi_boundary::{BiBoundary, range_lower};
 use crate::criterion::{Criterion, Exact, Joint, JointNeighbor, Propagation};
+use crate::network::link_band;
 use crate::network::{Network, NodeId};
-use crate::solve::consistency::link_band;
 use crate::{ConfigError, LocalConfig, Measurement, ThirdConstraint, Verdict};
 
 mod patch_use;

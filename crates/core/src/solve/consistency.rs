@@ -33,9 +33,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-use afala_geom::Band;
-
-use crate::network::{Network, NodeId};
+use crate::network::{Network, link_band};
 use crate::point::{Point, dist};
 
 /// How many links between placed nodes there are, and how many of them
@@ -64,25 +62,6 @@ impl Beyond {
             self.beyond as f64 / self.links as f64
         }
     }
-}
-
-/// The interval of true lengths the measurement of link a–b allows (its
-/// reading ± the network's ε, or the edge's own bounds); `None` without a
-/// link or when the measurement cannot be read as an interval. What both
-/// [`links_beyond`] and the bounded solve
-/// ([`crate::solve::global::solve_bounded`]) hold lengths to.
-///
-/// ```
-/// use afala_core::network::{Edge, Network};
-/// use afala_core::solve::consistency::link_band;
-/// let net = Network::new(2, 0.1, &[Edge { a: 0, b: 1, distance: 3.0 }])?;
-/// let band = link_band(&net, 0, 1).unwrap();
-/// assert!((band.inner() - 2.9).abs() < 1e-12 && (band.outer() - 3.1).abs() < 1e-12);
-/// assert!(link_band(&net, 0, 0).is_none());
-/// # Ok::<(), Box<dyn std::error::Error>>(())
-/// ```
-pub fn link_band(net: &Network, a: NodeId, b: NodeId) -> Option<Band> {
-    net.measurement(a, b)?.band(Some(net.eps())).ok()
 }
 
 /// The links between placed nodes of `est`, and those whose length is

@@ -50,11 +50,11 @@
 use serde::{Deserialize, Serialize};
 
 use crate::estimate::side_holds;
-use crate::methods::Point;
+use crate::network::link_band;
 use crate::network::{Network, NodeId};
+use crate::point::Point;
 use crate::point::orient;
 use crate::provenance::Provenance;
-use crate::solve::consistency::link_band;
 use crate::solve::normal::NormalEquations;
 use crate::solve::rigidity::rigid_closure;
 

@@ -40,7 +40,7 @@ pub(super) fn sample_regions(cfg: &LocalConfig) -> Result<[Vec<[f64; 2]>; 3], Co
 /// ε = 0: the exact intersection points of the circles |z| = `a` and
 /// |z − (op, 0)| = `b` for q's and i's (a, b), split by H / H'.
 fn exact_points(op: f64, [oq, pq]: [f64; 2], [oi, pi]: [f64; 2]) -> [Vec<[f64; 2]>; 3] {
-    let point = |a: f64, b: f64| crate::estimate::circle_intersection(op, a, b);
+    let point = |a: f64, b: f64| crate::bilateration::circle_intersection(op, a, b);
     let q = match point(oq, pq) {
         Some((x, y)) if y > 0.0 => vec![[x, y]],
         _ => Vec::new(),

@@ -5,8 +5,8 @@
 
 use super::{Found, Run, Via};
 use crate::Decision;
+use crate::bilateration::local_coordinates;
 use crate::criterion::{Criterion, Exact, Propagation};
-use crate::estimate::local_coordinates;
 use crate::localizer::screen::Candidate;
 use crate::network::NodeId;
 use crate::provenance::{JointUse, PatchUse};
