@@ -119,6 +119,8 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 mod audit;
+mod estimator;
+mod global;
 mod hop;
 mod localization;
 mod options;
@@ -127,38 +129,31 @@ mod polish;
 mod run;
 pub mod screen;
 
+pub use estimator::{Estimator, Plain};
+pub use global::Global;
 pub use localization::{Localization, LocalizeStats, NodeStatus, NodeView, UnlocalizedReason};
 pub use options::{JointMode, JointOptions, LocalizerOptions, Refinement};
 
 use crate::criterion::{Criterion, Exact, JointCache};
-use crate::crlb::dilution;
 use crate::network::{Network, NodeId};
 use crate::point::Point;
-use crate::solve::consistency::links_beyond;
-use crate::solve::global::{GlobalStats, Start, sides_hold, solve_bounded, solve_global};
-use crate::solve::mds::mds_start;
 use crate::triangle::{choose_among, choose_triangle, frame};
 use crate::{InitialTriangle, MethodError};
 use run::Run;
-
-/// The signature of [`solve_global`] and [`solve_bounded`].
-type Solver = fn(
-    &Network,
-    &[Option<Point>],
-    &[Option<crate::provenance::Provenance>],
-    [NodeId; 3],
-    &crate::solve::global::GlobalOptions,
-) -> (Vec<Option<Point>>, GlobalStats);
 
 /// Network localization without flips (see the module documentation).
 ///
 /// Generic over the side-decision [`Criterion`] so that other criteria can be
 /// plugged in for experiments; only [`Exact`] (the default) carries the
-/// no-flip guarantee.
+/// no-flip guarantee. Generic over the [`Estimator`] run with the
+/// decisions ([`Global`] by default; [`Plain`] for decisions and local
+/// placement alone), which moves estimates and never a decision.
 #[derive(Debug, Clone)]
-pub struct Localizer<C = Exact> {
+pub struct Localizer<C = Exact, E: ?Sized = Global> {
     criterion: C,
     options: LocalizerOptions,
+    // Last, so that a run can hold `&Localizer<C, dyn Estimator>`.
+    estimator: E,
 }
 
 /// The run [`Localizer::first_run`] keeps: its initial triangle, frame,
@@ -200,11 +195,23 @@ impl Localizer<Exact> {
         Self {
             criterion: Exact::default().sliced(1),
             options,
+            estimator: Global,
         }
     }
 }
 
 impl<C: Criterion> Localizer<C> {
+    /// A localizer with another criterion.
+    pub fn with_criterion(criterion: C, options: LocalizerOptions) -> Self {
+        Self {
+            criterion,
+            options,
+            estimator: Global,
+        }
+    }
+}
+
+impl<C: Criterion, E: Estimator> Localizer<C, E> {
     /// The decisions, with the incremental re-solves when `incremental`
     /// (and the options ask for them), the local refinement and polish.
     ///
@@ -315,72 +322,10 @@ impl<C: Criterion> Localizer<C> {
             || limit == f64::INFINITY
             || run.localized() > self.options.dilution_max_nodes;
         run.localized() > kept.localized()
-            && (unread || dilution(net, &run.estimates).is_ok_and(|d| d <= limit))
-    }
-
-    /// A global solve of a localization, in place: `solver` is
-    /// [`solve_global`] or [`solve_bounded`].
-    fn solve(&self, net: &Network, out: &mut Localization, solver: Solver) -> GlobalStats {
-        let provenance: Vec<_> = (0..out.status.len())
-            .map(|i| out.provenance(i).cloned())
-            .collect();
-        let (est, stats) = solver(
-            net,
-            &out.estimates,
-            &provenance,
-            out.initial,
-            &self.options.global,
-        );
-        out.estimates = est;
-        stats
-    }
-
-    /// The MDS start ([`crate::solve::mds`]): solved without the sides, kept
-    /// (after a side-keeping solve from there) only if every certified side
-    /// holds and the cost is lower than `stats`'. Nodes that are not rigidly
-    /// determined keep their certified placement.
-    fn solve_from_mds(&self, net: &Network, out: &mut Localization, stats: &mut GlobalStats) {
-        let g = &self.options.global;
-        let Some(mut start) = mds_start(net, &out.estimates, g.resolve_max_nodes, g.stress_sweeps)
-        else {
-            return;
-        };
-        for &i in &stats.not_rigid {
-            start[i] = out.estimates[i];
-        }
-        let provenance: Vec<_> = (0..out.status.len())
-            .map(|i| out.provenance(i).cloned())
-            .collect();
-        let checked: Vec<NodeId> = (0..provenance.len())
-            .filter(|&i| provenance[i].is_some())
-            .collect();
-        let free = vec![None; provenance.len()];
-        let (start, _) = solve_global(net, &start, &free, out.initial, g);
-        // The layout was fitted to the current estimates with reflection
-        // allowed; where they are folded the fit can pick the mirror image,
-        // which breaks every side at once. Its reflection has the same cost.
-        let mirrored: Vec<Option<Point>> = start.iter().map(|z| z.map(|[x, y]| [x, -y])).collect();
-        let start = [start, mirrored]
-            .into_iter()
-            .find(|s| sides_hold(s, &provenance, &checked, out.initial, 1.0));
-        let Some(start) = start else {
-            return;
-        };
-        let (est, mds) = solve_global(net, &start, &provenance, out.initial, g);
-        if mds.final_cost < stats.final_cost
-            && sides_hold(&est, &provenance, &checked, out.initial, 1.0)
-        {
-            out.estimates = est;
-            *stats = GlobalStats {
-                start: Start::Mds,
-                ..mds
-            };
-        }
-    }
-
-    /// A localizer with another criterion.
-    pub fn with_criterion(criterion: C, options: LocalizerOptions) -> Self {
-        Self { criterion, options }
+            && (unread
+                || (self.estimator)
+                    .dilution(net, &run.estimates)
+                    .is_some_and(|d| d <= limit))
     }
 
     /// The options.
@@ -399,6 +344,27 @@ impl<C: Criterion> Localizer<C> {
     /// ```
     pub fn criterion(&self) -> &C {
         &self.criterion
+    }
+
+    /// The same localizer with another [`Estimator`] (the decisions are the
+    /// same; only the estimates differ).
+    ///
+    /// ```
+    /// use afala_core::localizer::{Localizer, Plain};
+    /// let plain = Localizer::default().with_estimator(Plain);
+    /// assert_eq!(plain.estimator(), &Plain);
+    /// ```
+    pub fn with_estimator<F: Estimator>(self, estimator: F) -> Localizer<C, F> {
+        Localizer {
+            criterion: self.criterion,
+            options: self.options,
+            estimator,
+        }
+    }
+
+    /// The estimator.
+    pub fn estimator(&self) -> &E {
+        &self.estimator
     }
 
     /// Localizes `net` from the initial triangle `initial`.
@@ -421,75 +387,11 @@ impl<C: Criterion> Localizer<C> {
             mut out,
             joint,
         } = self.first_run(net, initial, &mut cache)?;
-        let g = &self.options.global;
-        if self.options.refinement != Refinement::Global {
-            return Ok(out);
+        if self.options.refinement == Refinement::Global {
+            let mut rerun = || self.run(net, tri, placed, true, joint, &mut cache);
+            self.estimator
+                .finish(net, &mut out, &self.options, &mut rerun);
         }
-        // Placement as in the run, for the hops' re-placements.
-        let (bases, iterations) = (self.options.placement_bases, self.options.refine_iterations);
-        // One solve from the decisions refined locally, and the costlier
-        // search only where the network is sparse or that solve shows a
-        // layout the measurements exclude (docs/accuracy.md measures
-        // both). On large networks the search is the second start alone:
-        // the MDS start and the hops stop at their own sizes.
-        let mut stats = GlobalStats {
-            start: Start::Local,
-            ..self.solve(net, &mut out, solve_global)
-        };
-        if g.escalation.wanted(net, &out.estimates) {
-            if g.second_start {
-                // The incremental re-solves often undo a fold early, but
-                // can also lock one in (docs/accuracy.md). Over the same
-                // placed nodes the two costs sum the same links.
-                let mut alt = self.run(net, tri, placed, true, joint, &mut cache);
-                let same_nodes = out
-                    .estimates
-                    .iter()
-                    .zip(&alt.estimates)
-                    .all(|(a, b)| a.is_some() == b.is_some());
-                if same_nodes {
-                    let alt_stats = self.solve(net, &mut alt, solve_global);
-                    if alt_stats.final_cost < stats.final_cost {
-                        alt.stats.further_triangles = out.stats.further_triangles;
-                        out = alt;
-                        stats = GlobalStats {
-                            start: Start::Incremental,
-                            ..alt_stats
-                        };
-                    }
-                }
-            }
-            if g.mds_start {
-                self.solve_from_mds(net, &mut out, &mut stats);
-            }
-            hop::hop(net, &mut out, &mut stats, g, bases, iterations);
-        }
-        // The search compares least-squares costs; the result is then held
-        // within the measured intervals (docs/accuracy.md). Where no link
-        // is outside its interval the least-squares optimum is already the
-        // bounded one (the excess and its gradient vanish there).
-        if g.interval_weight > 0.0
-            && stats.nodes <= g.hop_max_nodes
-            && links_beyond(net, &out.estimates, 0.0).beyond > 0
-        {
-            let bounded = self.solve(net, &mut out, solve_bounded);
-            // A node alone in another minimum of its own placement can be
-            // a basin of lower bounded cost that least squares cannot tell
-            // from the one it is in (docs/accuracy.md).
-            let (hops, held) = hop::hop_alone(
-                net,
-                &mut out,
-                &stats.not_rigid,
-                bounded.final_cost,
-                g,
-                bases,
-                iterations,
-            );
-            stats.bounded_hops = hops;
-            let last = held.map_or(bounded.final_cost, |h| h.final_cost);
-            stats.bounded = Some([bounded.initial_cost, last]);
-        }
-        out.global = Some(stats);
         Ok(out)
     }
 }

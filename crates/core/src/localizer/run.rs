@@ -6,7 +6,8 @@ use std::collections::BinaryHeap;
 use super::place::Side;
 use super::screen::{Base, Candidate, Screen, norm, screen};
 use super::{
-    JointMode, Localization, LocalizeStats, Localizer, NodeStatus, Refinement, UnlocalizedReason,
+    Estimator, JointMode, Localization, LocalizeStats, Localizer, NodeStatus, Refinement,
+    UnlocalizedReason,
 };
 use crate::bi_boundary::range_lower;
 use crate::bilateration::{local_coordinates, onto_side, place};
@@ -14,7 +15,6 @@ use crate::criterion::{CheckCache, Criterion, JointCache};
 use crate::network::{Network, NodeId};
 use crate::point::{Point, orient};
 use crate::provenance::{JointUse, PatchUse, Provenance, Theorem};
-use crate::solve::global::solve_global;
 use crate::{Decision, LocalConfig, Measurement, ThirdConstraint, Verdict};
 
 /// What the run knows of one node.
@@ -86,7 +86,7 @@ enum Via {
 pub(super) type SingleVerdicts = std::collections::HashMap<[NodeId; 4], (LocalConfig, Decision)>;
 
 pub(super) struct Run<'a, C: Criterion> {
-    pub loc: &'a Localizer<C>,
+    pub loc: &'a Localizer<C, dyn Estimator + 'a>,
     pub net: &'a Network,
     /// L = max D¹ − ε per node (per edge: the largest lower end; D_qi needs
     /// nothing else of the bi-boundary model).
@@ -139,7 +139,7 @@ pub(super) struct Run<'a, C: Criterion> {
 
 impl<'a, C: Criterion> Run<'a, C> {
     pub fn new(
-        loc: &'a Localizer<C>,
+        loc: &'a Localizer<C, dyn Estimator + 'a>,
         net: &'a Network,
         tri: [NodeId; 3],
         placed: [Point; 3],
@@ -608,8 +608,14 @@ impl<'a, C: Criterion> Run<'a, C> {
     fn resolve(&mut self) {
         let opts = self.loc.options.global;
         let est: Vec<Option<Point>> = self.nodes.iter().map(NodeState::estimate).collect();
-        let (est, _) = solve_global(self.net, &est, &self.provenance, self.tri, &opts);
-        for (node, z) in self.nodes.iter_mut().zip(est) {
+        let solved = self.loc.estimator.resolve(
+            self.net,
+            &est,
+            &self.provenance,
+            self.tri,
+            &self.loc.options,
+        );
+        for (node, z) in self.nodes.iter_mut().zip(solved.into_iter().flatten()) {
             if let (Some((_, step)), Some(z)) = (node.placed, z) {
                 node.placed = Some((z, step));
             }
