@@ -100,16 +100,17 @@ pub(crate) fn side_scale([o, p, q]: [Point; 3], z: Point) -> f64 {
     norm(o, p) + norm(q, o) + norm(z, o)
 }
 
-/// |a − b| by the square root (not `hypot`: [`side_holds`] runs for every
-/// node after every solve step).
+/// |a − b| by the square root (not `hypot`:
+/// [`side_holds`](crate::estimate::side_holds) runs for every node after
+/// every solve step).
 pub(crate) fn norm(a: Point, b: Point) -> f64 {
     ((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1])).sqrt()
 }
 
 /// Whether `z` is on side `side` (+1: left of ô → p̂, −1: right) of line
 /// ô–p̂ by at least [`side_margin`] at the scale of the reference and `z`:
-/// the test [`side_holds`] applies to a placed node, for a point not yet
-/// placed.
+/// the test [`side_holds`](crate::estimate::side_holds) applies to a
+/// placed node, for a point not yet placed.
 ///
 /// ```
 /// use afala_core::bilateration::on_side;
@@ -130,8 +131,8 @@ pub fn on_side(reference: [Point; 3], side: f64, z: Point) -> bool {
 /// there already, or when the base is degenerate). A bilateration of
 /// tangent circles puts a node on the line itself, within rounding, and
 /// [`place`]'s margin is measured without q̂; this is what makes a newly
-/// placed node pass [`side_holds`]. The move is of the order of
-/// 10⁻⁹ of the configuration.
+/// placed node pass [`side_holds`](crate::estimate::side_holds). The
+/// move is of the order of 10⁻⁹ of the configuration.
 ///
 /// ```
 /// use afala_core::bilateration::{on_side, onto_side};

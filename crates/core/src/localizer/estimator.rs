@@ -56,11 +56,13 @@ pub trait Estimator: Debug {
     ) -> Option<Vec<Option<Point>>>;
 
     /// The dilution of a run's estimates (how much a unit of measurement
-    /// error may move them; [`crate::crlb::dilution`]), or `None` when it
-    /// is not known. A run from a further initial triangle replaces the
-    /// kept one only with a known dilution within
-    /// [`LocalizerOptions::dilution_limit`] (or when the limit is not
-    /// read).
+    /// error may move them; [`crate::crlb::dilution`]), `∞` when it cannot
+    /// be bounded, or `None` when this estimator reads none. A run that
+    /// localizes more (from a further initial triangle, or the joint run)
+    /// replaces the kept one only with a dilution within
+    /// [`LocalizerOptions::dilution_limit`]; with `None` the limit is not
+    /// read, as when it is ∞ (every run is a complete certified
+    /// localization, so the choice is one of accuracy, never of sides).
     fn dilution(&self, net: &Network, estimates: &[Option<Point>]) -> Option<f64>;
 
     /// The estimation of the kept localization `out` once its decisions are
@@ -78,9 +80,9 @@ pub trait Estimator: Debug {
 }
 
 /// No estimation beyond the run's bilateration and local refinement: no
-/// re-solve, no dilution (so a run from a further initial triangle replaces
-/// the first only when [`LocalizerOptions::dilution_limit`] is not read),
-/// nothing at the end. It needs no sparse algebra.
+/// re-solve, no dilution (the run that localizes the most is kept, as with
+/// an infinite [`LocalizerOptions::dilution_limit`]), nothing at the end.
+/// It needs no sparse algebra.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Plain;
 
@@ -107,5 +109,48 @@ impl Estimator for Plain {
         _: &LocalizerOptions,
         _: &mut dyn FnMut() -> Localization,
     ) {
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::InitialTriangle;
+    use crate::localizer::{Global, Localizer, NodeStatus};
+
+    /// The estimator moves estimates, never a decision: with the same
+    /// triangle, [`Plain`] and [`Global`] localize the same nodes from the
+    /// same references with the same verdicts.
+    #[test]
+    fn the_estimator_changes_no_decision() {
+        let pts = [
+            [0.0, 0.0],
+            [20.0, 0.0],
+            [9.0, 16.0],
+            [11.0, -9.0],
+            [25.0, 12.0],
+            [-6.0, 14.0],
+            [30.0, -5.0],
+            [4.0, 25.0],
+        ];
+        let net = Network::from_positions(&pts, 26.0, 0.1).unwrap();
+        let tri = InitialTriangle::Given([0, 1, 2]);
+        let global = Localizer::default().localize(&net, tri).unwrap();
+        let plain = Localizer::default()
+            .with_estimator(Plain)
+            .localize(&net, tri)
+            .unwrap();
+        let decided = |s: &NodeStatus| match s {
+            NodeStatus::Localized(p) => Some((p.reference, p.verdict)),
+            _ => None,
+        };
+        assert!(global.localized() > 3);
+        assert_eq!(global.localized(), plain.localized());
+        for (g, p) in global.status.iter().zip(&plain.status) {
+            assert_eq!(decided(g), decided(p));
+        }
+        assert!(global.global.is_some() && plain.global.is_none());
+        assert!(Global.dilution(&net, &global.estimates).is_some());
+        assert_eq!(Plain.dilution(&net, &plain.estimates), None);
     }
 }

@@ -57,7 +57,8 @@ impl Estimator for Global {
     }
 
     fn dilution(&self, net: &Network, estimates: &[Option<Point>]) -> Option<f64> {
-        crlb::dilution(net, estimates).ok()
+        // A run whose bound fails is never within the limit.
+        Some(crlb::dilution(net, estimates).unwrap_or(f64::INFINITY))
     }
 
     fn finish(

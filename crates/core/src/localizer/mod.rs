@@ -325,7 +325,7 @@ impl<C: Criterion, E: Estimator> Localizer<C, E> {
             && (unread
                 || (self.estimator)
                     .dilution(net, &run.estimates)
-                    .is_some_and(|d| d <= limit))
+                    .is_none_or(|d| d <= limit))
     }
 
     /// The options.
