@@ -44,7 +44,7 @@ use crate::provenance::Provenance;
 ///     edges.push(Edge { a, b, distance: d });
 /// } }
 /// let net = Network::new(4, 0.05, &edges)?;
-/// let res = Localizer::default().localize(&net, InitialTriangle::Given([0, 1, 2]))?;
+/// let res = Localizer::default().localize_from(&net, InitialTriangle::Given([0, 1, 2]))?;
 /// let prov = res.provenance(3).unwrap();
 /// assert!(side_holds(&res.estimates, 3, Some(prov)));
 /// // Mirror node 3 across line 0-1: its side no longer holds.

@@ -36,9 +36,6 @@
 // Negated float comparisons are deliberate: they reject NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use std::fmt;
-use std::str::FromStr;
-
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -66,40 +63,10 @@ pub enum TriangleChoice {
     Random,
 }
 
-impl TriangleChoice {
-    /// Both rules, in the order the paper's Fig. 5 shows them.
-    pub const ALL: [TriangleChoice; 2] = [TriangleChoice::Special, TriangleChoice::Random];
-
-    /// The rule's name: `special` or `random`.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            TriangleChoice::Special => "special",
-            TriangleChoice::Random => "random",
-        }
-    }
-}
-
-impl fmt::Display for TriangleChoice {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
-
-/// A name that is not `special` or `random`.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("unknown triangle rule {0:?} (expected special or random)")]
-pub struct UnknownTriangleChoice(pub String);
-
-impl FromStr for TriangleChoice {
-    type Err = UnknownTriangleChoice;
-
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        TriangleChoice::ALL
-            .into_iter()
-            .find(|c| c.as_str() == s)
-            .ok_or_else(|| UnknownTriangleChoice(s.to_owned()))
-    }
-}
+crate::names::by_name!(TriangleChoice, "triangle rule", {
+    Special => "special",
+    Random => "random",
+});
 
 /// Why a method could not run at all.
 ///
@@ -155,9 +122,25 @@ pub enum InitialTriangle {
 }
 
 impl InitialTriangle {
+    /// The rules [`Localizer::localize`](crate::localizer::Localizer::localize)
+    /// tries in turn, the next only when the previous one finds no
+    /// triangle: the paper's special triangle (range: the largest measured
+    /// distance), then any triangle that can fix a frame, both with seed 0.
+    /// A small real network often has no acute triangle with every edge
+    /// beyond 4/5 of its longest link.
+    ///
+    /// ```
+    /// use afala_core::InitialTriangle;
+    /// let [first, then] = InitialTriangle::DEFAULT_RULES;
+    /// assert_eq!(first, InitialTriangle::special(None));
+    /// assert_eq!(then, InitialTriangle::random(0));
+    /// ```
+    pub const DEFAULT_RULES: [InitialTriangle; 2] =
+        [InitialTriangle::special(None), InitialTriangle::random(0)];
+
     /// The paper's special triangle for communication range `range` (`None`:
     /// the largest measured distance), seed 0.
-    pub fn special(range: Option<f64>) -> Self {
+    pub const fn special(range: Option<f64>) -> Self {
         InitialTriangle::Choose {
             choice: TriangleChoice::Special,
             seed: 0,
@@ -166,7 +149,7 @@ impl InitialTriangle {
     }
 
     /// Any mutually connected triple, drawn with `seed`.
-    pub fn random(seed: u64) -> Self {
+    pub const fn random(seed: u64) -> Self {
         InitialTriangle::Choose {
             choice: TriangleChoice::Random,
             seed,
@@ -368,6 +351,15 @@ mod tests {
 
     fn e(a: NodeId, b: NodeId, distance: f64) -> Edge {
         Edge { a, b, distance }
+    }
+
+    #[test]
+    fn names_agree_with_serde() {
+        for c in TriangleChoice::ALL {
+            assert_eq!(c.as_str().parse::<TriangleChoice>(), Ok(c));
+            let json = serde_json::to_string(&c).unwrap();
+            assert_eq!(json, format!("{:?}", c.as_str()));
+        }
     }
 
     fn choose(choice: TriangleChoice, seed: u64, range: Option<f64>) -> InitialTriangle {

@@ -1,95 +1,38 @@
-//! The exact regions of one local configuration, as predicates.
-//!
-//! `Ring(o, b_o) ∩ SR(S, b_p) ∩ H` (each b the band of one measurement,
-//! S the band of d_op) with the exact membership tests of
-//! `afala-geom` ([`Ring::contains`], [`SweptRing::contains`],
-//! [`Side::contains`]) and a sampler that produces points of the region from
-//! the parametrisation "distance ρ from o, distance t from some p = (x, 0) on
-//! S", favouring interval end points (where the extremes are).
+//! The exact regions of one local configuration, as predicates: the test
+//! kit's [`ExactRegion`], and the three regions of a [`LocalConfig`] (which
+//! the kit cannot build: it sits below afala-core).
 
 use afala_core::{LocalConfig, Measurement};
-use afala_geom::{Region, Ring, Side, SweptRing, Tolerance};
-use rand::{Rng, RngExt};
+use afala_geom::{Ring, Side, SweptRing};
+pub use afala_testkit::exact::ExactRegion;
 
-/// One exact region of the local frame.
-#[derive(Debug, Clone, Copy)]
-pub struct ExactRegion {
-    /// `Ring(o, b_o)`.
-    pub ring: Ring,
-    /// `SR(S, b_p)`.
-    pub swept: SweptRing,
-    /// The closed half-plane.
-    pub side: Side,
-}
-
-impl ExactRegion {
-    /// The region of a node measured `d_o` from o and `d_p` from p, with
-    /// `S = [op − ε, op + ε]`. `None` when a value is invalid.
-    pub fn new(eps: f64, op: f64, d_o: f64, d_p: f64, side: Side) -> Option<Self> {
-        Some(Self {
-            ring: Ring::new([0.0, 0.0], d_o, eps).ok()?,
-            swept: SweptRing::new(op - eps, op + eps, d_p, eps).ok()?,
+/// R_q, R_i^same, R_i^opp of a configuration, from its bands (so readings
+/// and intervals alike). `None` when a value is invalid.
+///
+/// ```
+/// use afala_core::{LocalConfig, ThirdConstraint};
+/// use afala_geom::Side;
+/// use afala_verify::exact::of_config;
+///
+/// let third = ThirdConstraint::RangeLower(19.5);
+/// let cfg = LocalConfig::new(0.2, 20.1, 18.0, 15.2, 17.3, 12.0, third)?;
+/// let [rq, same, opp] = of_config(&cfg).expect("valid");
+/// assert_eq!((rq.side, same.side, opp.side), (Side::Upper, Side::Upper, Side::Lower));
+/// // The opposite region lies below line o–p.
+/// assert!(!opp.contains([10.0, 5.0]));
+/// # Ok::<(), afala_core::ConfigError>(())
+/// ```
+pub fn of_config(cfg: &LocalConfig) -> Option<[ExactRegion; 3]> {
+    let region = |d_o: Measurement, d_p: Measurement, side| {
+        Some(ExactRegion {
+            ring: Ring::with_band([0.0, 0.0], cfg.band(d_o).ok()?).ok()?,
+            swept: SweptRing::over(cfg.band(cfg.op).ok()?, cfg.band(d_p).ok()?),
             side,
         })
-    }
-
-    /// R_q, R_i^same, R_i^opp of a configuration, from its bands (so
-    /// readings and intervals alike). `None` when a value is invalid.
-    pub fn of_config(cfg: &LocalConfig) -> Option<[Self; 3]> {
-        let region = |d_o: Measurement, d_p: Measurement, side| {
-            Some(Self {
-                ring: Ring::with_band([0.0, 0.0], cfg.band(d_o).ok()?).ok()?,
-                swept: SweptRing::over(cfg.band(cfg.op).ok()?, cfg.band(d_p).ok()?),
-                side,
-            })
-        };
-        Some([
-            region(cfg.oq, cfg.pq, Side::Upper)?,
-            region(cfg.oi, cfg.pi, Side::Upper)?,
-            region(cfg.oi, cfg.pi, Side::Lower)?,
-        ])
-    }
-
-    /// Exact membership.
-    pub fn contains(&self, z: [f64; 2]) -> bool {
-        self.ring.contains(z) && self.swept.contains(z) && self.side.contains(z)
-    }
-
-    /// The certified outer polygons of this region.
-    pub fn polygons(&self, tolerance: Tolerance) -> Option<Region> {
-        Region::new(&self.ring, &self.swept, self.side, tolerance).ok()
-    }
-
-    /// A point of the region, or `None` when 64 draws found none. Picks ρ,
-    /// x, t (end points with probability 1/2 each) and places z at
-    /// distance ρ from o and t from (x, 0); keeps only points the exact
-    /// predicates accept.
-    pub fn sample(&self, rng: &mut impl Rng) -> Option<[f64; 2]> {
-        for _ in 0..64 {
-            let rho = pick(rng, self.ring.band().inner(), self.ring.band().outer());
-            let x = pick(rng, self.swept.from(), self.swept.to());
-            let t = pick(rng, self.swept.band().inner(), self.swept.band().outer());
-            let Some(z) = afala_geom::apex(rho, x, t, self.side != Side::Upper) else {
-                continue;
-            };
-            if self.contains(z) {
-                return Some(z);
-            }
-        }
-        None
-    }
-
-    /// Up to `n` sampled points.
-    pub fn samples(&self, n: usize, rng: &mut impl Rng) -> Vec<[f64; 2]> {
-        (0..n).filter_map(|_| self.sample(rng)).collect()
-    }
-}
-
-fn pick(rng: &mut impl Rng, lo: f64, hi: f64) -> f64 {
-    match rng.random_range(0..4) {
-        0 => lo,
-        1 => hi,
-        _ if hi > lo => rng.random_range(lo..=hi),
-        _ => lo,
-    }
+    };
+    Some([
+        region(cfg.oq, cfg.pq, Side::Upper)?,
+        region(cfg.oi, cfg.pi, Side::Upper)?,
+        region(cfg.oi, cfg.pi, Side::Lower)?,
+    ])
 }

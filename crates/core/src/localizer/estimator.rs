@@ -135,10 +135,10 @@ mod tests {
         ];
         let net = Network::from_positions(&pts, 26.0, 0.1).unwrap();
         let tri = InitialTriangle::Given([0, 1, 2]);
-        let global = Localizer::default().localize(&net, tri).unwrap();
+        let global = Localizer::default().localize_from(&net, tri).unwrap();
         let plain = Localizer::default()
             .with_estimator(Plain)
-            .localize(&net, tri)
+            .localize_from(&net, tri)
             .unwrap();
         let decided = |s: &NodeStatus| match s {
             NodeStatus::Localized(p) => Some((p.reference, p.verdict)),

@@ -39,6 +39,21 @@
 //!    1,000 / 500 nodes the MDS start and basin hops; the lowest cost is
 //!    kept (docs/accuracy.md).
 //!
+//! # The decision pipeline
+//!
+//! Every way a run decides a node is a stage of one ordered list, which
+//! the run walks without knowing the stages: at each visit the single
+//! checks (Theorems 1–2, the localizer's [`Criterion`]), then, where they
+//! decided nothing, the joint criterion ([`Joint`](crate::criterion::Joint),
+//! Theorem 3); when the worklist runs dry, the patch
+//! ([`Propagation`](crate::criterion::Propagation), Theorem 4). The joint
+//! criterion and the patch escalate: they run in the runs [`JointMode`]
+//! names, the patch only with [`JointOptions::patch`]. Every stage decides
+//! into one shape, the node's [`Provenance`](crate::provenance::Provenance),
+//! and owns its cache, which the localization keeps for all its runs (the
+//! caches are functions of the measurements alone). A new criterion is a
+//! new stage and one entry in the list; no file of the run changes.
+//!
 //! # Work per node (design for large networks)
 //!
 //! * **Worklist.** A node is (re-)visited whenever a reference of it
@@ -102,7 +117,7 @@
 //!     }
 //! }
 //! let net = Network::new(pts.len(), 0.05, &edges)?;
-//! let result = Localizer::default().localize(&net, InitialTriangle::Given([0, 1, 2]))?;
+//! let result = Localizer::default().localize_from(&net, InitialTriangle::Given([0, 1, 2]))?;
 //! assert!(matches!(result.status[0], NodeStatus::Initial));
 //! for i in 3..pts.len() {
 //!     if let Some(prov) = result.provenance(i) {
@@ -124,6 +139,7 @@ mod global;
 mod hop;
 mod localization;
 mod options;
+mod pipeline;
 mod place;
 mod polish;
 mod run;
@@ -134,11 +150,12 @@ pub use global::Global;
 pub use localization::{Localization, LocalizeStats, NodeStatus, NodeView, UnlocalizedReason};
 pub use options::{JointMode, JointOptions, LocalizerOptions, Refinement};
 
-use crate::criterion::{Criterion, Exact, JointCache};
+use crate::criterion::{Criterion, Exact};
 use crate::network::{Network, NodeId};
 use crate::point::Point;
 use crate::triangle::{choose_among, choose_triangle, frame};
 use crate::{InitialTriangle, MethodError};
+use pipeline::Pipeline;
 use run::Run;
 
 /// Network localization without flips (see the module documentation).
@@ -159,18 +176,6 @@ pub struct Localizer<C = Exact, E: ?Sized = Global> {
 /// The run [`Localizer::first_run`] keeps: its initial triangle, frame,
 /// result, and whether it ran the joint criterion (the second start runs
 /// the same decisions again, so it must too).
-/// What the runs of one localization share: the joint criterion's sets
-/// and the patch's verdicts per (i, o, p, q), each a function of the
-/// network's measurements alone (the patch of a reference is read off the
-/// network, never off estimates), so a later run asking again gets what
-/// it would compute.
-#[derive(Debug, Default)]
-struct Caches {
-    joint: JointCache,
-    patch: std::collections::HashMap<[NodeId; 4], crate::Verdict>,
-    single: run::SingleVerdicts,
-}
-
 struct Kept {
     tri: [NodeId; 3],
     placed: [Point; 3],
@@ -179,29 +184,54 @@ struct Kept {
 }
 
 impl Default for Localizer<Exact> {
-    /// [`Exact`] with [`LocalizerOptions::default`].
+    /// [`Localizer::default_criterion`] with [`LocalizerOptions::default`]:
+    /// the same localizer as [`Localizer::new`]`(LocalizerOptions::default())`.
+    ///
+    /// ```
+    /// use afala_core::localizer::{Localizer, LocalizerOptions};
+    /// let a = Localizer::default();
+    /// let b = Localizer::with_criterion(Localizer::default_criterion(), LocalizerOptions::default());
+    /// assert_eq!(format!("{a:?}"), format!("{b:?}"));
+    /// ```
     fn default() -> Self {
         Self::new(LocalizerOptions::default())
     }
 }
 
 impl Localizer<Exact> {
-    /// A localizer with the certified [`Exact`] criterion, S bisected once
-    /// where a check is ambiguous ([`Exact::sliced`]; `Exact::default`
-    /// bisects twice): the patch on stalled nodes ([`JointOptions::patch`])
-    /// decides what the second bisection added, at less cost
-    /// (docs/coverage.md, "The patch").
+    /// A localizer with [`Localizer::default_criterion`] and `options`.
     pub fn new(options: LocalizerOptions) -> Self {
         Self {
-            criterion: Exact::default().sliced(1),
+            criterion: Self::default_criterion(),
             options,
             estimator: Global,
         }
     }
+
+    /// The localizer's criterion: the certified [`Exact`] with S bisected
+    /// once where a check is ambiguous ([`Exact::sliced`]`(1)`), where
+    /// `Exact::default` (the one-configuration check) bisects twice. In a
+    /// localization the patch on stalled nodes ([`JointOptions::patch`])
+    /// decides what the second bisection would add, at less cost
+    /// (docs/coverage.md, "The patch"). [`Localizer::default`] and
+    /// [`Localizer::new`] use it; [`Localizer::with_criterion`] uses the
+    /// one it is given.
+    ///
+    /// ```
+    /// use afala_core::criterion::Exact;
+    /// use afala_core::localizer::Localizer;
+    /// assert_eq!(Localizer::default_criterion().slice_depth, 1);
+    /// assert_eq!(Exact::default().slice_depth, 2);
+    /// ```
+    pub fn default_criterion() -> Exact {
+        Exact::default().sliced(1)
+    }
 }
 
 impl<C: Criterion> Localizer<C> {
-    /// A localizer with another criterion.
+    /// A localizer with another criterion, used as given: pass
+    /// [`Localizer::default_criterion`] for the one [`Localizer::default`]
+    /// uses (`Exact::default()` bisects S once more per ambiguous check).
     pub fn with_criterion(criterion: C, options: LocalizerOptions) -> Self {
         Self {
             criterion,
@@ -215,7 +245,7 @@ impl<C: Criterion, E: Estimator> Localizer<C, E> {
     /// The decisions, with the incremental re-solves when `incremental`
     /// (and the options ask for them), the local refinement and polish.
     ///
-    /// `cache` holds the joint criterion's sets between runs: they are
+    /// `pipeline` holds the stages' caches between runs: they are
     /// functions of measurements alone, so the runs of one network share
     /// them bit for bit (the kept run's joint run and its second start
     /// check the same references).
@@ -226,18 +256,12 @@ impl<C: Criterion, E: Estimator> Localizer<C, E> {
         placed: [Point; 3],
         incremental: bool,
         joint: bool,
-        cache: &mut Caches,
+        pipeline: &mut Pipeline<'_, C>,
     ) -> Localization {
         let mut run = Run::new(self, net, tri, placed);
         run.incremental &= incremental;
         run.joint |= joint;
-        run.joint_cache = std::mem::take(&mut cache.joint);
-        run.patch_verdicts = std::mem::take(&mut cache.patch);
-        run.single_verdicts = std::mem::take(&mut cache.single);
-        run.run();
-        cache.joint = std::mem::take(&mut run.joint_cache);
-        cache.patch = std::mem::take(&mut run.patch_verdicts);
-        cache.single = std::mem::take(&mut run.single_verdicts);
+        run.run(pipeline);
         let skipped = self.options.audit.then(|| run.skipped_decidable());
         run.polish();
         let mut out = run.finish();
@@ -257,7 +281,7 @@ impl<C: Criterion, E: Estimator> Localizer<C, E> {
         &self,
         net: &Network,
         initial: InitialTriangle,
-        cache: &mut Caches,
+        cache: &mut Pipeline<'_, C>,
     ) -> Result<Kept, MethodError> {
         let tri = choose_triangle(net, initial)?;
         let placed = frame(net, tri).ok_or(MethodError::DegenerateTriangle(tri))?;
@@ -334,7 +358,7 @@ impl<C: Criterion, E: Estimator> Localizer<C, E> {
     }
 
     /// The criterion (for instance to read what an instrumented criterion
-    /// recorded during [`Localizer::localize`]).
+    /// recorded during [`Localizer::localize_from`]).
     ///
     /// ```
     /// use afala_core::criterion::{Criterion, Exact};
@@ -367,6 +391,38 @@ impl<C: Criterion, E: Estimator> Localizer<C, E> {
         &self.estimator
     }
 
+    /// Localizes `net` from the default initial triangle
+    /// ([`InitialTriangle::DEFAULT_RULES`]): the paper's special triangle
+    /// (every edge longer than 4/5 of the largest measured distance, acute,
+    /// seed 0) and, when the network has none, any triangle that can fix a
+    /// frame, drawn with seed 0. Pick the rule yourself with
+    /// [`Localizer::localize_from`].
+    ///
+    /// ```
+    /// use afala_core::localizer::Localizer;
+    /// use afala_core::network::Network;
+    /// // A right triangle: not acute, so the special rule finds none and
+    /// // the random rule is used.
+    /// let net = Network::from_distances(3, 0.1, [(0, 1, 10.0), (1, 2, 10.0), (0, 2, 200f64.sqrt())])?;
+    /// let result = Localizer::default().localize(&net)?;
+    /// assert_eq!(result.initial, [0, 2, 1]);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`MethodError::NoTriangle`] when no rule finds a triangle.
+    pub fn localize(&self, net: &Network) -> Result<Localization, MethodError> {
+        let [first, rest @ ..] = InitialTriangle::DEFAULT_RULES;
+        let mut result = self.localize_from(net, first);
+        for rule in rest {
+            match result {
+                Err(MethodError::NoTriangle(_)) => result = self.localize_from(net, rule),
+                _ => break,
+            }
+        }
+        result
+    }
+
     /// Localizes `net` from the initial triangle `initial`.
     ///
     /// Deterministic: the same network, options and seed give the same
@@ -375,12 +431,12 @@ impl<C: Criterion, E: Estimator> Localizer<C, E> {
     /// # Errors
     /// [`MethodError`] when no usable initial triangle exists (see
     /// [`choose_triangle`]).
-    pub fn localize(
+    pub fn localize_from(
         &self,
         net: &Network,
         initial: InitialTriangle,
     ) -> Result<Localization, MethodError> {
-        let mut cache = Caches::default();
+        let mut cache = Pipeline::standard(&self.options);
         let Kept {
             tri,
             placed,
