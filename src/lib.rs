@@ -6,10 +6,24 @@
 //! geometry instead of the paper's grid sampling).
 //!
 //! The everyday types are at the top level; the workspace crates stay
-//! reachable as [`core`], [`geom`] and (feature `sim`, on by default)
+//! reachable as [`core`], [`geom`], (feature `estimate`, on by default)
+//! `estimate` and (feature `sim`, on by default, implies `estimate`)
 //! `sim`. Feature `plot` (on by default) adds the simulator's pictures. A
 //! library user who only localizes turns the defaults off
-//! (`default-features = false`) and compiles neither.
+//! (`default-features = false`) and compiles none of them: no sparse
+//! algebra (faer) and no C library.
+//!
+//! ## Decisions, and the estimation after them
+//!
+//! [`Localizer`] is core's: it decides every side and places each node by
+//! bilateration and a local refinement that keeps the side (the
+//! [`Plain`](afala_core::localizer::Plain) estimator). The estimates the
+//! CLI, the simulator and Python report also run the side-keeping global
+//! solve and its search (the `Global` estimator of afala-estimate); with
+//! feature `estimate`, `afala::estimate::localizer(options)` is that
+//! localizer (`afala::estimate::Localizer`), and
+//! `Localizer::default().with_estimator(afala::estimate::Global)` turns a
+//! localizer into it. Either way the decisions are the same.
 //!
 //! ## A first program
 //!
@@ -106,6 +120,8 @@
 #![forbid(unsafe_code)]
 
 pub use afala_core as core;
+#[cfg(feature = "estimate")]
+pub use afala_estimate as estimate;
 pub use afala_geom as geom;
 #[cfg(feature = "sim")]
 pub use afala_sim as sim;
@@ -123,7 +139,7 @@ pub use afala_core::localizer::{
 pub use afala_core::methods::{Method, MethodKind};
 pub use afala_core::network::{Edge, ErrorBound, Network, NetworkError, NetworkSpec, NodeId};
 pub use afala_core::provenance::{Provenance, Theorem};
-pub use afala_core::solve::global::GlobalOptions;
+pub use afala_core::solve::options::GlobalOptions;
 pub use afala_core::{
     ConfigError, ConfigLine, Decision, InitialTriangle, LocalConfig, LocalConfigBuilder,
     Measurement, MeasurementError, MethodError, Outcome, Point, RigidMotion, ThirdConstraint,

@@ -17,7 +17,7 @@ use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use afala_core::localizer::{Localization, Localizer, Refinement};
+use afala_core::localizer::{Localization, Refinement};
 use afala_core::methods::{InitialTriangle, TriangleChoice};
 use afala_core::network::{Network, NetworkSpec};
 use afala_core::report::{LocalizeReport, ReportSettings, TriangleRule};
@@ -97,7 +97,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
             range: args.range,
         },
     };
-    let result = Localizer::new(args.settings().into())
+    let result = afala_estimate::localizer(args.settings().into())
         .localize_from(&net, initial)
         .map_err(|e| e.to_string())?;
     let settings = ReportSettings {

@@ -23,7 +23,6 @@ pub mod check;
 mod config;
 mod config_builder;
 pub mod criterion;
-pub mod crlb;
 pub mod error_model;
 pub mod estimate;
 pub mod localizer;

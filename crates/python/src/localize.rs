@@ -1,5 +1,5 @@
 //! `afala.localize`: a measured network from numpy arrays, localized by the
-//! library's [`Localizer`]; the result carries the library's report, the
+//! library's [`afala_estimate::Localizer`]; the result carries the library's report, the
 //! same value `afala localize` writes as JSON.
 
 use numpy::PyArray2;
@@ -7,7 +7,7 @@ use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
 
-use afala_core::localizer::{Localizer, NodeStatus};
+use afala_core::localizer::NodeStatus;
 use afala_core::methods::{InitialTriangle, TriangleChoice};
 use afala_core::network::{Edge, EdgeBound, EdgeSpec, ErrorBound, Network, NetworkSpec};
 use afala_core::report::{LocalizeReport, ReportSettings, TriangleRule};
@@ -269,7 +269,7 @@ pub fn localize(
     };
     let report = py.detach(|| {
         let net = Network::from_spec(&spec).map_err(|e| e.to_string())?;
-        let result = Localizer::new(afala.into())
+        let result = afala_estimate::localizer(afala.into())
             .localize_from(&net, initial)
             .map_err(|e| e.to_string())?;
         Ok::<_, String>((LocalizeReport::new(&settings, &net, &result), result.status))

@@ -1,7 +1,7 @@
 //! Accuracy the way the localization literature measures it: the error
 //! after the best rigid fit (rotation, translation, reflection) of *all*
 //! localized nodes to the truth, against the Cramér–Rao lower bound of the
-//! same graph and error model ([`afala_core::crlb`]).
+//! same graph and error model ([`afala_estimate::crlb`]).
 //!
 //! The paper's mean error (estimates aligned by the initial triangle only,
 //! [`crate::metrics`]) is kept for the figures; it grows with the distance
@@ -13,7 +13,7 @@
 //!   gross threshold (r/2).
 //! * `crlb`: √(tr J⁺ / m) over the `rigid` localized nodes (the
 //!   bilateration closure of the initial triangle,
-//!   [`afala_core::solve::rigidity`]), σ² = clipped-Gaussian variance +
+//!   [`afala_estimate::solve::rigidity`]), σ² = clipped-Gaussian variance +
 //!   d_max²/3. `None` with `crlb_absent` saying why.
 //! * `ratio` = `rms_fit / crlb`, only when every localized node is rigid
 //!   (the two are then over the same nodes).
@@ -34,10 +34,10 @@ use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
 
-use afala_core::crlb::{CrlbError, crlb, crlb_per_link};
 use afala_core::methods::{Outcome, Point};
 use afala_core::network::{Network, NodeId};
-use afala_core::solve::rigidity::rigid_closure;
+use afala_estimate::crlb::{CrlbError, crlb, crlb_per_link};
+use afala_estimate::solve::rigidity::rigid_closure;
 
 use crate::align::RigidMotion;
 use crate::scenario::dist;

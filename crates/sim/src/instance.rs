@@ -16,8 +16,8 @@ use afala_core::methods::{InitialTriangle, Method, Outcome, Point, TriangleChoic
 use afala_core::network::{Edge, EdgeSpec, ErrorBound, Network, NetworkSpec};
 
 use crate::SimError;
-use afala_core::crlb::ErrorVariance;
 use afala_core::settings::AfalaSettings;
+use afala_estimate::crlb::ErrorVariance;
 
 use crate::accuracy::{BoundMemo, CrlbAbsent, Noise, accuracy_memo};
 use crate::align::RigidMotion;
@@ -289,7 +289,7 @@ impl Instance {
 
     /// σ² of one measured distance under this instance's error model: the
     /// clipped Gaussian's variance plus d_max²/3 for the motion
-    /// ([`afala_core::crlb::ErrorVariance`]).
+    /// ([`afala_estimate::crlb::ErrorVariance`]).
     pub fn variance(&self) -> f64 {
         ErrorVariance::new(self.config.delta, self.config.e_max(), self.config.d_max)
             .map_or(0.0, |v| v.total())
@@ -315,7 +315,7 @@ impl Instance {
         choice: TriangleChoice,
         triangle_seed: u64,
     ) -> Result<Run, SimError> {
-        let method = kind.build_options(self.config.radius(), self.afala.into());
+        let method = afala_estimate::build(kind, self.config.radius(), self.afala.into());
         self.run_method(method.as_ref(), self.initial(choice, triangle_seed))
     }
 

@@ -10,9 +10,9 @@
 //! certified side is kept is the property test of
 //! `crates/core/tests/global_solve.rs`.)
 
-use afala_core::localizer::{JointMode, JointOptions, Localizer, LocalizerOptions};
+use afala_core::localizer::{JointMode, JointOptions, LocalizerOptions};
 use afala_core::methods::TriangleChoice;
-use afala_core::solve::global::{GlobalStats, Start};
+use afala_estimate::solve::global::{GlobalStats, Start};
 use afala_sim::accuracy::Accuracy;
 use afala_sim::instance::{Instance, InstanceConfig};
 use afala_sim::methods::MethodKind;
@@ -49,7 +49,7 @@ fn afala_with(
         },
         ..LocalizerOptions::default()
     };
-    let res = Localizer::new(options)
+    let res = afala_estimate::localizer(options)
         .localize_from(&inst.network, inst.initial(TriangleChoice::Special, seed))
         .unwrap();
     assert_eq!(res.estimates, run.outcome.estimates);

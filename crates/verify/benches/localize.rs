@@ -5,7 +5,7 @@
 
 use std::hint::black_box;
 
-use afala_core::localizer::{Localizer, LocalizerOptions, Refinement};
+use afala_core::localizer::{LocalizerOptions, Refinement};
 use afala_core::methods::{InitialTriangle, TriangleChoice};
 use afala_core::network::Network;
 use afala_verify::netgen::{ErrorModel, NetParams};
@@ -27,7 +27,7 @@ fn bench(c: &mut Criterion) {
         seed,
         range: Some(30.0),
     };
-    let loc = Localizer::default();
+    let loc = afala_estimate::localizer(Default::default());
     for (k, net) in nets.iter().enumerate() {
         let r = loc.localize_from(net, special(k as u64)).expect("triangle");
         eprintln!(
@@ -43,7 +43,7 @@ fn bench(c: &mut Criterion) {
     group.bench_function("n200_r30_eps0.2", |b| {
         b.iter(|| black_box(loc.localize_from(black_box(&nets[0]), special(0)).unwrap()))
     });
-    let plain = Localizer::new(LocalizerOptions {
+    let plain = afala_estimate::localizer(LocalizerOptions {
         refinement: Refinement::None,
         ..LocalizerOptions::default()
     });

@@ -10,7 +10,7 @@ use afala_core::Decision;
 use afala_core::altitude::Altitude;
 use afala_core::check::answer_line;
 use afala_core::criterion::{Criterion, Exact, Grid};
-use afala_core::localizer::{Localizer, NodeStatus};
+use afala_core::localizer::NodeStatus;
 use afala_core::methods::{InitialTriangle, TriangleChoice};
 use afala_core::network::{Edge, EdgeBound, EdgeSpec, ErrorBound, Network, NetworkSpec};
 use afala_core::{LocalConfig, Measurement, ThirdConstraint};
@@ -330,7 +330,8 @@ fn network_properties(net: &Network, mode: u8) {
         },
         InitialTriangle::Given([0, 1, 2]),
     ] {
-        let Ok(loc) = Localizer::default().localize_from(net, initial) else {
+        let Ok(loc) = afala_estimate::localizer(Default::default()).localize_from(net, initial)
+        else {
             continue;
         };
         for (i, s) in loc.status.iter().enumerate() {

@@ -20,7 +20,7 @@
 //! let initial = InitialTriangle::Choose {
 //!     choice: TriangleChoice::Special, seed: 1, range: Some(tn.params.radius),
 //! };
-//! let loc = Localizer::default().localize_from(&tn.network, initial).unwrap();
+//! let loc = afala_estimate::localizer(Default::default()).localize_from(&tn.network, initial).unwrap();
 //! let by = judge(&tn.positions, &tn.network, &loc, true).unwrap();
 //! assert_eq!(by.one + by.two + by.three + by.four + 3, loc.localized());
 //! ```
@@ -140,7 +140,7 @@ pub fn judge(
 mod tests {
     use super::*;
     use crate::netgen::{ErrorModel, Heights, NetParams};
-    use afala_core::localizer::Localizer;
+
     use afala_core::methods::{InitialTriangle, TriangleChoice};
 
     /// The judge is not vacuous: a node moved across its reference line
@@ -166,7 +166,7 @@ mod tests {
             seed: 1,
             range: Some(tn.params.radius),
         };
-        let mut loc = Localizer::default()
+        let mut loc = afala_estimate::localizer(Default::default())
             .localize_from(&tn.network, initial)
             .unwrap();
         assert!(judge(&tn.positions, &tn.network, &loc, true).is_ok());

@@ -51,7 +51,6 @@ fn network_corpus() {
 /// exercise the interval path and not only its rejections.
 #[test]
 fn interval_seeds_reach_the_localizer() {
-    use afala_core::localizer::Localizer;
     use afala_core::methods::{InitialTriangle, TriangleChoice};
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/corpus/network");
     for seed in [
@@ -68,7 +67,7 @@ fn interval_seeds_reach_the_localizer() {
             seed: 1,
             range: None,
         };
-        let loc = Localizer::default()
+        let loc = afala_estimate::localizer(Default::default())
             .localize_from(&net, initial)
             .unwrap_or_else(|e| panic!("{seed}: {e}"));
         let placed = loc.estimates.iter().flatten().count();

@@ -134,7 +134,7 @@ proptest! {
 #[test]
 fn per_edge_bounds_never_flip() {
     use afala_core::bi_boundary::BiBoundary;
-    use afala_core::localizer::Localizer;
+
     use afala_core::{InitialTriangle, TriangleChoice};
     use afala_verify::netgen::{ErrorModel, NetParams};
     let mut localized = 0;
@@ -155,7 +155,9 @@ fn per_edge_bounds_never_flip() {
                 seed,
                 range: Some(r),
             };
-            let Ok(result) = Localizer::default().localize_from(&net, initial) else {
+            let Ok(result) =
+                afala_estimate::localizer(Default::default()).localize_from(&net, initial)
+            else {
                 continue;
             };
             localized += result.localized();

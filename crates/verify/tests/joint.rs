@@ -9,7 +9,7 @@
 //! Sparse networks (mean degree 5–9), where the single tests leave nodes
 //! ambiguous, so the joint test runs; the totals show it decided nodes.
 
-use afala_core::localizer::{JointMode, JointOptions, Localizer, LocalizerOptions};
+use afala_core::localizer::{JointMode, JointOptions, LocalizerOptions};
 use afala_core::methods::{InitialTriangle, TriangleChoice};
 use afala_core::network::Network;
 use afala_verify::cases::cases;
@@ -80,7 +80,7 @@ fn check(tn: &TrueNetwork, net: &Network) -> Result<[usize; 2], TestCaseError> {
         seed: tn.params.seed,
         range: Some(tn.params.radius),
     };
-    let Ok(loc) = Localizer::new(options).localize_from(net, initial) else {
+    let Ok(loc) = afala_estimate::localizer(options).localize_from(net, initial) else {
         return Ok([0, 0]);
     };
     let by = judge(&tn.positions, net, &loc, true)

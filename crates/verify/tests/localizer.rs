@@ -9,16 +9,16 @@
 use afala_core::bi_boundary::BiBoundary;
 use afala_core::criterion::{Criterion, Exact};
 use afala_core::localizer::{
-    JointMode, JointOptions, Localization, LocalizeStats, Localizer, LocalizerOptions, Refinement,
+    JointMode, JointOptions, Localization, LocalizeStats, LocalizerOptions, Refinement,
     UnlocalizedReason,
 };
 use afala_core::methods::Method;
-use afala_core::methods::afala::Afala;
 use afala_core::network::{Edge, Network, NetworkError, NetworkSpec};
 use afala_core::provenance::{Provenance, Theorem};
 use afala_core::{
     ConfigError, Decision, InitialTriangle, LocalConfig, MethodError, Point, TriangleChoice,
 };
+use afala_estimate::Afala;
 use afala_verify::netgen::{ErrorModel, NetParams};
 
 /// `n` nodes uniform in 100 × 100, range `r`, errors within ±ε.
@@ -54,7 +54,7 @@ fn special(seed: u64, r: f64) -> InitialTriangle {
 #[test]
 fn localizes_a_dense_network_without_flips() {
     let (truth, net) = random_network(100, 30.0, 0.2, ErrorModel::Uniform, 1);
-    let result = Localizer::default()
+    let result = afala_estimate::localizer(Default::default())
         .localize_from(&net, special(1, 30.0))
         .unwrap();
     assert!(flips(&truth, &result).is_empty());
@@ -77,8 +77,12 @@ fn deterministic_given_a_seed() {
         seed: 4,
         range: None,
     };
-    let a = Localizer::default().localize_from(&net, tri).unwrap();
-    let b = Localizer::default().localize_from(&net, tri).unwrap();
+    let a = afala_estimate::localizer(Default::default())
+        .localize_from(&net, tri)
+        .unwrap();
+    let b = afala_estimate::localizer(Default::default())
+        .localize_from(&net, tri)
+        .unwrap();
     assert_eq!(a, b);
 }
 
@@ -106,8 +110,10 @@ fn region_cache_changes_nothing_but_the_work() {
             seed,
             range: Some(30.0),
         };
-        let cached = Localizer::default().localize_from(&net, tri).unwrap();
-        let plain = Localizer::with_criterion(Uncached(Exact::default()), Default::default())
+        let cached = afala_estimate::localizer(Default::default())
+            .localize_from(&net, tri)
+            .unwrap();
+        let plain = afala_estimate::with_criterion(Uncached(Exact::default()), Default::default())
             .localize_from(&net, tri)
             .unwrap();
         assert_eq!(plain.stats.reused_regions, 0);
@@ -140,7 +146,7 @@ fn unlocalized_reasons() {
         edges.push(Edge { a, b, distance: d });
     }
     let net = Network::new(5, 0.1, &edges).unwrap();
-    let r = Localizer::default()
+    let r = afala_estimate::localizer(Default::default())
         .localize_from(&net, InitialTriangle::Given([0, 1, 2]))
         .unwrap();
     assert_eq!(r.localized(), 3);
@@ -195,7 +201,7 @@ fn inconsistent_measurements_are_reported() {
         },
     ];
     let net = Network::new(4, 0.1, &edges).unwrap();
-    let r = Localizer::default()
+    let r = afala_estimate::localizer(Default::default())
         .localize_from(&net, InitialTriangle::Given([0, 1, 2]))
         .unwrap();
     assert_eq!(
@@ -243,7 +249,7 @@ fn no_flips_and_every_provenance_rechecks() {
                     } else {
                         Refinement::None
                     };
-                    let loc = Localizer::new(LocalizerOptions {
+                    let loc = afala_estimate::localizer(LocalizerOptions {
                         refinement,
                         ..LocalizerOptions::default()
                     });
@@ -290,7 +296,7 @@ fn huge_and_tiny_scales_stay_finite() {
             seed: 0,
             range: None,
         };
-        match Localizer::default().localize_from(&net, tri) {
+        match afala_estimate::localizer(Default::default()).localize_from(&net, tri) {
             Ok(r) => {
                 for z in r.estimates.iter().flatten() {
                     assert!(z[0].is_finite() && z[1].is_finite(), "scale {scale}: {z:?}");
@@ -335,10 +341,10 @@ proptest::proptest! {
         let net = Network::new(n, eps, &edges).unwrap();
         let mut results = Vec::new();
         for choice in [TriangleChoice::Special, TriangleChoice::Random] {
-            results.push(Localizer::default()
+            results.push(afala_estimate::localizer(Default::default())
                 .localize_from(&net, InitialTriangle::Choose { choice, seed, range: None }));
         }
-        results.push(Localizer::default().localize_from(&net, InitialTriangle::Given([0, 1, 2])));
+        results.push(afala_estimate::localizer(Default::default()).localize_from(&net, InitialTriangle::Given([0, 1, 2])));
         for r in results.into_iter().flatten() {
             for z in r.estimates.iter().flatten() {
                 proptest::prop_assert!(z[0].is_finite() && z[1].is_finite(), "{z:?}");
@@ -361,7 +367,9 @@ fn afala_method_matches_the_localizer() {
         range: Some(25.0),
     };
     let outcome = Afala::default().localize(&net, initial).unwrap();
-    let result = Localizer::default().localize_from(&net, initial).unwrap();
+    let result = afala_estimate::localizer(Default::default())
+        .localize_from(&net, initial)
+        .unwrap();
     assert_eq!(outcome, result.to_outcome());
     assert_eq!(Afala::default().name(), "afala");
 }
@@ -444,7 +452,7 @@ fn adversarial_triangles_give_typed_errors() {
     let far = (0..net.len())
         .find(|&v| !net.adjacent(0, v) && v != 0)
         .unwrap();
-    let loc = Localizer::default();
+    let loc = afala_estimate::localizer(Default::default());
     assert_eq!(
         loc.localize_from(&net, InitialTriangle::Given([0, 1, 30]))
             .unwrap_err(),
@@ -491,7 +499,9 @@ fn measurements_outside_eps_are_survivable() {
         seed: 1,
         range: None,
     };
-    let result = Localizer::default().localize_from(&net, initial).unwrap();
+    let result = afala_estimate::localizer(Default::default())
+        .localize_from(&net, initial)
+        .unwrap();
     assert_eq!(result.estimates.len(), 120);
 }
 
@@ -516,8 +526,8 @@ fn known_per_node_ranges_keep_the_promise() {
         let known = t.network.clone().with_ranges(t.ranges.clone()).unwrap();
         let initial = InitialTriangle::random(seed);
         let (Ok(a), Ok(b)) = (
-            Localizer::default().localize_from(&known, initial),
-            Localizer::default().localize_from(&t.network, initial),
+            afala_estimate::localizer(Default::default()).localize_from(&known, initial),
+            afala_estimate::localizer(Default::default()).localize_from(&t.network, initial),
         ) else {
             continue;
         };
@@ -582,7 +592,7 @@ fn further_initial_triangles_localize_more_and_never_flip() {
         // The triangles alone: the joint run of the kept run (tested
         // below) may gain more from one triangle than from another.
         let with = |k: usize| {
-            Localizer::new(LocalizerOptions {
+            afala_estimate::localizer(LocalizerOptions {
                 initial_triangles: k,
                 joint: JointOptions {
                     mode: JointMode::Off,
@@ -636,7 +646,7 @@ fn further_initial_triangles_localize_more_and_never_flip() {
 /// further run is within the limit, and every kept run keeps the promise.
 #[test]
 fn the_dilution_limit_chooses_among_whole_runs() {
-    use afala_core::crlb::dilution;
+    use afala_estimate::crlb::dilution;
     let (mut limited, mut tried) = (0, 0);
     for seed in 0..24u64 {
         let (truth, net) = random_network(100, 20.0, 2.0, ErrorModel::ClippedNormal, seed);
@@ -655,7 +665,7 @@ fn the_dilution_limit_chooses_among_whole_runs() {
                 },
                 ..LocalizerOptions::default()
             };
-            Localizer::new(options).localize_from(&net, special(seed, 20.0))
+            afala_estimate::localizer(options).localize_from(&net, special(seed, 20.0))
         };
         let with = |k, limit| with_cap(k, limit, 500);
         let Ok(one) = with(1, 3.0) else { continue };
@@ -703,7 +713,7 @@ fn the_joint_run_of_the_kept_run_adds_nodes_and_keeps_the_promise() {
                 refinement: Refinement::Local,
                 ..LocalizerOptions::default()
             };
-            Localizer::new(options).localize_from(&net, special(seed, 20.0))
+            afala_estimate::localizer(options).localize_from(&net, special(seed, 20.0))
         };
         let Ok(off) = with(JointMode::Off, 3.0) else {
             continue;
@@ -743,7 +753,7 @@ fn localize_with_joint(
         refinement: Refinement::Local,
         ..LocalizerOptions::default()
     };
-    Localizer::new(options).localize_from(net, special(seed, 20.0))
+    afala_estimate::localizer(options).localize_from(net, special(seed, 20.0))
 }
 
 /// No node of `loc` is flipped, and every provenance re-checks and reads

@@ -20,9 +20,9 @@ mod common;
 
 use afala_core::Verdict;
 use afala_core::criterion::{Criterion, Exact};
-use afala_core::localizer::{Localizer, LocalizerOptions};
-use afala_core::methods::afala::Afala;
+use afala_core::localizer::LocalizerOptions;
 use afala_core::methods::{InitialTriangle, Method, TriangleChoice};
+use afala_estimate::Afala;
 use afala_sim::instance::{Instance, InstanceConfig};
 use afala_verify::cases::{cases, cases_div};
 use afala_verify::flip::{flips, true_relation};
@@ -151,7 +151,7 @@ fn check_network(
             ..LocalizerOptions::default()
         },
     };
-    let Ok(loc) = Localizer::new(options).localize_from(net, initial) else {
+    let Ok(loc) = afala_estimate::localizer(options).localize_from(net, initial) else {
         return Ok(None);
     };
     let by = judge(&tn.positions, net, &loc, false)
@@ -380,7 +380,7 @@ fn zero_lower_ends_are_not_errors() {
             seed: params.seed,
             range: Some(params.radius),
         };
-        let loc = Localizer::default()
+        let loc = afala_estimate::localizer(Default::default())
             .localize_from(&tn.network, initial)
             .unwrap();
         assert_eq!(loc.stats.errors, 0, "{:?}", loc.stats);

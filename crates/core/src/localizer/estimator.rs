@@ -10,7 +10,7 @@
 //! ([`Estimator::dilution`]), and the estimation of the kept run once the
 //! decisions are done ([`Estimator::finish`]). [`Plain`] does none of them
 //! (bilateration and the local refinement of the run only, no sparse
-//! algebra); [`Global`](super::Global) is the side-keeping global solve,
+//! algebra); `afala_estimate::Global` is the side-keeping global solve,
 //! the search past it and the Cramér–Rao dilution, what the CLI, the
 //! simulator and Python run.
 //!
@@ -21,7 +21,7 @@
 //! let pts = [[0.0, 0.0], [20.0, 0.0], [9.0, 16.0], [11.0, -9.0]];
 //! let net = Network::from_positions(&pts, 30.0, 0.05)?;
 //! let plain = Localizer::new(LocalizerOptions::default()).with_estimator(Plain);
-//! let out = plain.localize(&net, InitialTriangle::Given([0, 1, 2]))?;
+//! let out = plain.localize_from(&net, InitialTriangle::Given([0, 1, 2]))?;
 //! assert_eq!(out.localized(), 4);
 //! assert!(out.global.is_none()); // no global solve ran
 //! # Ok::<(), Box<dyn std::error::Error>>(())
@@ -44,7 +44,7 @@ pub trait Estimator: Debug {
     /// nodes placed so far (`estimates[v]` is `None` for a node not
     /// placed), or `None` to leave them as they are. Called while a run
     /// grows, on the schedule of
-    /// [`GlobalOptions::resolve_growth`](crate::solve::global::GlobalOptions::resolve_growth),
+    /// [`GlobalOptions::resolve_growth`](crate::solve::options::GlobalOptions::resolve_growth),
     /// with [`Refinement::Global`](super::Refinement::Global).
     fn resolve(
         &self,
@@ -56,7 +56,7 @@ pub trait Estimator: Debug {
     ) -> Option<Vec<Option<Point>>>;
 
     /// The dilution of a run's estimates (how much a unit of measurement
-    /// error may move them; [`crate::crlb::dilution`]), `∞` when it cannot
+    /// error may move them; `afala_estimate::crlb::dilution`), `∞` when it cannot
     /// be bounded, or `None` when this estimator reads none. A run that
     /// localizes more (from a further initial triangle, or the joint run)
     /// replaces the kept one only with a dilution within
@@ -109,48 +109,5 @@ impl Estimator for Plain {
         _: &LocalizerOptions,
         _: &mut dyn FnMut() -> Localization,
     ) {
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::InitialTriangle;
-    use crate::localizer::{Global, Localizer, NodeStatus};
-
-    /// The estimator moves estimates, never a decision: with the same
-    /// triangle, [`Plain`] and [`Global`] localize the same nodes from the
-    /// same references with the same verdicts.
-    #[test]
-    fn the_estimator_changes_no_decision() {
-        let pts = [
-            [0.0, 0.0],
-            [20.0, 0.0],
-            [9.0, 16.0],
-            [11.0, -9.0],
-            [25.0, 12.0],
-            [-6.0, 14.0],
-            [30.0, -5.0],
-            [4.0, 25.0],
-        ];
-        let net = Network::from_positions(&pts, 26.0, 0.1).unwrap();
-        let tri = InitialTriangle::Given([0, 1, 2]);
-        let global = Localizer::default().localize_from(&net, tri).unwrap();
-        let plain = Localizer::default()
-            .with_estimator(Plain)
-            .localize_from(&net, tri)
-            .unwrap();
-        let decided = |s: &NodeStatus| match s {
-            NodeStatus::Localized(p) => Some((p.reference, p.verdict)),
-            _ => None,
-        };
-        assert!(global.localized() > 3);
-        assert_eq!(global.localized(), plain.localized());
-        for (g, p) in global.status.iter().zip(&plain.status) {
-            assert_eq!(decided(g), decided(p));
-        }
-        assert!(global.global.is_some() && plain.global.is_none());
-        assert!(Global.dilution(&net, &global.estimates).is_some());
-        assert_eq!(Plain.dilution(&net, &plain.estimates), None);
     }
 }

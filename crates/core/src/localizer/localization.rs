@@ -201,7 +201,7 @@ pub struct Localization {
     pub stats: LocalizeStats,
     /// What the global solve did (`None` when it did not run).
     #[serde(default)]
-    pub global: Option<crate::solve::global::GlobalStats>,
+    pub global: Option<crate::solve::options::GlobalStats>,
 }
 
 impl Localization {

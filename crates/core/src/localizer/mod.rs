@@ -29,10 +29,11 @@
 //!    the certified side of the moved node and of every node whose reference
 //!    contains it, so the estimated orientation products stay those the
 //!    verdicts certify.
-//! 5. With [`Refinement::Global`] (the default), the side-keeping global
-//!    solve ([`crate::solve::global`]), once from the local refinement;
+//! 5. With [`Refinement::Global`] (the default) and the estimator
+//!    `afala_estimate::Global` (the [`Plain`] default runs no solve), the
+//!    side-keeping global solve, once from the local refinement;
 //!    only where
-//!    [`GlobalOptions::escalation`](crate::solve::global::GlobalOptions::escalation)
+//!    [`GlobalOptions::escalation`](crate::solve::options::GlobalOptions::escalation)
 //!    asks (a sparse network, or links left outside their intervals) does
 //!    the search go on: the decisions again with incremental re-solves
 //!    (while the first 1,000 nodes are placed), and on networks of at most
@@ -135,18 +136,15 @@
 
 mod audit;
 mod estimator;
-mod global;
-mod hop;
 mod localization;
 mod options;
 mod pipeline;
-mod place;
+pub mod place;
 mod polish;
 mod run;
 pub mod screen;
 
 pub use estimator::{Estimator, Plain};
-pub use global::Global;
 pub use localization::{Localization, LocalizeStats, NodeStatus, NodeView, UnlocalizedReason};
 pub use options::{JointMode, JointOptions, LocalizerOptions, Refinement};
 
@@ -163,10 +161,10 @@ use run::Run;
 /// Generic over the side-decision [`Criterion`] so that other criteria can be
 /// plugged in for experiments; only [`Exact`] (the default) carries the
 /// no-flip guarantee. Generic over the [`Estimator`] run with the
-/// decisions ([`Global`] by default; [`Plain`] for decisions and local
-/// placement alone), which moves estimates and never a decision.
+/// decisions ([`Plain`] by default: decisions and local placement alone;
+/// `afala_estimate::Global` for the global solve), which moves estimates and never a decision.
 #[derive(Debug, Clone)]
-pub struct Localizer<C = Exact, E: ?Sized = Global> {
+pub struct Localizer<C = Exact, E: ?Sized = Plain> {
     criterion: C,
     options: LocalizerOptions,
     // Last, so that a run can hold `&Localizer<C, dyn Estimator>`.
@@ -204,7 +202,7 @@ impl Localizer<Exact> {
         Self {
             criterion: Self::default_criterion(),
             options,
-            estimator: Global,
+            estimator: Plain,
         }
     }
 
@@ -236,7 +234,7 @@ impl<C: Criterion> Localizer<C> {
         Self {
             criterion,
             options,
-            estimator: Global,
+            estimator: Plain,
         }
     }
 }

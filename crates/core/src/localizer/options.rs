@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::solve::global::GlobalOptions;
+use crate::solve::options::GlobalOptions;
 
 /// Tuning of the [`Localizer`](super::Localizer). The defaults are what the benchmarks and the
 /// flip tests run with.
@@ -51,7 +51,7 @@ pub struct LocalizerOptions {
     /// What estimation runs after the certified decisions
     /// ([`Refinement`]; default [`Refinement::Global`]).
     pub refinement: Refinement,
-    /// Tuning of the global solve ([`crate::solve::global`]).
+    /// Tuning of the global solve ([`crate::solve::options`]; the solve is `afala_estimate::solve::global`).
     pub global: GlobalOptions,
     /// The joint criterion ([`crate::criterion::Joint`]) where the single
     /// checks leave a node ambiguous ([`JointOptions`]).
@@ -61,14 +61,14 @@ pub struct LocalizerOptions {
     /// and a run leaves nodes unlocalized: each further one is drawn by the
     /// same rule among the triangles of nodes that no run so far
     /// localized, and the run that localizes the most nodes is kept (ties:
-    /// the earlier) if its [`dilution`](crate::crlb::dilution) is at most
+    /// the earlier) if its dilution (`afala_estimate::crlb::dilution`) is at most
     /// [`LocalizerOptions::dilution_limit`]. Each run is a whole certified
     /// localization from its own triangle, so the guarantee holds for the
     /// kept one as for any; runs are never merged. Default 8; 1 (and 0):
     /// the paper's single triangle (docs/coverage.md, "Several initial
     /// triangles"); the CLI and Python refuse 0 with a message.
     pub initial_triangles: usize,
-    /// The largest [`dilution`](crate::crlb::dilution) of a run from a
+    /// The largest dilution (`afala_estimate::crlb::dilution`) of a run from a
     /// further initial triangle that may replace the first run: a run that
     /// reaches more nodes over a nearly flexible part of the graph can fit
     /// its measurements in a wrong fold (docs/coverage.md). Default 3 (on
@@ -224,7 +224,8 @@ impl Default for JointOptions {
 #[serde(rename_all = "snake_case")]
 pub enum Refinement {
     /// `Local`, then the joint side-keeping least-squares solve of all
-    /// rigidly determined nodes ([`crate::solve::global`]), also run
+    /// rigidly determined nodes (`afala_estimate::solve::global`, run by the
+    /// `afala_estimate::Global` estimator; core's `Plain` runs none), also run
     /// incrementally while the first nodes are placed: positions near the
     /// Cramér–Rao bound (docs/accuracy.md).
     #[default]

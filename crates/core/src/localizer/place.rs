@@ -27,7 +27,7 @@ use crate::network::{Network, NodeId};
 use crate::point::{Point, dist, orient};
 
 /// Σ (|z − c| − d)² over `anchors`.
-pub(super) fn local_cost(z: Point, anchors: &[(Point, f64)]) -> f64 {
+pub fn local_cost(z: Point, anchors: &[(Point, f64)]) -> f64 {
     anchors
         .iter()
         .map(|&(c, d)| {
@@ -40,7 +40,7 @@ pub(super) fn local_cost(z: Point, anchors: &[(Point, f64)]) -> f64 {
 /// Where a node may be put: on side `side` of line `o`–`p`, the side its
 /// verdict certifies relative to `q`.
 #[derive(Debug, Clone, Copy)]
-pub(super) struct Side {
+pub struct Side {
     /// ô, p̂, q̂ of the certified reference.
     pub reference: [Point; 3],
     /// +1: left of ô → p̂; −1: right.
@@ -57,7 +57,7 @@ impl Side {
 
 /// The placed neighbours of `i` (positions by `get`) with their measured
 /// distances: the anchors of its refinement.
-pub(super) fn anchors_of(
+pub fn anchors_of(
     net: &Network,
     get: impl Fn(NodeId) -> Option<Point>,
     i: NodeId,
@@ -76,7 +76,7 @@ pub(super) fn anchors_of(
 /// bilateration on each pair that lie on the certified side, each refined
 /// against all anchors ([`refine`], which keeps the side), with its cost;
 /// only results that hold the side ([`Side`]).
-pub(super) fn alternatives(
+pub fn alternatives(
     anchors: &[(Point, f64)],
     side: Side,
     k: usize,
@@ -128,7 +128,7 @@ pub(super) fn alternatives(
 
 /// The refinement of `start` (on the certified side), or the cheapest of
 /// [`alternatives`] when it costs less.
-pub(super) fn refine_best(
+pub fn refine_best(
     start: Point,
     anchors: &[(Point, f64)],
     side: Side,
@@ -152,7 +152,7 @@ impl<C: Criterion> Run<'_, C> {
     /// side, given its placed neighbours `anchors`: [`refine_best`] with
     /// [`LocalizerOptions::placement_bases`](super::LocalizerOptions::placement_bases)
     /// pairs on networks of at most
-    /// [`GlobalOptions::resolve_max_nodes`](crate::solve::global::GlobalOptions::resolve_max_nodes)
+    /// [`GlobalOptions::resolve_max_nodes`](crate::solve::options::GlobalOptions::resolve_max_nodes)
     /// nodes, one start on larger ones.
     pub(super) fn refine_from_starts(
         &self,

@@ -377,7 +377,7 @@ impl<'a, C: Criterion> Run<'a, C> {
     /// its later neighbours before the nodes placed from it turn it into a
     /// folded region (docs/accuracy.md). Moves keep every certified side.
     ///
-    /// [`GlobalOptions::resolve_growth`]: crate::solve::global::GlobalOptions::resolve_growth
+    /// [`GlobalOptions::resolve_growth`]: crate::solve::options::GlobalOptions::resolve_growth
     fn resolve(&mut self) {
         let opts = self.loc.options.global;
         let est: Vec<Option<Point>> = self.nodes.iter().map(NodeState::estimate).collect();

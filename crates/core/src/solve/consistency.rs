@@ -3,7 +3,7 @@
 //! the link's own bound), widened by a slack. A layout no bounded-error
 //! truth could have is the mark of a fold or a wrong basin; the localizer
 //! runs its costlier starts and hops only on such layouts
-//! ([`GlobalOptions::escalation`](crate::solve::global::GlobalOptions::escalation),
+//! ([`GlobalOptions::escalation`](crate::solve::options::GlobalOptions::escalation),
 //! docs/accuracy.md).
 //!
 //! ```
@@ -122,7 +122,7 @@ pub fn links_beyond_each<const K: usize>(
 
 /// The least-squares cost of `est` over the links between placed nodes,
 /// Σ (|ẑ_a − ẑ_b| − d̂_ab)²: what the global solve minimizes
-/// ([`crate::solve::global::GlobalStats::final_cost`] over its rigid
+/// ([`crate::solve::options::GlobalStats::final_cost`] over its rigid
 /// nodes), for any layout.
 ///
 /// ```

@@ -1,15 +1,7 @@
-//! Estimation after the certified decisions: the global side-keeping
-//! least-squares solve ([`global`]), the rigidity test that says which
-//! nodes it may move ([`rigidity`]), and the sparse symmetric positive
-//! definite algebra both it and the Cramér–Rao bound ([`crate::crlb`]) use
-//! ([`sparse`]); the MDS start ([`mds`]) with its stress majorization
-//! ([`stress`]).
+//! What the localizer reads of the estimation without running it: the
+//! global solve's settings and report ([`options`]) and the consistency
+//! of a layout with the measured intervals ([`consistency`]), which the
+//! escalation test reads. The solves are in `afala-estimate`.
 
 pub mod consistency;
-pub mod global;
-pub mod mds;
-pub mod normal;
-pub mod pcg;
-pub mod rigidity;
-pub mod sparse;
-pub mod stress;
+pub mod options;

@@ -9,10 +9,10 @@
 //! ```
 
 use afala_core::bilateration::local_coordinates;
-use afala_core::localizer::{Localizer, LocalizerOptions, Refinement};
+use afala_core::localizer::{LocalizerOptions, Refinement};
 use afala_core::methods::{Outcome, Point, TriangleChoice};
 use afala_core::provenance::Theorem;
-use afala_core::solve::global::{GlobalOptions, solve_global};
+use afala_estimate::solve::global::{GlobalOptions, solve_global};
 use afala_sim::accuracy::accuracy;
 use afala_sim::align::RigidMotion;
 use afala_sim::instance::{Instance, InstanceConfig};
@@ -34,7 +34,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             refinement: mode,
             ..LocalizerOptions::default()
         };
-        let res = Localizer::new(opts).localize_from(&inst.network, initial)?;
+        let res = afala_estimate::localizer(opts).localize_from(&inst.network, initial)?;
         let out = res.to_outcome();
         let acc = accuracy(
             truth,
@@ -173,7 +173,7 @@ pub fn entry_points(inst: &Instance, seed: u64) -> Result<(), Box<dyn std::error
         refinement: Refinement::None,
         ..LocalizerOptions::default()
     };
-    let res = Localizer::new(opts)
+    let res = afala_estimate::localizer(opts)
         .localize_from(&inst.network, inst.initial(TriangleChoice::Special, seed))?;
     let mut rows = Vec::new();
     for i in 0..truth.len() {

@@ -10,9 +10,8 @@
 //! ```
 
 use afala_core::estimate::side_holds;
-use afala_core::localizer::Localizer;
 use afala_core::methods::{Point, TriangleChoice};
-use afala_core::solve::global::{GlobalOptions, solve_global};
+use afala_estimate::solve::global::{GlobalOptions, solve_global};
 use afala_sim::align::RigidMotion;
 use afala_sim::instance::{Instance, InstanceConfig};
 
@@ -24,7 +23,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let truth = &inst.scenario.positions;
     let n = truth.len();
     let initial = inst.initial(TriangleChoice::Special, seed);
-    let res = Localizer::default().localize_from(&inst.network, initial)?;
+    let res =
+        afala_estimate::localizer(Default::default()).localize_from(&inst.network, initial)?;
     let est = &res.estimates;
     let ids: Vec<usize> = (0..n).filter(|&i| est[i].is_some()).collect();
     let placed: Vec<Point> = ids.iter().filter_map(|&i| est[i]).collect();

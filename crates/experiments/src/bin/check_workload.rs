@@ -17,7 +17,7 @@ use std::cell::RefCell;
 use std::time::Instant;
 
 use afala_core::criterion::{Criterion, Exact, Grid};
-use afala_core::localizer::{Localizer, LocalizerOptions};
+use afala_core::localizer::LocalizerOptions;
 use afala_core::methods::TriangleChoice;
 use afala_core::{ConfigError, Decision, LocalConfig};
 use afala_sim::instance::{Instance, InstanceConfig};
@@ -78,7 +78,7 @@ fn main() {
         inner: Exact::default(),
         seen: RefCell::new(Vec::new()),
     };
-    let localizer = Localizer::with_criterion(recorder, LocalizerOptions::default());
+    let localizer = afala_estimate::with_criterion(recorder, LocalizerOptions::default());
     let result = localizer
         .localize_from(&inst.network, inst.initial(TriangleChoice::Special, seed))
         .expect("localization");
@@ -120,7 +120,7 @@ fn main() {
         }
         println!("LRU {cap}: {hits} hits");
     }
-    let cached = Localizer::default()
+    let cached = afala_estimate::localizer(Default::default())
         .localize_from(&inst.network, inst.initial(TriangleChoice::Special, seed))
         .expect("localization");
     println!(

@@ -24,10 +24,10 @@
 //! without its chain of cuts, [`JointOptions::chain`](afala_core::localizer::JointOptions::chain)); `nopatch` (no propagation on stalled nodes), `pmembers-N` (N patch members), `phops-N` (N tiers of members measured to neither base end), `pnohalfq` (no q measured to one base end only), `pbudget-N` (N patch checks per node), `psin-N` (bases of sine at least N/100) ([`JointOptions::patch`](afala_core::localizer::JointOptions::patch)); `tri-N` (up to N
 //! initial triangles, [`LocalizerOptions::initial_triangles`]); `iw-W`
 //! (the bounded last solve's weight W, 0: none,
-//! [`GlobalOptions::interval_weight`](afala_core::solve::global::GlobalOptions::interval_weight)); the estimation:
+//! [`GlobalOptions::interval_weight`](afala_estimate::solve::global::GlobalOptions::interval_weight)); the estimation:
 //! `local` / `none` ([`Refinement`]), `nosecond`, `nomds`, `nostress`, `stress-N` (N passes of stress majorization), `nohop`,
 //! `noresolve` (the global solve's extra starts, hops and incremental
-//! re-solves off, [`GlobalOptions`](afala_core::solve::global::GlobalOptions)),
+//! re-solves off, [`GlobalOptions`](afala_estimate::solve::global::GlobalOptions)),
 //! `always` / `never` (they run on every network / none), `gate-L-X-S-F`
 //! (they run when the placed nodes have fewer than L links each, more
 //! than a share S of the links is more than X half-widths outside its
@@ -43,9 +43,9 @@ use std::time::Instant;
 
 use afala_core::criterion::Exact;
 use afala_core::localizer::UnlocalizedReason;
-use afala_core::localizer::{JointMode, Localizer, LocalizerOptions, Refinement};
+use afala_core::localizer::{JointMode, LocalizerOptions, Refinement};
 use afala_core::methods::TriangleChoice;
-use afala_core::solve::global::Escalation;
+use afala_estimate::solve::global::Escalation;
 use afala_geom::Tolerance;
 use afala_sim::accuracy::accuracy_with;
 use afala_sim::flip::flips;
@@ -186,7 +186,7 @@ fn main() {
                             .iter()
                             .map(|(criterion, opts)| {
                                 let t0 = Instant::now();
-                                let loc = Localizer::with_criterion(*criterion, *opts);
+                                let loc = afala_estimate::with_criterion(*criterion, *opts);
                                 let Ok(res) = loc.localize_from(&inst.network, initial) else {
                                     return Sums::default();
                                 };

@@ -40,7 +40,6 @@ use std::collections::HashMap;
 
 use afala_core::bi_boundary::{BiBoundary, range_lower};
 use afala_core::criterion::{Criterion, Exact};
-use afala_core::localizer::Localizer;
 use afala_core::methods::{Point, TriangleChoice};
 use afala_core::network::Network;
 use afala_core::point::{dist, orient, reflect};
@@ -443,7 +442,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let seed = instance_seed(base, point.index as u64, k);
             let inst = Instance::generate(&point.config, seed).ok()?;
             let initial = inst.initial(TriangleChoice::Special, seed);
-            let res = Localizer::default().localize_from(&inst.network, initial).ok()?;
+            let res = afala_estimate::localizer(Default::default()).localize_from(&inst.network, initial).ok()?;
             let net = &inst.network;
             let truth = &inst.scenario.positions;
             let c = Constraints::of(net);

@@ -12,10 +12,10 @@
 //!
 //! Results: docs/accuracy.md ("When to search further").
 
-use afala_core::localizer::{Localizer, LocalizerOptions};
+use afala_core::localizer::LocalizerOptions;
 use afala_core::methods::TriangleChoice;
 use afala_core::solve::consistency::{link_cost, links_beyond_each};
-use afala_core::solve::global::Escalation;
+use afala_estimate::solve::global::Escalation;
 use afala_sim::accuracy::accuracy_with;
 use afala_sim::instance::Instance;
 use afala_sim::seed::instance_seed;
@@ -27,14 +27,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let radius: Option<f64> = a.get(1).map(|s| s.parse()).transpose()?;
     let spec = SweepSpec::paper(Figure::Fig6);
     let never = LocalizerOptions {
-        global: afala_core::solve::global::GlobalOptions {
+        global: afala_estimate::solve::global::GlobalOptions {
             escalation: Escalation::NEVER,
             ..Default::default()
         },
         ..Default::default()
     };
     let always = LocalizerOptions {
-        global: afala_core::solve::global::GlobalOptions {
+        global: afala_estimate::solve::global::GlobalOptions {
             escalation: Escalation::ALWAYS,
             ..Default::default()
         },
@@ -54,7 +54,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let initial = inst.initial(TriangleChoice::Special, seed);
             let net = &inst.network;
             let ratio = |opts: LocalizerOptions| -> Option<(f64, Vec<Option<[f64; 2]>>)> {
-                let res = Localizer::new(opts).localize_from(net, initial).ok()?;
+                let res = afala_estimate::localizer(opts)
+                    .localize_from(net, initial)
+                    .ok()?;
                 let out = res.to_outcome();
                 let acc = accuracy_with(
                     &inst.scenario.positions,

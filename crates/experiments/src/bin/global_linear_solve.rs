@@ -17,9 +17,9 @@
 
 use std::time::Instant;
 
-use afala_core::localizer::{Localizer, LocalizerOptions, Refinement};
+use afala_core::localizer::{LocalizerOptions, Refinement};
 use afala_core::methods::{Outcome, TriangleChoice};
-use afala_core::solve::global::{GlobalOptions, solve_global};
+use afala_estimate::solve::global::{GlobalOptions, solve_global};
 use afala_sim::accuracy::accuracy;
 use afala_sim::instance::{Instance, InstanceConfig};
 
@@ -44,7 +44,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ..LocalizerOptions::default()
     };
     let started = Instant::now();
-    let res = Localizer::new(opts)
+    let res = afala_estimate::localizer(opts)
         .localize_from(&inst.network, inst.initial(TriangleChoice::Special, seed))?;
     println!(
         "local localization: {} of {n} nodes in {:.2} s",

@@ -11,7 +11,6 @@
 //! ```
 
 use afala_core::bi_boundary::range_lower;
-use afala_core::localizer::Localizer;
 use afala_core::methods::{Point, TriangleChoice};
 use afala_core::network::Network;
 use afala_core::point::dist;
@@ -64,7 +63,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let seed = instance_seed(base, point.index as u64, k);
             let inst = Instance::generate(&point.config, seed).ok()?;
             let initial = inst.initial(TriangleChoice::Special, seed);
-            let res = Localizer::default()
+            let res = afala_estimate::localizer(Default::default())
                 .localize_from(&inst.network, initial)
                 .ok()?;
             let truth = &inst.scenario.positions;

@@ -20,7 +20,7 @@
 
 use afala_core::methods::{Outcome, Point, TriangleChoice};
 use afala_core::solve::consistency::{link_cost, links_beyond};
-use afala_core::solve::global::{GlobalOptions, solve_global};
+use afala_estimate::solve::global::{GlobalOptions, solve_global};
 use afala_sim::accuracy::accuracy;
 use afala_sim::align::RigidMotion;
 use afala_sim::instance::Instance;

@@ -7,7 +7,7 @@
 //! cargo run --release -p afala-experiments --bin refinement_effect
 //! ```
 
-use afala_core::localizer::{Localizer, LocalizerOptions, Refinement};
+use afala_core::localizer::{LocalizerOptions, Refinement};
 use afala_core::point::dist;
 use afala_core::{InitialTriangle, Point};
 use afala_sim::align::RigidMotion;
@@ -55,7 +55,8 @@ fn main() {
                 .expect("valid parameters");
             for (k, (_, opts)) in variants.iter().enumerate() {
                 let initial = InitialTriangle::special(Some(r)).with_seed(seed);
-                let Ok(res) = Localizer::new(*opts).localize_from(&t.network, initial) else {
+                let Ok(res) = afala_estimate::localizer(*opts).localize_from(&t.network, initial)
+                else {
                     continue;
                 };
                 let tri = res.initial;

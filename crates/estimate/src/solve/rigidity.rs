@@ -15,7 +15,7 @@
 //!
 //! ```
 //! use afala_core::network::{Edge, Network};
-//! use afala_core::solve::rigidity::rigid_closure;
+//! use afala_estimate::solve::rigidity::rigid_closure;
 //! // Triangle 0-1-2, node 3 linked to 0 and 1, node 4 linked to 3 only.
 //! let e = |a, b| Edge { a, b, distance: 1.0 };
 //! let net = Network::new(5, 0.1, &[e(0, 1), e(1, 2), e(0, 2), e(0, 3), e(1, 3), e(3, 4)])?;
@@ -24,7 +24,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-use crate::network::{Network, NodeId};
+use afala_core::network::{Network, NodeId};
 
 /// The bilateration closure of `seed` among the nodes with `placed[i]`
 /// (see the module docs). All false when a seed node is not placed, is out
@@ -67,7 +67,7 @@ pub fn rigid_closure(net: &Network, placed: &[bool], seed: [NodeId; 3]) -> Vec<b
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::network::Edge;
+    use afala_core::network::Edge;
 
     #[test]
     fn unplaced_or_unmeasured_seeds_give_nothing() {

@@ -4,11 +4,11 @@
 //! returns NaN or infinity, and places the same nodes as the local modes.
 
 use afala_core::estimate::side_holds;
-use afala_core::localizer::{Localization, Localizer, LocalizerOptions, Refinement};
+use afala_core::localizer::{Localization, LocalizerOptions, Refinement};
 use afala_core::methods::{InitialTriangle, Point, TriangleChoice};
 use afala_core::network::{Edge, Network};
 use afala_core::point::orient;
-use afala_core::solve::global::{Escalation, GlobalOptions, Start, solve_global};
+use afala_estimate::solve::global::{Escalation, GlobalOptions, Start, solve_global};
 use proptest::prelude::*;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -53,7 +53,9 @@ fn localize_with(
         seed,
         range: None,
     };
-    Localizer::new(opts).localize_from(net, initial).ok()
+    afala_estimate::localizer(opts)
+        .localize_from(net, initial)
+        .ok()
 }
 
 fn localize(net: &Network, mode: Refinement, seed: u64, iterative: bool) -> Option<Localization> {

@@ -13,7 +13,7 @@
 //!
 //! ```
 //! use afala_core::network::Network;
-//! use afala_core::solve::mds::mds_start;
+//! use afala_estimate::solve::mds::mds_start;
 //! // A 4 × 4 grid with unit spacing, links up to √2; estimates distorted.
 //! let truth: Vec<[f64; 2]> = (0..16).map(|k| [(k % 4) as f64, (k / 4) as f64]).collect();
 //! let net = Network::from_positions(&truth, 1.5, 0.0)?;
@@ -36,10 +36,10 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
-use crate::network::Network;
-use crate::point::Point;
-use crate::rigid::RigidMotion;
 use crate::solve::stress::majorize;
+use afala_core::network::Network;
+use afala_core::point::Point;
+use afala_core::rigid::RigidMotion;
 
 /// The MDS layout of the placed nodes of `estimates` (`None` elsewhere),
 /// refined by `sweeps` passes of stress majorization towards the same

@@ -17,8 +17,8 @@
 //!   long-wavelength modes the start is wrong in, and its factor is cheap.
 //!
 //! ```
-//! use afala_core::solve::global::GlobalOptions;
-//! use afala_core::solve::normal::NormalEquations;
+//! use afala_estimate::solve::global::GlobalOptions;
+//! use afala_estimate::solve::normal::NormalEquations;
 //! // A unit right triangle, its three links, both ways of solving.
 //! let links = [(0, 1, 1.0), (1, 2, 1.0), (0, 2, 2f64.sqrt())];
 //! let dirs = [[-1.0, 0.0], [0.0, -1.0], [-0.5f64.sqrt(), -0.5f64.sqrt()]];
@@ -32,7 +32,7 @@
 //! for (a, b) in direct.iter().zip(&iterative) {
 //!     assert!((a - b).abs() < 1e-6 * (1.0 + a.abs()));
 //! }
-//! # Ok::<(), afala_core::solve::sparse::SparseError>(())
+//! # Ok::<(), afala_estimate::solve::sparse::SparseError>(())
 //! ```
 
 use std::cell::RefCell;

@@ -4,7 +4,7 @@
 //! whole normal matrix at every step.
 //!
 //! ```
-//! use afala_core::solve::pcg::pcg;
+//! use afala_estimate::solve::pcg::pcg;
 //! // [[4, 1], [1, 3]] x = [1, 2], preconditioned by the diagonal.
 //! let apply = |x: &[f64], y: &mut [f64]| {
 //!     y[0] = 4.0 * x[0] + x[1];

@@ -26,7 +26,7 @@
 //! bound is reported absent ([`CrlbError`]), never as a number.
 //!
 //! ```
-//! use afala_core::crlb::{crlb, ErrorVariance};
+//! use afala_estimate::crlb::{crlb, ErrorVariance};
 //! // A unit square with both diagonals: rigid.
 //! let truth = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 //! let links = [(0, 1), (1, 2), (2, 3), (3, 0), (0, 2), (1, 3)];
@@ -43,9 +43,9 @@
 
 use thiserror::Error;
 
-use crate::network::{Network, NodeId};
-use crate::point::Point;
 use crate::solve::sparse::{SparseError, SpdPattern};
+use afala_core::network::{Network, NodeId};
+use afala_core::point::Point;
 
 /// Why the bound is absent.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -81,7 +81,7 @@ impl ErrorVariance {
     /// finite and ≥ 0.
     ///
     /// ```
-    /// use afala_core::crlb::ErrorVariance;
+    /// use afala_estimate::crlb::ErrorVariance;
     /// let v = ErrorVariance::new(1.0, 1.0, 0.0).unwrap();
     /// // Clipping N(0, 1) at ±1: 0.198748 inside plus 1² · P(|X| > 1) = 0.317311.
     /// assert!((v.clipped - 0.516_058_6).abs() < 1e-6);
@@ -176,7 +176,7 @@ pub fn crlb(
 /// `links[k]`): an error that grows with distance (`a + b·d`).
 ///
 /// ```
-/// use afala_core::crlb::{crlb, crlb_per_link};
+/// use afala_estimate::crlb::{crlb, crlb_per_link};
 /// let truth = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// let links = [(0, 1), (1, 2), (2, 3), (3, 0), (0, 2), (1, 3)];
 /// let common = crlb(&truth, &links, &[true; 4], 0.01)?;
@@ -186,7 +186,7 @@ pub fn crlb(
 /// let worse = crlb_per_link(&truth, &links, &[0.01, 0.01, 0.01, 0.01, 0.04, 0.04], &[true; 4])?;
 /// assert!(worse.rms > common.rms);
 /// assert!(crlb_per_link(&truth, &links, &[0.01; 5], &[true; 4]).is_err());
-/// # Ok::<(), afala_core::crlb::CrlbError>(())
+/// # Ok::<(), afala_estimate::crlb::CrlbError>(())
 /// ```
 ///
 /// # Errors
@@ -392,10 +392,10 @@ fn weighted(
 /// can be known about as well as one distance. A graph held together by
 /// a nearly flexible part shows a large dilution; the localizer reads it
 /// to choose among runs from several initial triangles
-/// ([`LocalizerOptions::dilution_limit`](crate::localizer::LocalizerOptions::dilution_limit)).
+/// ([`LocalizerOptions::dilution_limit`](afala_core::localizer::LocalizerOptions::dilution_limit)).
 ///
 /// ```
-/// use afala_core::crlb::dilution;
+/// use afala_estimate::crlb::dilution;
 /// use afala_core::network::{Edge, Network};
 /// let e = |a, b, distance| Edge { a, b, distance };
 /// let d = 2f64.sqrt();
@@ -422,7 +422,7 @@ pub fn dilution(net: &Network, est: &[Option<Point>]) -> Result<f64, CrlbError> 
     let mut widths = Vec::new();
     for e in net.edges() {
         if members.get(e.a) == Some(&true) && members.get(e.b) == Some(&true) {
-            let band = crate::network::link_band(net, e.a, e.b);
+            let band = afala_core::network::link_band(net, e.a, e.b);
             links.push((e.a, e.b));
             widths.push(band.map_or(0.0, |b| b.half_width()));
         }

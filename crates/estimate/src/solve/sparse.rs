@@ -9,7 +9,7 @@
 //! the symbolic factor, which is what Levenberg–Marquardt iterations need.
 //!
 //! ```
-//! use afala_core::solve::sparse::SpdPattern;
+//! use afala_estimate::solve::sparse::SpdPattern;
 //! // [[4, 1], [1, 3]] given by its upper triangle.
 //! let pattern = SpdPattern::new(2, &[(0, 0), (0, 1), (1, 1)]).unwrap();
 //! let factor = pattern.factor(&[4.0, 1.0, 3.0]).unwrap();
@@ -151,7 +151,7 @@ impl SpdPattern {
     /// quarter the size (docs/performance.md).
     ///
     /// ```
-    /// use afala_core::solve::sparse::SpdPattern;
+    /// use afala_estimate::solve::sparse::SpdPattern;
     /// // Two 2 × 2 blocks: [[4, 1, 1, 0], [1, 3, 0, 1], [1, 0, 5, 0], [0, 1, 0, 6]].
     /// let entries = [(0, 0), (0, 1), (1, 1), (0, 2), (1, 3), (2, 2), (3, 3)];
     /// let values = [4.0, 1.0, 3.0, 1.0, 1.0, 5.0, 6.0];
@@ -161,7 +161,7 @@ impl SpdPattern {
     /// assert!((4.0 * x[0] + x[1] + x[2] - 1.0).abs() < 1e-12);
     /// assert!((x[0] + 5.0 * x[2]).abs() < 1e-12);
     /// assert!(SpdPattern::new_blocked(3, 2, &[]).is_err());
-    /// # Ok::<(), afala_core::solve::sparse::SparseError>(())
+    /// # Ok::<(), afala_estimate::solve::sparse::SparseError>(())
     /// ```
     ///
     /// # Errors
@@ -257,7 +257,7 @@ impl SpdPattern {
     /// [`SpdPattern::factor`]), for many solves with one matrix.
     ///
     /// ```
-    /// use afala_core::solve::sparse::SpdPattern;
+    /// use afala_estimate::solve::sparse::SpdPattern;
     /// let pattern = SpdPattern::new(2, &[(0, 0), (0, 1), (1, 1)]).unwrap();
     /// let factor = pattern.supernodal_factor(&[4.0, 1.0, 3.0]).unwrap();
     /// let mut x = vec![1.0, 2.0];

@@ -6,37 +6,38 @@
 //! and the Cramér–Rao dilution ([`crate::crlb::dilution`]) that chooses
 //! among runs. Every step keeps each certified side.
 
-use super::estimator::Estimator;
-use super::{Localization, LocalizerOptions, hop};
 use crate::crlb;
-use crate::network::{Network, NodeId};
-use crate::point::Point;
-use crate::provenance::Provenance;
+use crate::hop;
 use crate::solve::consistency::links_beyond;
 use crate::solve::global::{GlobalStats, Start, sides_hold, solve_bounded, solve_global};
 use crate::solve::mds::mds_start;
+use afala_core::localizer::{Estimator, Localization, LocalizerOptions};
+use afala_core::network::{Network, NodeId};
+use afala_core::point::Point;
+use afala_core::provenance::Provenance;
 
 /// The signature of [`solve_global`] and [`solve_bounded`].
 type Solver = fn(
     &Network,
     &[Option<Point>],
-    &[Option<crate::provenance::Provenance>],
+    &[Option<afala_core::provenance::Provenance>],
     [NodeId; 3],
     &crate::solve::global::GlobalOptions,
 ) -> (Vec<Option<Point>>, GlobalStats);
 
 /// The full estimation (see the module documentation): what the CLI, the
 /// simulator and Python run, and the default of
-/// [`Localizer`](super::Localizer).
+/// [`Localizer`](crate::Localizer).
 ///
 /// ```
-/// use afala_core::localizer::{Global, Localizer, LocalizerOptions};
+/// use afala_core::localizer::{Localizer, LocalizerOptions};
+/// use afala_estimate::Global;
 /// use afala_core::network::Network;
 /// use afala_core::InitialTriangle;
 /// let pts = [[0.0, 0.0], [20.0, 0.0], [9.0, 16.0], [11.0, -9.0]];
 /// let net = Network::from_positions(&pts, 30.0, 0.05)?;
 /// let loc = Localizer::new(LocalizerOptions::default()).with_estimator(Global);
-/// let out = loc.localize(&net, InitialTriangle::Given([0, 1, 2]))?;
+/// let out = loc.localize_from(&net, InitialTriangle::Given([0, 1, 2]))?;
 /// assert!(out.global.is_some()); // the global solve ran
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```

@@ -16,7 +16,7 @@
 //! references ([`GlobalOptions::hop_nodes`]).
 //!
 //! **Sides.** Every placement is on its node's certified side against its
-//! recorded reference ([`super::place`]); a trial is solved only if every
+//! recorded reference ([`afala_core::localizer::place`]); a trial is solved only if every
 //! certified side holds there, the solve keeps them, and the result is
 //! kept only if they still hold ([`sides_hold`]). Decisions never read
 //! estimates.
@@ -24,16 +24,16 @@
 // Negated float comparisons are deliberate: they reject NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use super::Localization;
-use super::place::{Side, alternatives, anchors_of, local_cost, refine_best};
-use crate::Verdict;
-use crate::bilateration::{local_coordinates, place};
-use crate::estimate::{refine, side_holds};
-use crate::network::link_band;
-use crate::network::{Network, NodeId};
-use crate::point::{Point, dist, orient};
-use crate::provenance::Provenance;
 use crate::solve::global::{GlobalOptions, GlobalStats, sides_hold, solve_bounded, solve_global};
+use afala_core::Verdict;
+use afala_core::bilateration::{local_coordinates, place};
+use afala_core::estimate::{refine, side_holds};
+use afala_core::localizer::Localization;
+use afala_core::localizer::place::{Side, alternatives, anchors_of, local_cost, refine_best};
+use afala_core::network::link_band;
+use afala_core::network::{Network, NodeId};
+use afala_core::point::{Point, dist, orient};
+use afala_core::provenance::Provenance;
 
 /// The side node `i` must be on at `est`: its verdict against its recorded
 /// reference; `None` when a point of the reference is missing or q̂ is on
@@ -77,8 +77,8 @@ fn node_cost(net: &Network, est: &[Option<Point>], i: NodeId) -> f64 {
 
 /// The hops of the module docs on `out` (solved, with `stats` its final
 /// solve; networks of at most [`GlobalOptions::hop_max_nodes`] nodes); `bases` and `iterations` as for placement
-/// ([`LocalizerOptions::placement_bases`](super::LocalizerOptions::placement_bases),
-/// [`LocalizerOptions::refine_iterations`](super::LocalizerOptions::refine_iterations)).
+/// ([`LocalizerOptions::placement_bases`](afala_core::localizer::LocalizerOptions::placement_bases),
+/// [`LocalizerOptions::refine_iterations`](afala_core::localizer::LocalizerOptions::refine_iterations)).
 pub(super) fn hop(
     net: &Network,
     out: &mut Localization,

@@ -16,7 +16,7 @@
 //!
 //! ```
 //! use afala_core::point::dist;
-//! use afala_core::solve::stress::majorize;
+//! use afala_estimate::solve::stress::majorize;
 //! // Three points that should form a 3-4-5 triangle, laid out on a line.
 //! let target = [0.0, 3.0, 4.0, 3.0, 0.0, 5.0, 4.0, 5.0, 0.0];
 //! let mut layout = [[0.0, 0.0], [3.0, 0.1], [0.0, -4.0]];
@@ -28,7 +28,7 @@
 // Negated float comparisons are deliberate: they reject NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use crate::point::{Point, dist};
+use afala_core::point::{Point, dist};
 
 /// `sweeps` passes of the node-by-node update over `layout`, towards the
 /// distances `target` (row major, `layout.len()`², symmetric; pairs at a
