@@ -2,47 +2,27 @@
 //! [`build`], every method by name with it.
 
 use afala_core::localizer::LocalizerOptions;
-use afala_core::methods::{InitialTriangle, Method, MethodError, MethodKind, Outcome};
-use afala_core::network::Network;
+use afala_core::methods::{Method, MethodKind};
 
 use crate::Global;
 
 /// The `afala` method (certified side decisions, no flips while every
-/// measurement is within ±ε) with the [`Global`] estimation; core's
-/// [`afala_core::methods::afala::Afala`] runs the plain one.
+/// measurement is within ±ε) with the [`Global`] estimation: core's
+/// [`afala_core::methods::afala::Afala`] with `estimator: Global`.
 ///
 /// ```
+/// use afala_core::localizer::LocalizerOptions;
 /// use afala_core::methods::{InitialTriangle, Method};
 /// use afala_core::network::Network;
-/// use afala_estimate::Afala;
+/// use afala_estimate::{Afala, Global};
 /// let pts = [[0.0, 0.0], [20.0, 0.0], [9.0, 16.0], [11.0, -9.0]];
 /// let net = Network::from_positions(&pts, 30.0, 0.05)?;
-/// let outcome = Afala::default().localize(&net, InitialTriangle::Given([0, 1, 2]))?;
+/// let afala = Afala { options: LocalizerOptions::default(), estimator: Global };
+/// let outcome = afala.localize(&net, InitialTriangle::Given([0, 1, 2]))?;
 /// assert_eq!(outcome.references[3], Some([0, 1, 2]));
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Afala {
-    /// Localizer tuning.
-    pub options: LocalizerOptions,
-}
-
-impl Method for Afala {
-    fn name(&self) -> &'static str {
-        "afala"
-    }
-
-    fn localize(
-        &self,
-        network: &Network,
-        initial: InitialTriangle,
-    ) -> Result<Outcome, MethodError> {
-        Ok(afala_core::localizer::Localizer::new(self.options)
-            .with_estimator(Global)
-            .localize_from(network, initial)?
-            .to_outcome())
-    }
-}
+pub type Afala = afala_core::methods::afala::Afala<Global>;
 
 /// As [`MethodKind::build_options`], with `afala` run with the [`Global`]
 /// estimation ([`Afala`]).
@@ -55,7 +35,10 @@ impl Method for Afala {
 /// ```
 pub fn build(kind: MethodKind, range: f64, options: LocalizerOptions) -> Box<dyn Method> {
     match kind {
-        MethodKind::Afala => Box::new(Afala { options }),
+        MethodKind::Afala => Box::new(Afala {
+            options,
+            estimator: Global,
+        }),
         other => other.build_options(range, options),
     }
 }

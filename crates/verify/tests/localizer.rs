@@ -366,12 +366,16 @@ fn afala_method_matches_the_localizer() {
         seed: 2,
         range: Some(25.0),
     };
-    let outcome = Afala::default().localize(&net, initial).unwrap();
+    let afala = Afala {
+        options: Default::default(),
+        estimator: afala_estimate::Global,
+    };
+    let outcome = afala.localize(&net, initial).unwrap();
     let result = afala_estimate::localizer(Default::default())
         .localize_from(&net, initial)
         .unwrap();
     assert_eq!(outcome, result.to_outcome());
-    assert_eq!(Afala::default().name(), "afala");
+    assert_eq!(afala.name(), "afala");
 }
 
 #[test]

@@ -158,9 +158,12 @@ fn check_network(
         .map_err(|e| TestCaseError::fail(format!("{e} in {:?}", tn.params)))?;
     let outcome = loc.to_outcome();
     // The method wrapper gives the same outcome.
-    let via_method = Afala { options }
-        .localize(net, initial)
-        .map_err(|e| TestCaseError::fail(e.to_string()))?;
+    let via_method = Afala {
+        options,
+        estimator: afala_estimate::Global,
+    }
+    .localize(net, initial)
+    .map_err(|e| TestCaseError::fail(e.to_string()))?;
     prop_assert_eq!(&via_method, &outcome);
     Ok(Some((outcome.localized(), by, loc.stats.further_triangles)))
 }
@@ -308,7 +311,7 @@ proptest! {
         let mut cfg = InstanceConfig::new(nodes, radius, delta);
         cfg.d_max = d_max;
         let inst = Instance::generate(&cfg, seed).map_err(|e| TestCaseError::fail(e.to_string()))?;
-        let Ok(run) = inst.run_method(&Afala::default(), inst.initial(TriangleChoice::Special, seed)) else {
+        let Ok(run) = inst.run_method(&Afala { options: Default::default(), estimator: afala_estimate::Global }, inst.initial(TriangleChoice::Special, seed)) else {
             return Ok(());
         };
         prop_assert_eq!(run.metrics.flips, 0);

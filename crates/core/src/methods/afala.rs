@@ -17,19 +17,31 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-use crate::localizer::{Localizer, LocalizerOptions};
+use crate::localizer::{Estimator, Localizer, LocalizerOptions, Plain};
 use crate::methods::{InitialTriangle, Method, MethodError, Outcome};
 use crate::network::Network;
 
 /// The `afala` method: certified side decisions, no flips while every
-/// measurement is within ±ε.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Afala {
+/// measurement is within ±ε, with the estimation `estimator` ([`Plain`]
+/// by default; `afala_estimate::Afala` is the one with the global solve).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Afala<E = Plain> {
     /// Localizer tuning.
     pub options: LocalizerOptions,
+    /// The estimation run with the decisions.
+    pub estimator: E,
 }
 
-impl Method for Afala {
+impl Default for Afala {
+    fn default() -> Self {
+        Self {
+            options: LocalizerOptions::default(),
+            estimator: Plain,
+        }
+    }
+}
+
+impl<E: Estimator + Clone + Sync> Method for Afala<E> {
     fn name(&self) -> &'static str {
         "afala"
     }
@@ -40,6 +52,7 @@ impl Method for Afala {
         initial: InitialTriangle,
     ) -> Result<Outcome, MethodError> {
         Ok(Localizer::new(self.options)
+            .with_estimator(self.estimator.clone())
             .localize_from(network, initial)?
             .to_outcome())
     }

@@ -9,7 +9,7 @@
 //! # Ok::<(), afala_core::methods::UnknownMethod>(())
 //! ```
 
-use crate::localizer::{LocalizerOptions, Refinement};
+use crate::localizer::{LocalizerOptions, Plain, Refinement};
 
 use serde::{Deserialize, Serialize};
 
@@ -76,10 +76,14 @@ impl MethodKind {
     }
 
     /// As [`MethodKind::build`], with `afala` run with `options` (the
-    /// other methods ignore them).
+    /// other methods ignore them) and the [`Plain`] estimation
+    /// (`afala_estimate::build` runs the global solve).
     pub fn build_options(self, range: f64, options: LocalizerOptions) -> Box<dyn Method> {
         match self {
-            MethodKind::Afala => Box::new(Afala { options }),
+            MethodKind::Afala => Box::new(Afala {
+                options,
+                estimator: Plain,
+            }),
             MethodKind::AfalaGrid => Box::new(AfalaGrid),
             MethodKind::Tla => Box::new(Tla::new()),
             MethodKind::Sela => Box::new(Sela::new(range)),
