@@ -25,6 +25,19 @@
 //! `Localizer::default().with_estimator(afala::estimate::Global)` turns a
 //! localizer into it. Either way the decisions are the same.
 //!
+//! ```
+//! # #[cfg(feature = "estimate")] {
+//! use afala::{Localizer, LocalizerOptions, Network};
+//! let pts = [[0.0, 0.0], [20.0, 0.0], [9.0, 16.0], [11.0, -9.0], [25.0, 12.0]];
+//! let net = Network::from_positions(&pts, 30.0, 0.05)?;
+//! let plain = Localizer::default().localize(&net)?;
+//! let global = afala::estimate::localizer(LocalizerOptions::default()).localize(&net)?;
+//! assert!(plain.global.is_none() && global.global.is_some());
+//! assert_eq!(plain.localized(), global.localized());
+//! # }
+//! # Ok::<(), afala::Error>(())
+//! ```
+//!
 //! ## A first program
 //!
 //! Measured distances in, every node's certified side out, and one side

@@ -24,7 +24,12 @@ pub fn run(cmd: &mut Command, stdin: Option<&[u8]>) -> Output {
     {
         let mut input = child.stdin.take().expect("piped stdin");
         if let Some(bytes) = stdin {
-            input.write_all(bytes).expect("stdin accepts the input");
+            // A command that refuses its arguments exits before it reads:
+            // then the pipe is closed, and its status says why.
+            match input.write_all(bytes) {
+                Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {}
+                r => r.expect("stdin accepts the input"),
+            }
         }
     }
     child.wait_with_output().expect("afala finishes")

@@ -27,6 +27,13 @@ use crate::network::{Network, NodeId};
 use crate::point::{Point, dist, orient};
 
 /// Σ (|z − c| − d)² over `anchors`.
+///
+/// ```
+/// use afala_core::localizer::place::local_cost;
+/// let anchors = [([0.0, 0.0], 5.0), ([6.0, 0.0], 5.0)];
+/// assert_eq!(local_cost([3.0, 4.0], &anchors), 0.0);
+/// assert_eq!(local_cost([3.0, 0.0], &anchors), 8.0);
+/// ```
 pub fn local_cost(z: Point, anchors: &[(Point, f64)]) -> f64 {
     anchors
         .iter()
