@@ -290,7 +290,14 @@ fn huge_and_tiny_scales_stay_finite() {
                 ..e
             })
             .collect();
-        let net = Network::new(40, 0.01 * scale, &edges).unwrap();
+        // Distances above afala_geom::MAX_VALUE are refused up front.
+        let net = match Network::new(40, 0.01 * scale, &edges) {
+            Ok(net) => net,
+            Err(e) => {
+                assert!(scale > 1e140, "scale {scale}: {e}");
+                continue;
+            }
+        };
         let tri = InitialTriangle::Choose {
             choice: TriangleChoice::Random,
             seed: 0,
@@ -326,7 +333,7 @@ proptest::proptest! {
         n in 3usize..12,
         eps in proptest::prop_oneof![proptest::strategy::Just(0.0), 0.0f64..5.0, 1e6f64..1e9],
         raw in proptest::collection::vec((0usize..12, 0usize..12, proptest::prop_oneof![
-            proptest::strategy::Just(0.0), 0.0f64..50.0, 1e-300f64..1e-200, 1e100f64..1e300]), 0..40),
+            proptest::strategy::Just(0.0), 0.0f64..50.0, 1e-300f64..1e-200, 1e100f64..1e150]), 0..40),
         seed in 0u64..4,
     ) {
         let edges: Vec<Edge> = raw
