@@ -20,9 +20,9 @@ mod common;
 
 use afala_core::Verdict;
 use afala_core::criterion::{Criterion, Exact};
-use afala_core::localizer::{Localizer, LocalizerOptions};
-use afala_core::methods::afala::Afala;
+use afala_core::localizer::LocalizerOptions;
 use afala_core::methods::{InitialTriangle, Method, TriangleChoice};
+use afala_estimate::Afala;
 use afala_sim::instance::{Instance, InstanceConfig};
 use afala_verify::cases::{cases, cases_div};
 use afala_verify::flip::{flips, true_relation};
@@ -151,16 +151,19 @@ fn check_network(
             ..LocalizerOptions::default()
         },
     };
-    let Ok(loc) = Localizer::new(options).localize_from(net, initial) else {
+    let Ok(loc) = afala_estimate::localizer(options).localize_from(net, initial) else {
         return Ok(None);
     };
     let by = judge(&tn.positions, net, &loc, false)
         .map_err(|e| TestCaseError::fail(format!("{e} in {:?}", tn.params)))?;
     let outcome = loc.to_outcome();
     // The method wrapper gives the same outcome.
-    let via_method = Afala { options }
-        .localize(net, initial)
-        .map_err(|e| TestCaseError::fail(e.to_string()))?;
+    let via_method = Afala {
+        options,
+        estimator: afala_estimate::Global,
+    }
+    .localize(net, initial)
+    .map_err(|e| TestCaseError::fail(e.to_string()))?;
     prop_assert_eq!(&via_method, &outcome);
     Ok(Some((outcome.localized(), by, loc.stats.further_triangles)))
 }
@@ -308,7 +311,7 @@ proptest! {
         let mut cfg = InstanceConfig::new(nodes, radius, delta);
         cfg.d_max = d_max;
         let inst = Instance::generate(&cfg, seed).map_err(|e| TestCaseError::fail(e.to_string()))?;
-        let Ok(run) = inst.run_method(&Afala::default(), inst.initial(TriangleChoice::Special, seed)) else {
+        let Ok(run) = inst.run_method(&Afala { options: Default::default(), estimator: afala_estimate::Global }, inst.initial(TriangleChoice::Special, seed)) else {
             return Ok(());
         };
         prop_assert_eq!(run.metrics.flips, 0);
@@ -380,7 +383,7 @@ fn zero_lower_ends_are_not_errors() {
             seed: params.seed,
             range: Some(params.radius),
         };
-        let loc = Localizer::default()
+        let loc = afala_estimate::localizer(Default::default())
             .localize_from(&tn.network, initial)
             .unwrap();
         assert_eq!(loc.stats.errors, 0, "{:?}", loc.stats);

@@ -20,13 +20,21 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::run::Run;
+use crate::bilateration::{local_coordinates, on_side, place, side_margin};
 use crate::criterion::Criterion;
-use crate::estimate::{local_coordinates, on_side, place, refine, side_margin};
+use crate::estimate::refine;
 use crate::network::{Network, NodeId};
 use crate::point::{Point, dist, orient};
 
 /// Σ (|z − c| − d)² over `anchors`.
-pub(super) fn local_cost(z: Point, anchors: &[(Point, f64)]) -> f64 {
+///
+/// ```
+/// use afala_core::localizer::place::local_cost;
+/// let anchors = [([0.0, 0.0], 5.0), ([6.0, 0.0], 5.0)];
+/// assert_eq!(local_cost([3.0, 4.0], &anchors), 0.0);
+/// assert_eq!(local_cost([3.0, 0.0], &anchors), 8.0);
+/// ```
+pub fn local_cost(z: Point, anchors: &[(Point, f64)]) -> f64 {
     anchors
         .iter()
         .map(|&(c, d)| {
@@ -39,7 +47,7 @@ pub(super) fn local_cost(z: Point, anchors: &[(Point, f64)]) -> f64 {
 /// Where a node may be put: on side `side` of line `o`–`p`, the side its
 /// verdict certifies relative to `q`.
 #[derive(Debug, Clone, Copy)]
-pub(super) struct Side {
+pub struct Side {
     /// ô, p̂, q̂ of the certified reference.
     pub reference: [Point; 3],
     /// +1: left of ô → p̂; −1: right.
@@ -56,7 +64,7 @@ impl Side {
 
 /// The placed neighbours of `i` (positions by `get`) with their measured
 /// distances: the anchors of its refinement.
-pub(super) fn anchors_of(
+pub fn anchors_of(
     net: &Network,
     get: impl Fn(NodeId) -> Option<Point>,
     i: NodeId,
@@ -75,7 +83,7 @@ pub(super) fn anchors_of(
 /// bilateration on each pair that lie on the certified side, each refined
 /// against all anchors ([`refine`], which keeps the side), with its cost;
 /// only results that hold the side ([`Side`]).
-pub(super) fn alternatives(
+pub fn alternatives(
     anchors: &[(Point, f64)],
     side: Side,
     k: usize,
@@ -127,7 +135,7 @@ pub(super) fn alternatives(
 
 /// The refinement of `start` (on the certified side), or the cheapest of
 /// [`alternatives`] when it costs less.
-pub(super) fn refine_best(
+pub fn refine_best(
     start: Point,
     anchors: &[(Point, f64)],
     side: Side,
@@ -151,7 +159,7 @@ impl<C: Criterion> Run<'_, C> {
     /// side, given its placed neighbours `anchors`: [`refine_best`] with
     /// [`LocalizerOptions::placement_bases`](super::LocalizerOptions::placement_bases)
     /// pairs on networks of at most
-    /// [`GlobalOptions::resolve_max_nodes`](crate::solve::global::GlobalOptions::resolve_max_nodes)
+    /// [`GlobalOptions::resolve_max_nodes`](crate::solve::options::GlobalOptions::resolve_max_nodes)
     /// nodes, one start on larger ones.
     pub(super) fn refine_from_starts(
         &self,

@@ -10,15 +10,15 @@ use super::pipeline::{Found, Pipeline};
 use super::place::Side;
 use super::screen::{Candidate, norm};
 use super::{
-    JointMode, Localization, LocalizeStats, Localizer, NodeStatus, Refinement, UnlocalizedReason,
+    Estimator, JointMode, Localization, LocalizeStats, Localizer, NodeStatus, Refinement,
+    UnlocalizedReason,
 };
 use crate::bi_boundary::range_lower;
+use crate::bilateration::{local_coordinates, onto_side, place};
 use crate::criterion::Criterion;
-use crate::estimate::{local_coordinates, onto_side, place};
 use crate::network::{Network, NodeId};
 use crate::point::{Point, orient};
 use crate::provenance::Provenance;
-use crate::solve::global::solve_global;
 use crate::{LocalConfig, Measurement, ThirdConstraint, Verdict};
 
 /// What the run knows of one node.
@@ -64,7 +64,7 @@ pub(super) use patch::PatchStage;
 pub(super) use single::SingleStage;
 
 pub(super) struct Run<'a, C: Criterion> {
-    pub loc: &'a Localizer<C>,
+    pub loc: &'a Localizer<C, dyn Estimator + 'a>,
     pub net: &'a Network,
     /// L = max D¹ − ε per node (per edge: the largest lower end; D_qi needs
     /// nothing else of the bi-boundary model).
@@ -103,7 +103,7 @@ pub(super) struct Run<'a, C: Criterion> {
 
 impl<'a, C: Criterion> Run<'a, C> {
     pub fn new(
-        loc: &'a Localizer<C>,
+        loc: &'a Localizer<C, dyn Estimator + 'a>,
         net: &'a Network,
         tri: [NodeId; 3],
         placed: [Point; 3],
@@ -377,12 +377,18 @@ impl<'a, C: Criterion> Run<'a, C> {
     /// its later neighbours before the nodes placed from it turn it into a
     /// folded region (docs/accuracy.md). Moves keep every certified side.
     ///
-    /// [`GlobalOptions::resolve_growth`]: crate::solve::global::GlobalOptions::resolve_growth
+    /// [`GlobalOptions::resolve_growth`]: crate::solve::options::GlobalOptions::resolve_growth
     fn resolve(&mut self) {
         let opts = self.loc.options.global;
         let est: Vec<Option<Point>> = self.nodes.iter().map(NodeState::estimate).collect();
-        let (est, _) = solve_global(self.net, &est, &self.provenance, self.tri, &opts);
-        for (node, z) in self.nodes.iter_mut().zip(est) {
+        let solved = self.loc.estimator.resolve(
+            self.net,
+            &est,
+            &self.provenance,
+            self.tri,
+            &self.loc.options,
+        );
+        for (node, z) in self.nodes.iter_mut().zip(solved.into_iter().flatten()) {
             if let (Some((_, step)), Some(z)) = (node.placed, z) {
                 node.placed = Some((z, step));
             }

@@ -1,6 +1,7 @@
 //! [`Network`]: nodes, measured distances on edges, and the error bound ε.
 
 mod error;
+mod link;
 mod plain;
 mod ranges;
 mod spec;
@@ -8,6 +9,7 @@ mod spec;
 mod tests;
 
 pub use error::NetworkError;
+pub use link::link_band;
 pub use spec::{
     BoundFormError, Edge, EdgeBound, EdgeSpec, ErrorBound, NetworkSpec, NodeId, SpecBoundError,
 };

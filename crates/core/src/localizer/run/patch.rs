@@ -7,8 +7,8 @@
 use std::collections::HashMap;
 
 use super::Run;
+use crate::bilateration::local_coordinates;
 use crate::criterion::{Criterion, Exact, Propagation};
-use crate::estimate::local_coordinates;
 use crate::localizer::pipeline::{Found, Stage};
 use crate::localizer::screen::Candidate;
 use crate::network::NodeId;
