@@ -118,6 +118,9 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
             result.stats.inconsistent
         );
     }
+    if let Some(warning) = afala_sim::simulate::bent_warning(&out.metrics.self_check) {
+        eprintln!("afala: {warning}");
+    }
     let text = serde_json::to_string(&out).map_err(|e| e.to_string())? + "\n";
     match (args.json.as_deref(), &args.plot) {
         (Some("-"), _) | (None, None) => std::io::stdout()

@@ -9,7 +9,9 @@
 //! "reference":[o,p,q]|null},…],"metrics":{"localized":k,"fraction":f,
 //! "mean_error":e|null,"flips":k,"gross":k,"rms_fit":e|null,"mean_fit":e|null,
 //! "max_fit":e,"gross_fit":k,"rigid":k,"crlb":b|null,"crlb_absent":why|null,
-//! "rms_over_crlb":x|null}}`, estimates in the truth frame (rigid motion,
+//! "rms_over_crlb":x|null,"self_check":{"links":m,"outside":k,"share":f,
+//! "far":k,"worst":{"a":i,"b":j,"length":l,"interval":[lo,hi],"by":x}|null,
+//! "bent":bool,"region":[[x,y],[x,y]]|null}}}`, estimates in the truth frame (rigid motion,
 //! reflection allowed, fitted on the initial triangle, as the paper's mean
 //! error); the `*_fit` metrics refit all localized nodes and compare with
 //! the Cramér–Rao bound (`afala_sim::accuracy`).

@@ -7,7 +7,9 @@
 //!  "nodes":[{"id":0,"estimate":[x,y]|null,"reference":[o,p,q]|null,"initial":bool,
 //!            "provenance":{…,"config":{afala check input},"step":k}|null,
 //!            "unlocalized_reason":"…"|null}],
-//!  "metrics":{"localized":k,"fraction":f,"unlocalized":{…},"stats":{…}}}
+//!  "metrics":{"localized":k,"fraction":f,"unlocalized":{…},"stats":{…},
+//!             "self_check":{"links":m,"outside":k,"share":f,"far":k,"worst":{…}|null,
+//!                           "bent":bool,"region":[[x,y],[x,y]]|null}}}
 //! ```
 //!
 //! Each provenance's `config` is an [`afala check`](crate::check) input
@@ -39,6 +41,7 @@ use serde::Serialize;
 use crate::localizer::{Localization, LocalizeStats, NodeStatus, Refinement, UnlocalizedReason};
 use crate::network::{Network, NodeId};
 use crate::provenance::Provenance;
+use crate::solve::self_check::SelfCheck;
 use crate::{Point, TriangleChoice};
 
 /// How the initial triangle was obtained, as reported in `params.triangle`.
@@ -140,6 +143,9 @@ pub struct MetricsReport {
     pub unlocalized: UnlocalizedCounts,
     /// Work counters.
     pub stats: LocalizeStats,
+    /// The links outside their intervals and whether the layout is bent
+    /// ([`crate::solve::self_check`]).
+    pub self_check: SelfCheck,
 }
 
 /// The whole report.
@@ -197,6 +203,7 @@ impl LocalizeReport {
                     inconsistent: count(UnlocalizedReason::Inconsistent),
                 },
                 stats: result.stats,
+                self_check: result.self_check(net),
             },
         }
     }

@@ -27,6 +27,11 @@
 //! * **gross**: localized non-initial nodes with error above a threshold
 //!   (the simulator uses r/2): placements that are wrong whatever their
 //!   reference, counted the same way for every method.
+//! * **self-check**: the links whose estimated length is outside their
+//!   measured interval, the worst of them and whether the layout is bent
+//!   ([`afala_core::solve::self_check`]): what a user without the truth can
+//!   see of a wrong layout, computed on the aligned estimates (the region
+//!   is in the truth frame).
 
 use serde::{Deserialize, Serialize};
 
@@ -34,6 +39,7 @@ use afala_core::methods::{Outcome, Point};
 use afala_core::network::{Network, NodeId};
 
 use afala_core::point::{dist, orient};
+use afala_core::solve::self_check::SelfCheck;
 
 use crate::accuracy::Accuracy;
 use crate::flip::orient_sign;
@@ -63,6 +69,9 @@ pub struct Metrics {
     /// Cramér–Rao bound ([`crate::accuracy`]).
     #[serde(default)]
     pub accuracy: Accuracy,
+    /// The self-check of the layout, without the truth.
+    #[serde(default)]
+    pub self_check: SelfCheck,
 }
 
 /// True when i's side of line o–p relative to q differs between truth and
@@ -190,6 +199,7 @@ pub fn evaluate(
         gross,
         max_error,
         accuracy: Accuracy::default(),
+        self_check: SelfCheck::of(network, aligned),
     }
 }
 

@@ -12,6 +12,8 @@
 //! let json = serde_json::to_string(&sim.report())?;
 //! assert!(json.starts_with(r#"{"params":{"nodes":60,"radius":30.0,"#));
 //! assert_eq!(sim.report().metrics.flips, 0);
+//! // A right layout passes its own check, which needs no truth.
+//! assert!(!sim.report().metrics.self_check.bent);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
@@ -22,6 +24,7 @@ use serde::{Deserialize, Serialize};
 use afala_core::methods::{Point, TriangleChoice};
 use afala_core::network::NodeId;
 use afala_core::settings::AfalaSettings;
+use afala_core::solve::self_check::SelfCheck;
 
 use crate::SimError;
 use crate::accuracy::CrlbAbsent;
@@ -239,6 +242,9 @@ pub struct SimMetricsReport {
     pub crlb_absent: Option<CrlbAbsent>,
     /// RMS error after the fit over the bound.
     pub rms_over_crlb: Option<f64>,
+    /// The links outside their intervals and whether the layout is bent
+    /// ([`afala_core::solve::self_check`]), region in the truth frame.
+    pub self_check: SelfCheck,
 }
 
 /// The JSON report of `afala simulate`.
@@ -299,6 +305,7 @@ impl Simulation {
                 crlb: m.accuracy.crlb,
                 crlb_absent: m.accuracy.crlb_absent,
                 rms_over_crlb: m.accuracy.ratio,
+                self_check: m.self_check,
             },
         }
     }
@@ -324,11 +331,13 @@ impl Simulation {
         )
     }
 
-    /// The one-line summary `afala simulate` prints on stderr.
+    /// The one-line summary `afala simulate` prints on stderr, ending in
+    /// the self-check ([`self_check_line`]); a bent layout's line starts
+    /// with a warning.
     pub fn summary(&self) -> String {
         let (p, m) = (&self.params, &self.run.metrics);
-        format!(
-            "{} on n={} r={} δ={} ε={} ({} triangle {:?}, seed {}): localized {}/{} ({:.1}%), mean error {}, flips {}, gross {}; after rigid fit: RMS {}, gross {}, CRLB {}, RMS/CRLB {}; {:.1} ms (metrics {:.1} ms)",
+        let line = format!(
+            "{} on n={} r={} δ={} ε={} ({} triangle {:?}, seed {}): localized {}/{} ({:.1}%), mean error {}, flips {}, gross {}; after rigid fit: RMS {}, gross {}, CRLB {}, RMS/CRLB {}; {:.1} ms (metrics {:.1} ms); {}",
             p.method,
             p.nodes,
             p.radius,
@@ -352,9 +361,81 @@ impl Simulation {
             ),
             fmt4(m.accuracy.ratio),
             self.elapsed.as_secs_f64() * 1e3,
-            self.metrics_time.as_secs_f64() * 1e3
-        )
+            self.metrics_time.as_secs_f64() * 1e3,
+            self_check_line(&m.self_check)
+        );
+        match bent_warning(&m.self_check) {
+            Some(warning) => format!("{warning}\n{line}"),
+            None => line,
+        }
     }
+}
+
+/// The self-check's part of a summary line: `self-check: 12/4,000 links
+/// outside their interval (0.30 %), worst 3–17 by 0.41 half-widths`.
+///
+/// ```
+/// use afala_core::network::{Edge, Network};
+/// use afala_core::solve::self_check::SelfCheck;
+/// use afala_sim::simulate::self_check_line;
+/// let net = Network::new(2, 0.1, &[Edge { a: 0, b: 1, distance: 3.0 }])?;
+/// let check = SelfCheck::of(&net, &[Some([0.0, 0.0]), Some([3.12, 0.0])]);
+/// assert_eq!(
+///     self_check_line(&check),
+///     "self-check: 1/1 links outside their interval (100.00%), worst 0–1 by 0.20 half-widths"
+/// );
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn self_check_line(check: &SelfCheck) -> String {
+    let worst = check.worst.map_or_else(String::new, |w| {
+        format!(
+            ", worst {}–{} by {:.2} half-widths",
+            w.a,
+            w.b,
+            w.half_widths()
+        )
+    });
+    format!(
+        "self-check: {}/{} links outside their interval ({:.2}%){worst}",
+        check.outside,
+        check.links,
+        100.0 * check.share
+    )
+}
+
+/// The warning for a bent layout (`None` when it is not): how many links
+/// are far outside and the region they are in. The certified sides hold
+/// whatever it says; the positions there are wrong.
+///
+/// ```
+/// use afala_core::network::{Edge, Network};
+/// use afala_core::solve::self_check::SelfCheck;
+/// use afala_sim::simulate::bent_warning;
+/// let net = Network::new(2, 0.1, &[Edge { a: 0, b: 1, distance: 3.0 }])?;
+/// let fine = SelfCheck::of(&net, &[Some([0.0, 0.0]), Some([3.05, 0.0])]);
+/// assert_eq!(bent_warning(&fine), None);
+/// let bent = SelfCheck::of(&net, &[Some([0.0, 0.0]), Some([4.0, 0.0])]);
+/// assert!(bent_warning(&bent).unwrap().contains("[0.0, 4.0] × [0.0, 0.0]"));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn bent_warning(check: &SelfCheck) -> Option<String> {
+    if !check.bent {
+        return None;
+    }
+    let region = check.region.map_or_else(
+        || "no finite position".to_string(),
+        |[lo, hi]| {
+            format!(
+                "[{:.1}, {:.1}] × [{:.1}, {:.1}]",
+                lo[0], hi[0], lo[1], hi[1]
+            )
+        },
+    );
+    Some(format!(
+        "warning: the layout is bent ({} links more than a half-width beyond their interval, {} outside it) \
+         in {region}; the sides are certified, the positions there are not",
+        check.far, check.outside
+    ))
 }
 
 fn fmt4(v: Option<f64>) -> String {

@@ -270,6 +270,25 @@ impl Localization {
             })
     }
 
+    /// The self-check of the estimates against `net`'s intervals, without
+    /// the truth ([`crate::solve::self_check`]): `net` must be the network
+    /// this localization came from.
+    ///
+    /// ```
+    /// use afala_core::localizer::Localizer;
+    /// use afala_core::network::Network;
+    /// use afala_core::InitialTriangle;
+    /// let pts = [[0.0, 0.0], [20.0, 0.0], [9.0, 16.0], [11.0, -9.0]];
+    /// let net = Network::from_positions(&pts, 30.0, 0.05)?;
+    /// let out = Localizer::default().localize_from(&net, InitialTriangle::given(0, 1, 2))?;
+    /// let check = out.self_check(&net);
+    /// assert_eq!((check.links, check.bent), (6, false));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn self_check(&self, net: &crate::network::Network) -> crate::solve::self_check::SelfCheck {
+        crate::solve::self_check::SelfCheck::of(net, &self.estimates)
+    }
+
     /// The method-independent [`Outcome`].
     pub fn to_outcome(&self) -> Outcome {
         Outcome {
