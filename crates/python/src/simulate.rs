@@ -123,7 +123,9 @@ impl Simulation {
     /// Metrics, as `to_dict()["metrics"]`: localized, fraction,
     /// mean_error, flips, gross, the fit after aligning all localized
     /// nodes, crlb and, when it is None, crlb_absent (e.g.
-    /// "biased_errors" with NLOS links, "altitudes" at different heights).
+    /// "biased_errors" with NLOS links, "altitudes" at different heights),
+    /// and self_check (the links outside their intervals, whether the
+    /// layout is bent and where, without the truth).
     #[getter]
     fn metrics<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         json_value(py, &self.report.metrics)
