@@ -294,18 +294,19 @@ mod tests {
         assert!(worst.a >= 16 && worst.b >= 18);
     }
 
+    /// `n` nodes and one link 0–1 of length 1 ± 0.1.
+    fn one_link(n: usize) -> Network {
+        let link = Edge {
+            a: 0,
+            b: 1,
+            distance: 1.0,
+        };
+        Network::new(n, 0.1, &[link]).unwrap()
+    }
+
     #[test]
     fn unplaced_ends_and_missing_links_are_skipped() {
-        let net = Network::new(
-            3,
-            0.1,
-            &[Edge {
-                a: 0,
-                b: 1,
-                distance: 1.0,
-            }],
-        )
-        .unwrap();
+        let net = one_link(3);
         let est = [Some([0.0, 0.0]), None, Some([5.0, 5.0])];
         let check = SelfCheck::of(&net, &est);
         assert_eq!((check.links, check.outside, check.share), (0, 0, 0.0));
@@ -314,16 +315,7 @@ mod tests {
 
     #[test]
     fn a_non_finite_estimate_is_far_outside() {
-        let net = Network::new(
-            2,
-            0.1,
-            &[Edge {
-                a: 0,
-                b: 1,
-                distance: 1.0,
-            }],
-        )
-        .unwrap();
+        let net = one_link(2);
         let est = [Some([0.0, 0.0]), Some([f64::NAN, 0.0])];
         let check = SelfCheck::of(&net, &est);
         assert_eq!((check.outside, check.far), (1, 1));
