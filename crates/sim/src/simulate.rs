@@ -433,7 +433,7 @@ pub fn bent_warning(check: &SelfCheck) -> Option<String> {
     );
     Some(format!(
         "warning: the layout is bent ({} links more than a half-width beyond their interval, {} outside it) \
-         in {region}; the sides are certified, the positions there are not",
+         in {region}: the positions there are not to be trusted (a certified side holds regardless)",
         check.far, check.outside
     ))
 }
