@@ -2,6 +2,7 @@
 
 use afala_core::altitude::AltitudeError;
 use afala_core::network::{BoundFormError, NetworkError, SpecBoundError};
+use afala_core::tracker::{TrackError, TrackUpdateError};
 use afala_core::{ConfigError, MeasurementError, MethodError};
 use afala_geom::GeomError;
 
@@ -45,6 +46,12 @@ pub enum Error {
     /// An edge's own bound mixes forms.
     #[error(transparent)]
     BoundForm(#[from] BoundFormError),
+    /// An epoch of a tracked swarm cannot be fused.
+    #[error(transparent)]
+    Track(#[from] TrackError),
+    /// An epoch of a tracked swarm cannot be fused or localized.
+    #[error(transparent)]
+    TrackUpdate(#[from] TrackUpdateError),
     /// The geometry rejected its input.
     #[error(transparent)]
     Geom(#[from] GeomError),

@@ -153,6 +153,7 @@ pub use afala_core::methods::{Method, MethodKind};
 pub use afala_core::network::{Edge, ErrorBound, Network, NetworkError, NetworkSpec, NodeId};
 pub use afala_core::provenance::{Provenance, Theorem};
 pub use afala_core::solve::options::GlobalOptions;
+pub use afala_core::tracker::{Motion, TrackError, TrackUpdateError, Tracker};
 pub use afala_core::{
     ConfigError, ConfigLine, Decision, InitialTriangle, LocalConfig, LocalConfigBuilder,
     Measurement, MeasurementError, MethodError, Outcome, Point, RigidMotion, ThirdConstraint,

@@ -132,7 +132,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn parse_triple(s: &str) -> Result<[usize; 3], String> {
+pub(crate) fn parse_triple(s: &str) -> Result<[usize; 3], String> {
     let ids: Vec<usize> = s
         .split(',')
         .map(|t| t.trim().parse::<usize>().map_err(|e| format!("{t:?}: {e}")))

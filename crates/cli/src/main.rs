@@ -1,4 +1,4 @@
-//! The `afala` command line: `check`, `simulate`, `localize`, `sweep`.
+//! The `afala` command line: `check`, `simulate`, `localize`, `sweep`, `track`.
 //!
 //! Each subcommand lives in its own module with an `Args` struct and a
 //! `run` function; this file only dispatches and turns errors into messages.
@@ -13,6 +13,7 @@ mod check;
 mod localize;
 mod simulate;
 mod sweep;
+mod track;
 
 /// Anchor-free localization of micro-UAV networks that never flips a node.
 #[derive(Debug, Parser)]
@@ -32,6 +33,8 @@ enum Command {
     Localize(localize::Args),
     /// Run one of the paper's parameter sweeps (Fig. 5-8) for every method.
     Sweep(sweep::Args),
+    /// Track a moving swarm: JSON Lines of epochs in, one localization per epoch out.
+    Track(track::Args),
 }
 
 fn main() -> ExitCode {
@@ -41,6 +44,7 @@ fn main() -> ExitCode {
         Command::Simulate(args) => simulate::run(args),
         Command::Localize(args) => localize::run(args),
         Command::Sweep(args) => sweep::run(args),
+        Command::Track(args) => track::run(args),
     };
     match result {
         Ok(code) => code,

@@ -37,6 +37,7 @@ pub mod report;
 pub mod rigid;
 pub mod settings;
 pub mod solve;
+pub mod tracker;
 pub mod triangle;
 mod verdict;
 

@@ -46,6 +46,34 @@ use afala_core::localizer::LocalizerOptions;
 /// simulator and Python run.
 pub type Localizer<C = Exact> = afala_core::localizer::Localizer<C, Global>;
 
+/// Core's [`Tracker`](afala_core::tracker::Tracker) with the [`Global`]
+/// estimation: the one `afala track` and Python's `afala.Tracker` run.
+pub type Tracker<C = Exact> = afala_core::tracker::Tracker<C, Global>;
+
+/// A [`Tracker`] of `nodes` nodes at error bound `eps`, localizing with
+/// [`localizer`]`(options)`.
+///
+/// ```
+/// use afala_core::localizer::LocalizerOptions;
+/// use afala_core::network::{Edge, EdgeSpec};
+/// use afala_core::tracker::Motion;
+/// let mut tracker = afala_estimate::tracker(3, 0.1, LocalizerOptions::default())?;
+/// let e = |a, b, distance| EdgeSpec::from(Edge { a, b, distance });
+/// let out = tracker.update(&[e(0, 1, 10.0), e(1, 2, 9.0), e(0, 2, 9.5)], &Motion::Global(0.0))?;
+/// assert_eq!(out.localized(), 3);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+///
+/// # Errors
+/// [`NetworkError`](afala_core::network::NetworkError) for a bad `eps` or node count.
+pub fn tracker(
+    nodes: usize,
+    eps: f64,
+    options: LocalizerOptions,
+) -> Result<Tracker, afala_core::network::NetworkError> {
+    Tracker::new(nodes, eps, localizer(options))
+}
+
 /// The [`Localizer`] with core's default criterion
 /// ([`Localizer::default_criterion`](afala_core::localizer::Localizer::default_criterion))
 /// and `options`.
