@@ -109,6 +109,17 @@ pub struct Args {
     /// and the method is told E. Needs --altitude-spread.
     #[arg(long, value_name = "E", requires = "altitude_spread")]
     pub altitude_eps: Option<f64>,
+    /// Simulate a moving swarm over N epochs after the first (random
+    /// waypoints at `--speed` per epoch): JSON Lines, one per epoch, of
+    /// `afala track` against a fresh localize of the epoch.
+    #[arg(long, value_name = "N")]
+    pub epochs: Option<usize>,
+    /// With `--epochs`: the largest displacement per epoch.
+    #[arg(long, value_name = "V", default_value_t = 0.2, requires = "epochs")]
+    pub speed: f64,
+    /// With `--epochs`: the fraction of in-range links missing in each epoch.
+    #[arg(long, value_name = "F", default_value_t = 0.0, requires = "epochs")]
+    pub link_loss: f64,
 }
 
 /// `constant` or `affine:A,B` ([`LosLaw`]'s `FromStr`, shared with Python).
@@ -118,6 +129,9 @@ fn parse_law(s: &str) -> Result<LosLaw, String> {
 
 /// Runs `afala simulate`.
 pub fn run(args: Args) -> Result<ExitCode, String> {
+    if let Some(epochs) = args.epochs {
+        return run_epochs(&args, epochs);
+    }
     let params = SimulateParams {
         nodes: args.nodes,
         radius: args.radius,
@@ -173,5 +187,38 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         network_figure(path, &pic).map_err(|e| e.to_string())?;
     }
     eprintln!("{}", sim.summary());
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `afala simulate --epochs N`: the moving swarm of
+/// [`afala_sim::trajectory`], one JSON line per epoch.
+fn run_epochs(args: &Args, epochs: usize) -> Result<ExitCode, String> {
+    let cfg = afala_sim::trajectory::TrackingConfig {
+        nodes: args.nodes,
+        side: args.side,
+        radius: args.radius,
+        delta: args.delta,
+        eps: args.epsilon.unwrap_or(args.delta),
+        epochs,
+        speed: args.speed,
+        link_loss: args.link_loss,
+        afala: args.afala,
+    };
+    let metrics = cfg.run(args.seed).map_err(|e| e.to_string())?;
+    let mut text = String::new();
+    for m in &metrics {
+        text += &(serde_json::to_string(m).map_err(|e| e.to_string())? + "\n");
+    }
+    match args.json.as_deref() {
+        None | Some("-") => std::io::stdout()
+            .write_all(text.as_bytes())
+            .map_err(|e| format!("stdout: {e}"))?,
+        Some(path) => std::fs::write(path, &text).map_err(|e| format!("{path}: {e}"))?,
+    }
+    let flips: usize = metrics
+        .iter()
+        .map(|m| m.track.flips + m.snapshot.flips)
+        .sum();
+    eprintln!("{} epochs, {flips} flips", metrics.len());
     Ok(ExitCode::SUCCESS)
 }

@@ -30,9 +30,10 @@ pub struct Args {
     /// The epochs, JSON Lines (default, or `-`: stdin).
     #[arg(long, value_name = "PATH")]
     pub input: Option<PathBuf>,
-    /// Initial triangle rule.
-    #[arg(long, value_enum, default_value = "special")]
-    pub triangle: TriangleChoice,
+    /// Initial triangle rule (default: the special rule, then any triangle
+    /// where it finds none, in every epoch).
+    #[arg(long, value_enum)]
+    pub triangle: Option<TriangleChoice>,
     /// Use this initial triangle o,p,q in every epoch instead of a rule.
     #[arg(long, value_name = "O,P,Q", value_parser = crate::localize::parse_triple)]
     pub given: Option<[usize; 3]>,
@@ -83,19 +84,20 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         )),
         _ => Box::new(std::io::stdin().lock()),
     };
-    let initial = match &args.given {
-        Some(t) => InitialTriangle::Given(*t),
-        None => InitialTriangle::Choose {
-            choice: args.triangle,
+    let initial = match (&args.given, args.triangle) {
+        (Some(t), _) => Some(InitialTriangle::Given(*t)),
+        (None, Some(choice)) => Some(InitialTriangle::Choose {
+            choice,
             seed: args.seed,
             range: args.range,
-        },
+        }),
+        (None, None) => None,
     };
     let settings = ReportSettings {
         input: name.clone(),
         triangle: match args.given {
             Some(_) => TriangleRule::Given,
-            None => args.triangle.into(),
+            None => args.triangle.unwrap_or(TriangleChoice::Special).into(),
         },
         range: args.range,
         seed: args.seed,
@@ -172,7 +174,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
 fn first_tracker(
     epoch: &EpochLine,
     args: &Args,
-    initial: InitialTriangle,
+    initial: Option<InitialTriangle>,
 ) -> Result<afala_estimate::Tracker, String> {
     let nodes = epoch
         .nodes
@@ -185,8 +187,10 @@ fn first_tracker(
     };
     afala_core::network::Network::with_bound(nodes, bound, &[]).map_err(|e| e.to_string())?;
     let mut tracker = afala_estimate::tracker(nodes, bound.eps(), args.afala.into())
-        .map_err(|e| e.to_string())?
-        .with_initial(initial);
+        .map_err(|e| e.to_string())?;
+    if let Some(initial) = initial {
+        tracker = tracker.with_initial(initial);
+    }
     if let Some(r) = &epoch.ranges {
         tracker = tracker.with_ranges(r.clone()).map_err(|e| e.to_string())?;
     }

@@ -40,6 +40,7 @@ pub mod scenario;
 pub mod seed;
 pub mod simulate;
 pub mod sweep;
+pub mod trajectory;
 
 use thiserror::Error;
 
