@@ -140,3 +140,57 @@ fn bad_input_is_named_and_complete_epochs_are_kept() {
         String::from_utf8_lossy(&out.stderr).contains("line 1: the first line needs \"nodes\"")
     );
 }
+
+#[test]
+fn simulate_epochs_compares_track_with_a_fresh_localize() {
+    let out = run(
+        afala().args([
+            "simulate",
+            "--nodes",
+            "40",
+            "--radius",
+            "40",
+            "--delta",
+            "0.2",
+            "--epochs",
+            "2",
+            "--speed",
+            "0.5",
+            "--link-loss",
+            "0.1",
+            "--seed",
+            "5",
+        ]),
+        None,
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let lines = lines(&out);
+    assert_eq!(lines.len(), 3);
+    for (k, line) in lines.iter().enumerate() {
+        assert_eq!(line["epoch"].as_u64(), Some(k as u64));
+        assert!(line["track"]["localized"].as_u64().unwrap() >= 3);
+        assert!(line["snapshot"]["seconds"].as_f64().unwrap() >= 0.0);
+    }
+    let bad = run(
+        afala().args([
+            "simulate",
+            "--nodes",
+            "40",
+            "--radius",
+            "40",
+            "--delta",
+            "0.2",
+            "--epochs",
+            "2",
+            "--link-loss",
+            "1.5",
+        ]),
+        None,
+    );
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("link_loss"));
+}
