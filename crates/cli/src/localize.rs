@@ -6,7 +6,10 @@
 //! (or `"e_max"` and `"d_max"` instead of `"eps"`), optionally with
 //! `"ranges"` (one per node), `"error_model"` and `"altitudes"`
 //! (`[{"h": 12.0, "eps": 0.3}, …]`: the distances are then 3-D and the
-//! network is localized in the horizontal plane; docs/design.md §2a).
+//! network is localized in the horizontal plane; docs/design.md §2a),
+//! `"absent": "unknown"` (a pair not measured may be within range: lost
+//! links) and `"out_of_range": [[a, b], …]` (pairs known to be out of
+//! range; docs/faults.md). `--absent` overrides the file's reading.
 //! Output: JSON with
 //! `params`, per-node `estimate`, `reference`, `provenance` and
 //! `unlocalized_reason`, and `metrics`. Each provenance's `config` is in the
@@ -60,6 +63,12 @@ pub struct Args {
     /// Same as `--refine none` (kept for old scripts).
     #[arg(long)]
     pub no_refine: bool,
+    /// How pairs not measured are read, overriding the input's `"absent"`:
+    /// `out_of_range` (the paper's link model, the default) or `unknown`
+    /// (they may be within range; only the input's `"out_of_range"` pairs
+    /// are read as far apart).
+    #[arg(long, value_name = "out_of_range|unknown", value_parser = crate::faults::parse_absent)]
+    pub absent: Option<afala_core::network::AbsentReading>,
 }
 
 impl Args {
@@ -86,8 +95,11 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         ));
     }
     let text = read_input(&args.input)?;
-    let spec: NetworkSpec = serde_json::from_str(&text)
+    let mut spec: NetworkSpec = serde_json::from_str(&text)
         .map_err(|e| format!("{}: not a network JSON: {e}", args.input.display()))?;
+    if let Some(absent) = args.absent {
+        spec.absent = absent;
+    }
     let net = Network::from_spec(&spec).map_err(|e| format!("{}: {e}", args.input.display()))?;
     let initial = match &args.given {
         Some(t) => InitialTriangle::Given(*t),

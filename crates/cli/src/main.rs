@@ -10,6 +10,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod check;
+mod faults;
 mod localize;
 mod simulate;
 mod sweep;

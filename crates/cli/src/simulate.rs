@@ -22,6 +22,13 @@
 //! `--altitude-spread H --altitude-eps E` (2.5-D). With any of them the
 //! report adds `params.radius_min`, `params.ranging` and per-node
 //! `height`; without them it is unchanged.
+//!
+//! Faults (docs/faults.md): `--link-loss F`, `--outliers F --outlier-sign
+//! long|short|both --outlier-magnitude LO,HI`, and `--absent
+//! out_of_range|unknown`, how the method reads pairs not measured. With a
+//! fault model the report adds `params.faults` and `metrics.faults`
+//! (`dropped`, `outliers`, `wrongly_certified`), with `--absent unknown`
+//! `params.absent`.
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -109,6 +116,9 @@ pub struct Args {
     /// and the method is told E. Needs --altitude-spread.
     #[arg(long, value_name = "E", requires = "altitude_spread")]
     pub altitude_eps: Option<f64>,
+    /// `--link-loss`, `--outliers`, `--outlier-sign`, `--outlier-magnitude`, `--absent`.
+    #[command(flatten)]
+    pub faults: crate::faults::FaultArgs,
 }
 
 /// `constant` or `affine:A,B` ([`LosLaw`]'s `FromStr`, shared with Python).
@@ -138,6 +148,8 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
             altitude: AltitudeSpread::from_options(args.altitude_spread, args.altitude_eps)
                 .map_err(|e| e.to_string())?,
         },
+        faults: args.faults.model(),
+        absent: args.faults.absent,
     };
     let sim = params.run().map_err(|e| e.to_string())?;
     let json = serde_json::to_string(&sim.report()).map_err(|e| e.to_string())?;

@@ -12,6 +12,9 @@
 //! `fig{N}.shard-K-of-N.json`; `afala sweep merge PARTS… --out DIR` turns
 //! the partials of all N shards into the same CSV and charts (see
 //! docs/cluster.md).
+//!
+//! The fault flags of `afala simulate` (`--link-loss`, `--outliers`, …,
+//! `--absent`; docs/faults.md) apply to every point of the grid.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -61,6 +64,10 @@ pub struct Args {
     /// `--refine`, `--initial-triangles`, `--joint`, `--no-patch`.
     #[command(flatten)]
     pub afala: AfalaSettings,
+    /// `--link-loss`, `--outliers`, `--outlier-sign`, `--outlier-magnitude`,
+    /// `--absent` on every point (named in the charts' title).
+    #[command(flatten)]
+    pub faults: crate::faults::FaultArgs,
 }
 
 /// Subcommands of `afala sweep`.
@@ -115,7 +122,9 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
     }
     let number = args.figure.ok_or("--figure is required")?;
     let figure = Figure::from_number(number).ok_or("--figure must be 5, 6, 7 or 8")?;
-    let mut spec = SweepSpec::paper(figure);
+    let faults = args.faults.model();
+    faults.validate().map_err(|e| e.to_string())?;
+    let mut spec = SweepSpec::paper(figure).with_faults(faults, args.faults.absent);
     spec.afala = args.afala;
     let methods = if args.methods.is_empty() {
         MethodKind::ALL.to_vec()

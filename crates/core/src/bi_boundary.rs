@@ -238,6 +238,40 @@ pub fn range_lower(
     }
 }
 
+/// Theorem 1's bound for the pair a–b of `net` as a decision may use it:
+/// [`range_lower`] of the pair's ranges and of L from `max_lower`, when
+/// the network grants that the pair is farther than min(r_a, r_b)
+/// ([`Network::grants_far`]: the pair is not measured, and absent pairs
+/// are out of range or this one is listed as such). `None` otherwise: under
+/// [`AbsentReading::Unknown`](crate::network::AbsentReading::Unknown) an
+/// unlisted absent pair may be within range, and no bound is known. The
+/// one gate through which every decision reads an absent pair (the
+/// localizer's third constraints, the joint criterion's and the patch's
+/// absent links, the implied intervals, and their re-checks).
+///
+/// ```
+/// use afala_core::bi_boundary::absent_lower;
+/// use afala_core::network::{AbsentReading, Edge, Network};
+/// let e = |a, b, distance| Edge { a, b, distance };
+/// let net = Network::new(3, 0.1, &[e(0, 1, 6.0), e(1, 2, 8.0)])?;
+/// assert_eq!(absent_lower(&net, |_| Some(5.9), 0, 2), Some(5.9));
+/// assert_eq!(absent_lower(&net, |_| Some(5.9), 0, 1), None); // measured
+/// let unknown = net.with_absent(AbsentReading::Unknown, &[])?;
+/// assert_eq!(absent_lower(&unknown, |_| Some(5.9), 0, 2), None);
+/// # Ok::<(), afala_core::network::NetworkError>(())
+/// ```
+pub fn absent_lower(
+    net: &Network,
+    max_lower: impl Fn(NodeId) -> Option<f64>,
+    a: NodeId,
+    b: NodeId,
+) -> Option<f64> {
+    if !net.grants_far(a, b) {
+        return None;
+    }
+    range_lower((net.range(a), net.range(b)), (max_lower(a), max_lower(b)))
+}
+
 mod infinite_as_null {
     use serde::{Deserialize, Deserializer, Serializer};
 

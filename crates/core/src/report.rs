@@ -3,7 +3,7 @@
 //! shape for both.
 //!
 //! ```text
-//! {"params":{"input":…,"nodes":n,"edges":m,"eps":ε,"triangle":…,"range":r|null,"seed":s,"refine":"global|local|none","initial":[o,p,q]},
+//! {"params":{"input":…,"nodes":n,"edges":m,"eps":ε,"triangle":…,"range":r|null,"seed":s,"refine":"global|local|none","initial":[o,p,q],"absent":"unknown" (only when not the default)},
 //!  "nodes":[{"id":0,"estimate":[x,y]|null,"reference":[o,p,q]|null,"initial":bool,
 //!            "provenance":{…,"config":{afala check input},"step":k}|null,
 //!            "unlocalized_reason":"…"|null}],
@@ -37,7 +37,7 @@
 use serde::Serialize;
 
 use crate::localizer::{Localization, LocalizeStats, NodeStatus, Refinement, UnlocalizedReason};
-use crate::network::{Network, NodeId};
+use crate::network::{AbsentReading, Network, NodeId};
 use crate::provenance::Provenance;
 use crate::{Point, TriangleChoice};
 
@@ -116,6 +116,10 @@ pub struct ParamsReport {
     pub refine: Refinement,
     /// The initial triangle used.
     pub initial: [NodeId; 3],
+    /// How the network's absent pairs were read (left out at the default,
+    /// `"out_of_range"`).
+    #[serde(skip_serializing_if = "AbsentReading::is_default")]
+    pub absent: AbsentReading,
 }
 
 /// Unlocalized nodes by reason.
@@ -186,6 +190,7 @@ impl LocalizeReport {
                 seed: settings.seed,
                 refine: settings.refine,
                 initial: result.initial,
+                absent: net.absent_reading(),
             },
             nodes,
             metrics: MetricsReport {

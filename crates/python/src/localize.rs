@@ -153,8 +153,12 @@ fn initial_triangle(
 ///
 /// Arrays: `edges` is an m × 2 integer array of node ids (0..n),
 /// `distances` the m measured distances, each within ±eps of the truth.
-/// Every pair within range must be measured: Theorem 1 reads a missing
-/// edge as "out of range". Give `eps`, or `e_max` and `d_max` (eps =
+/// By default every pair within range must be measured: Theorem 1 reads a
+/// missing edge as "out of range". `absent="unknown"` says a pair not
+/// measured may be within range (lost links), and then only the pairs of
+/// `out_of_range` (a k × 2 array of node ids, known to be out of range)
+/// are read so; `absent` also overrides a network dict's `"absent"`
+/// (docs/faults.md). Give `eps`, or `e_max` and `d_max` (eps =
 /// e_max + d_max). `bounds`: an m × 2 array of each edge's own interval
 /// [lo, hi] of true distances (its `"interval"`), instead of ±eps.
 /// `ranges`: the communication range of each node, when known (n values;
@@ -187,7 +191,8 @@ fn initial_triangle(
 #[pyfunction]
 #[pyo3(signature = (n, edges=None, distances=None, eps=None, *, e_max=None, d_max=None,
                     bounds=None, ranges=None, triangle=None, seed=0, range=None, refine=None,
-                    joint=None, patch=true, initial_triangles=None, input=None))]
+                    joint=None, patch=true, initial_triangles=None, input=None, absent=None,
+                    out_of_range=None))]
 #[allow(clippy::too_many_arguments)] // mirrors the Python keyword arguments
 pub fn localize(
     py: Python<'_>,
@@ -207,6 +212,8 @@ pub fn localize(
     patch: bool,
     initial_triangles: Option<usize>,
     input: Option<String>,
+    absent: Option<&str>,
+    out_of_range: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Localization> {
     let given = |o: Option<&Bound<'_, PyAny>>| o.is_some_and(|o| !o.is_none());
     let network = n.is_instance_of::<PyDict>() || n.is_instance_of::<PyString>();
@@ -234,14 +241,22 @@ pub fn localize(
             || e_max.is_some()
             || d_max.is_some()
             || given(bounds)
-            || given(ranges);
+            || given(ranges)
+            || given(out_of_range);
         if extra {
             return Err(value_error(
-                "a network dict carries its edges, bounds and ranges: give it alone",
+                "a network dict carries its edges, bounds, ranges and out_of_range pairs: give it alone",
             ));
         }
         (from_json::<NetworkSpec>(n, "network")?, "<network>")
     };
+    let mut spec = spec;
+    if let Some(reading) = absent {
+        spec.absent = reading.parse().map_err(value_error)?;
+    }
+    if let Some(pairs) = out_of_range.filter(|p| !p.is_none()) {
+        spec.out_of_range = id_pairs(pairs, "out_of_range")?;
+    }
     let afala = SettingsKwargs {
         refine,
         joint,
@@ -353,6 +368,8 @@ impl Arrays<'_, '_> {
             error_model: None,
             altitudes: None,
             edges,
+            absent: Default::default(),
+            out_of_range: Vec::new(),
         })
     }
 }

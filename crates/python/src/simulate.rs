@@ -173,6 +173,19 @@ impl Simulation {
 /// `--joint` and `--no-patch`). Out-of-range values raise ValueError
 /// naming the parameter.
 ///
+/// Faults, as the CLI's options of the same names (docs/faults.md):
+/// `link_loss` (fraction of in-range links never measured), `outliers`
+/// (fraction of readings replaced by outliers), `outlier_sign` ("long",
+/// "short", "both"), `outlier_magnitude` (lo, hi) of their deviation from
+/// the truth, and `absent` ("out_of_range" or "unknown"), how the method
+/// reads pairs not measured. With a fault model `metrics["faults"]` counts
+/// what was injected and the nodes certified on the wrong side.
+///
+/// >>> lossy = afala.simulate(nodes=100, radius=30, delta=1, seed=2,
+/// ...     link_loss=0.05, absent="unknown")
+/// >>> lossy.metrics["flips"], lossy.metrics["faults"]["dropped"] > 0
+/// (0, True)
+///
 /// >>> import afala
 /// >>> sim = afala.simulate(nodes=60, radius=30, delta=0.2, seed=3)
 /// >>> sim.metrics["flips"]
@@ -186,7 +199,9 @@ impl Simulation {
                     method="afala", seed=0, side=DEFAULT_SIDE, refine=None, initial_triangles=None,
                     crlb_max_nodes=DEFAULT_CRLB_MAX_NODES, radius_min=None,
                     error_model="constant", nlos_fraction=0.0, nlos_bias=0.0,
-                    altitude_spread=None, altitude_eps=None, joint=None, patch=true))]
+                    altitude_spread=None, altitude_eps=None, joint=None, patch=true,
+                    link_loss=0.0, outliers=0.0, outlier_sign="long",
+                    outlier_magnitude=(3.0, 10.0), absent="out_of_range"))]
 #[allow(clippy::too_many_arguments)] // mirrors `afala simulate`'s options
 pub fn simulate(
     py: Python<'_>,
@@ -210,6 +225,11 @@ pub fn simulate(
     altitude_eps: Option<f64>,
     joint: Option<&Bound<'_, PyAny>>,
     patch: bool,
+    link_loss: f64,
+    outliers: f64,
+    outlier_sign: &str,
+    outlier_magnitude: (f64, f64),
+    absent: &str,
 ) -> PyResult<Simulation> {
     let triangle = match triangle {
         "special" => TriangleChoice::Special,
@@ -222,6 +242,13 @@ pub fn simulate(
     };
     let method: MethodKind = method.parse().map_err(value_error)?;
     let law: LosLaw = error_model.parse().map_err(value_error)?;
+    let faults = afala_sim::faults::FaultModel {
+        link_loss,
+        outliers,
+        outlier_sign: outlier_sign.parse().map_err(value_error)?,
+        outlier_magnitude: [outlier_magnitude.0, outlier_magnitude.1],
+    };
+    let absent: afala_core::network::AbsentReading = absent.parse().map_err(value_error)?;
     let params = SimulateParams {
         nodes,
         radius,
@@ -248,6 +275,8 @@ pub fn simulate(
             altitude: AltitudeSpread::from_options(altitude_spread, altitude_eps)
                 .map_err(value_error)?,
         },
+        faults,
+        absent,
     };
     let sim = py.detach(|| params.run()).map_err(value_error)?;
     let net = &sim.instance.network;

@@ -3,7 +3,8 @@
 //!
 //! Randomness: the instance seed drives three independent ChaCha8 streams:
 //! 0 for the positions (and drawn ranges), 1 for the measurement errors,
-//! 2 for the motion perturbations, one draw per link in link order. The
+//! 2 for the motion perturbations, one draw per link in link order, and 5
+//! for the injected faults ([`crate::faults`], four draws per link). The
 //! initial triangle is drawn by the shared selection
 //! ([`afala_core::triangle`]) with its own seed, so every method run on the
 //! same instance with the same triangle seed starts from the same triangle.
@@ -13,7 +14,9 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use afala_core::methods::{InitialTriangle, Method, Outcome, Point, TriangleChoice};
-use afala_core::network::{Edge, EdgeSpec, ErrorBound, Network, NetworkSpec};
+use afala_core::network::{
+    AbsentReading, Edge, EdgeSpec, ErrorBound, Network, NetworkSpec, NodeId,
+};
 
 use crate::SimError;
 use afala_core::settings::AfalaSettings;
@@ -21,6 +24,7 @@ use afala_estimate::crlb::ErrorVariance;
 
 use crate::accuracy::{BoundMemo, CrlbAbsent, Noise, accuracy_memo};
 use crate::align::RigidMotion;
+use crate::faults::{Fault, FaultModel};
 use crate::measurement::MeasurementModel;
 use crate::methods::MethodKind;
 use crate::metrics::{Metrics, evaluate};
@@ -54,6 +58,14 @@ pub struct InstanceConfig {
     /// Tell the method each node's range (`"ranges"`, used by Theorem 1).
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub tell_ranges: bool,
+    /// Faults injected into the links ([`crate::faults`]); none by default
+    /// (the paper's model).
+    #[serde(default, skip_serializing_if = "FaultModel::is_none")]
+    pub faults: FaultModel,
+    /// How the network told to the methods reads its absent pairs
+    /// (`"absent"` of the network JSON; the default is the paper's).
+    #[serde(default, skip_serializing_if = "AbsentReading::is_default")]
+    pub absent: AbsentReading,
 }
 
 impl InstanceConfig {
@@ -69,6 +81,8 @@ impl InstanceConfig {
             d_max: 0.0,
             ranging: Ranging::default(),
             tell_ranges: false,
+            faults: FaultModel::default(),
+            absent: AbsentReading::default(),
         }
     }
 
@@ -101,6 +115,8 @@ pub struct Instance {
     pub network: Network,
     /// True heights, for an instance with altitudes.
     pub heights: Option<Vec<f64>>,
+    /// The faults injected, in link order (empty without a fault model).
+    pub faults: Vec<Fault>,
     /// The Cramér–Rao bound is computed up to this many rigid nodes
     /// (default [`DEFAULT_CRLB_MAX_NODES`]; its cost, the selected inverse
     /// of a simplicial Cholesky factor, grows much faster than the
@@ -148,7 +164,7 @@ impl Instance {
         }
         let (measurement, motion, scenario) = Self::models_and_scenario(config, seed)?;
         let (mut err_rng, mut mot_rng) = (stream(seed, 1), stream(seed, 2));
-        let edges: Vec<Edge> = scenario
+        let mut edges: Vec<Edge> = scenario
             .links()
             .into_iter()
             .map(|(a, b, d)| {
@@ -164,8 +180,10 @@ impl Instance {
             e_max: config.e_max(),
             d_max: config.d_max,
         };
-        let network = Network::with_bound(config.nodes, bound, &edges)?;
-        Ok(Self::assemble(config, seed, scenario, network, None))
+        let faults = Self::inject(config, seed, &mut edges, |a, b| scenario.distance(a, b))?;
+        let network =
+            Network::with_bound(config.nodes, bound, &edges)?.with_absent(config.absent, &[])?;
+        Ok(Self::assemble(config, seed, scenario, network, None).with_faults(faults))
     }
 
     /// What both generators check and draw first, from stream 0: the
@@ -186,6 +204,25 @@ impl Instance {
         Ok((measurement, motion, scenario))
     }
 
+    /// Applies the configured faults to `edges` from stream 5 (nothing,
+    /// and no draw, without a fault model).
+    fn inject(
+        config: &InstanceConfig,
+        seed: u64,
+        edges: &mut Vec<Edge>,
+        truth: impl Fn(NodeId, NodeId) -> f64,
+    ) -> Result<Vec<Fault>, SimError> {
+        if config.faults.is_none() {
+            return config.faults.validate().map(|()| Vec::new());
+        }
+        config.faults.inject(edges, truth, &mut stream(seed, 5))
+    }
+
+    fn with_faults(mut self, faults: Vec<Fault>) -> Self {
+        self.faults = faults;
+        self
+    }
+
     /// The instance of a generated network, with the default options.
     fn assemble(
         config: &InstanceConfig,
@@ -200,6 +237,7 @@ impl Instance {
             scenario,
             network,
             heights,
+            faults: Vec::new(),
             crlb_max_nodes: DEFAULT_CRLB_MAX_NODES,
             afala: AfalaSettings::default(),
             bounds: BoundMemo::default(),
@@ -242,8 +280,14 @@ impl Instance {
                 &mut err_rng,
                 &mut nlos_rng,
             )?;
-            edges.push(EdgeSpec::from(Edge { a, b, distance }));
+            edges.push(Edge { a, b, distance });
         }
+        let truth = |a: NodeId, b: NodeId| {
+            let g = scenario.distance(a, b);
+            heights.as_ref().map_or(g, |z| g.hypot(z[a] - z[b]))
+        };
+        let faults = Self::inject(config, seed, &mut edges, truth)?;
+        let edges = edges.into_iter().map(EdgeSpec::from).collect();
         let spec = NetworkSpec {
             nodes: config.nodes,
             bound: ErrorBound::Motion {
@@ -254,9 +298,11 @@ impl Instance {
             ranges: config.tell_ranges.then(|| scenario.ranges.clone()),
             error_model: ranging.error_model(config.e_max()),
             altitudes,
+            absent: config.absent,
+            out_of_range: Vec::new(),
         };
         let network = Network::from_spec(&spec)?;
-        Ok(Self::assemble(config, seed, scenario, network, heights))
+        Ok(Self::assemble(config, seed, scenario, network, heights).with_faults(faults))
     }
 
     /// The error variance of each link, in [`Network::edges`] order, or why

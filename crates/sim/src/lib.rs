@@ -27,6 +27,7 @@
 
 pub mod accuracy;
 pub mod align;
+pub mod faults;
 pub mod flip;
 pub mod instance;
 pub mod measurement;

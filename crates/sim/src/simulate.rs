@@ -20,11 +20,12 @@ use std::time::{Duration, Instant};
 use serde::{Deserialize, Serialize};
 
 use afala_core::methods::{Point, TriangleChoice};
-use afala_core::network::NodeId;
+use afala_core::network::{AbsentReading, NodeId};
 use afala_core::settings::AfalaSettings;
 
 use crate::SimError;
 use crate::accuracy::CrlbAbsent;
+use crate::faults::{FaultKind, FaultModel};
 use crate::instance::{Instance, InstanceConfig, Run};
 use crate::methods::MethodKind;
 use crate::ranging::Ranging;
@@ -64,6 +65,13 @@ pub struct SimulateParams {
     /// default is the paper's model).
     #[serde(default)]
     pub ranging: Ranging,
+    /// Faults injected into the links ([`crate::faults`]; none by default).
+    #[serde(default, skip_serializing_if = "FaultModel::is_none")]
+    pub faults: FaultModel,
+    /// How the method reads absent pairs (default: out of range, the
+    /// paper's link model).
+    #[serde(default, skip_serializing_if = "AbsentReading::is_default")]
+    pub absent: AbsentReading,
 }
 
 impl SimulateParams {
@@ -85,6 +93,8 @@ impl SimulateParams {
             crlb_max_nodes: crate::instance::DEFAULT_CRLB_MAX_NODES,
             radius_min: None,
             ranging: Ranging::default(),
+            faults: FaultModel::default(),
+            absent: AbsentReading::default(),
         }
     }
 
@@ -105,6 +115,8 @@ impl SimulateParams {
             d_max: self.dmax,
             ranging: self.ranging,
             tell_ranges: self.radius_min.is_some(),
+            faults: self.faults,
+            absent: self.absent,
         }
     }
 
@@ -192,6 +204,12 @@ pub struct SimParamsReport {
     /// The ranging model, when not the paper's.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub ranging: Option<Ranging>,
+    /// The fault model, when one was given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub faults: Option<FaultModel>,
+    /// How absent pairs were read, when not the default.
+    #[serde(skip_serializing_if = "AbsentReading::is_default")]
+    pub absent: AbsentReading,
 }
 
 /// One node of the simulate report.
@@ -239,6 +257,22 @@ pub struct SimMetricsReport {
     pub crlb_absent: Option<CrlbAbsent>,
     /// RMS error after the fit over the bound.
     pub rms_over_crlb: Option<f64>,
+    /// What the fault model injected and what it did, when one was given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub faults: Option<FaultMetrics>,
+}
+
+/// `metrics.faults` of the simulate report: the faults injected and the
+/// nodes the method certified on the wrong side.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct FaultMetrics {
+    /// In-range links never measured.
+    pub dropped: usize,
+    /// Readings replaced by outliers.
+    pub outliers: usize,
+    /// Flipped nodes whose side the method certified (`afala`'s every
+    /// decided node; the other methods certify none).
+    pub wrongly_certified: usize,
 }
 
 /// The JSON report of `afala simulate`.
@@ -275,6 +309,8 @@ impl Simulation {
                 links: self.instance.network.edge_count(),
                 radius_min: p.radius_min,
                 ranging: (!p.ranging.is_paper()).then_some(p.ranging),
+                faults: (!p.faults.is_none()).then_some(p.faults),
+                absent: p.absent,
             },
             nodes: (0..truth.len())
                 .map(|i| SimNodeReport {
@@ -299,6 +335,26 @@ impl Simulation {
                 crlb: m.accuracy.crlb,
                 crlb_absent: m.accuracy.crlb_absent,
                 rms_over_crlb: m.accuracy.ratio,
+                faults: (!p.faults.is_none()).then(|| self.fault_metrics()),
+            },
+        }
+    }
+
+    /// The faults injected into the instance and the flips the method
+    /// certified.
+    pub fn fault_metrics(&self) -> FaultMetrics {
+        let faults = &self.instance.faults;
+        let dropped = faults
+            .iter()
+            .filter(|f| f.kind == FaultKind::Dropped)
+            .count();
+        FaultMetrics {
+            dropped,
+            outliers: faults.len() - dropped,
+            wrongly_certified: if self.params.method == crate::methods::MethodKind::Afala {
+                self.run.metrics.flips
+            } else {
+                0
             },
         }
     }

@@ -299,6 +299,8 @@ pub fn network_input(data: &[u8]) -> Option<(Network, u8)> {
             ranges: None,
             error_model: None,
             altitudes,
+            absent: Default::default(),
+            out_of_range: Vec::new(),
         })
         .ok()?
     };

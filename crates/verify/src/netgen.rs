@@ -226,6 +226,8 @@ impl TrueNetwork {
             ranges: None,
             error_model: None,
             altitudes: self.altitudes.clone(),
+            absent: Default::default(),
+            out_of_range: Vec::new(),
         })
     }
 }
@@ -489,6 +491,8 @@ impl NetParams {
                 ranges: None,
                 error_model: model,
                 altitudes: altitudes.clone(),
+                absent: Default::default(),
+                out_of_range: Vec::new(),
             })?,
         };
         let mut tn = TrueNetwork {

@@ -13,7 +13,7 @@ use super::{
     Estimator, JointMode, Localization, LocalizeStats, Localizer, NodeStatus, Refinement,
     UnlocalizedReason,
 };
-use crate::bi_boundary::range_lower;
+use crate::bi_boundary::absent_lower;
 use crate::bilateration::{local_coordinates, onto_side, place};
 use crate::criterion::Criterion;
 use crate::network::{Network, NodeId};
@@ -258,8 +258,7 @@ impl<'a, C: Criterion> Run<'a, C> {
         if self.mark[q] == stamp {
             return Some(ThirdConstraint::qi(self.mark_d[q]));
         }
-        let ranges = (self.net.range(q), self.net.range(i));
-        match range_lower(ranges, (self.max_d1[q], self.max_d1[i])) {
+        match absent_lower(self.net, |v| self.max_d1[v], q, i) {
             Some(d) if d > 0.0 => Some(ThirdConstraint::RangeLower(d)),
             _ => None,
         }

@@ -185,4 +185,53 @@ pub enum NetworkError {
         /// The first value.
         previous: f64,
     },
+    /// A pair listed as out of range names a node outside `0..nodes`.
+    #[error(
+        "out_of_range pair {index} ({a}, {b}) refers to node {unknown}, but ids run 0..{nodes}"
+    )]
+    FarPairUnknownNode {
+        /// Position of the pair in the list.
+        index: usize,
+        /// First end.
+        a: NodeId,
+        /// Second end.
+        b: NodeId,
+        /// The id out of range.
+        unknown: NodeId,
+        /// Number of nodes.
+        nodes: usize,
+    },
+    /// A pair listed as out of range joins a node to itself.
+    #[error("out_of_range pair {index} joins node {node} to itself")]
+    FarPairSelf {
+        /// Position of the pair in the list.
+        index: usize,
+        /// The node.
+        node: NodeId,
+    },
+    /// A pair listed as out of range was also measured: the two say
+    /// opposite things of its distance.
+    #[error(
+        "out_of_range pair {index} ({a}, {b}) is also a measured edge: a measured pair is within range"
+    )]
+    FarPairMeasured {
+        /// Position of the pair in the list.
+        index: usize,
+        /// First end.
+        a: NodeId,
+        /// Second end.
+        b: NodeId,
+    },
+    /// A pair listed twice as out of range (either orientation).
+    #[error("out_of_range pair {index} ({a}, {b}) repeats pair {first}")]
+    FarPairDuplicate {
+        /// Position of the repeat.
+        index: usize,
+        /// Position of the first occurrence.
+        first: usize,
+        /// First end.
+        a: NodeId,
+        /// Second end.
+        b: NodeId,
+    },
 }

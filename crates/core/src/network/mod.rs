@@ -1,5 +1,6 @@
 //! [`Network`]: nodes, measured distances on edges, and the error bound ε.
 
+mod absent;
 mod error;
 mod link;
 mod plain;
@@ -8,6 +9,7 @@ mod spec;
 #[cfg(test)]
 mod tests;
 
+pub use absent::AbsentReading;
 pub use error::NetworkError;
 pub use link::link_band;
 pub use spec::{
@@ -65,6 +67,10 @@ pub struct Network {
     bands: Option<Vec<Option<OwnBound>>>,
     /// Set when the distances were 3-D readings made horizontal.
     altitudes: Option<Altitudes>,
+    /// How absent pairs are read.
+    absent: AbsentReading,
+    /// The pairs known to be out of range, `a < b`, sorted.
+    out_of_range: Vec<[NodeId; 2]>,
 }
 
 impl Network {
@@ -326,6 +332,8 @@ impl Network {
             ranges: None,
             bands: (!own.is_empty()).then_some(bands),
             altitudes: None,
+            absent: AbsentReading::OutOfRange,
+            out_of_range: Vec::new(),
         })
     }
 
@@ -390,10 +398,11 @@ impl Network {
             Some(r) => net.with_ranges(r.clone())?,
             None => net,
         };
-        match &spec.altitudes {
-            Some(alt) => net.horizontal(alt, spec),
-            None => Ok(net),
-        }
+        let net = match &spec.altitudes {
+            Some(alt) => net.horizontal(alt, spec)?,
+            None => net,
+        };
+        net.with_absent(spec.absent, &spec.out_of_range)
     }
 
     /// The horizontal network of this 3-D one (every distance a 3-D
@@ -470,6 +479,8 @@ impl Network {
             ranges: self.ranges.clone(),
             error_model: None,
             altitudes: None,
+            absent: self.absent,
+            out_of_range: self.out_of_range.clone(),
         }
     }
 

@@ -245,6 +245,16 @@ pub struct NetworkSpec {
     /// ([`crate::altitude`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub altitudes: Option<Vec<crate::altitude::Altitude>>,
+    /// How pairs not measured are read (`"absent": "out_of_range"`, the
+    /// default and the paper's link model, or `"unknown"`: see
+    /// [`AbsentReading`](super::AbsentReading)); left out at the default.
+    #[serde(default, skip_serializing_if = "super::AbsentReading::is_default")]
+    pub absent: super::AbsentReading,
+    /// Pairs known to be out of range (`"out_of_range": [[a, b], …]`, for
+    /// example from repeated failed ranging), valid under both readings;
+    /// left out when empty.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub out_of_range: Vec<[NodeId; 2]>,
 }
 
 /// What [`NetworkSpec`] reads: the same fields with the bound's spelt out,
@@ -264,6 +274,10 @@ struct SpecWire {
     error_model: Option<crate::error_model::ErrorModel>,
     #[serde(default)]
     altitudes: Option<Vec<crate::altitude::Altitude>>,
+    #[serde(default)]
+    absent: super::AbsentReading,
+    #[serde(default)]
+    out_of_range: Vec<[NodeId; 2]>,
 }
 
 /// The ε of a network whose error model replaces it: the largest
@@ -308,6 +322,8 @@ impl TryFrom<SpecWire> for NetworkSpec {
             ranges: w.ranges,
             error_model: w.error_model,
             altitudes: w.altitudes,
+            absent: w.absent,
+            out_of_range: w.out_of_range,
         })
     }
 }

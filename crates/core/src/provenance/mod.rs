@@ -4,7 +4,7 @@
 use afala_geom::DistanceBounds;
 use serde::{Deserialize, Serialize};
 
-use crate::bi_boundary::{BiBoundary, range_lower};
+use crate::bi_boundary::{BiBoundary, absent_lower};
 use crate::criterion::{Criterion, Exact, Joint, JointNeighbor, Propagation};
 use crate::network::link_band;
 use crate::network::{Network, NodeId};
@@ -146,7 +146,7 @@ pub struct JointUse {
 impl JointUse {
     /// What node `w` gives as a joint neighbour of `i` for `reference`
     /// in `net`: its measurements to o and p, and to q and i (measured, or
-    /// the bound of [`range_lower`]). When only one of o–w and p–w is
+    /// the bound of [`absent_lower`]). When only one of o–w and p–w is
     /// measured, the other is the interval the measured pairs imply
     /// ([`JointUse::implied_band`]). `None` when neither is measured or a
     /// bound is unavailable.
@@ -205,7 +205,7 @@ impl JointUse {
     }
 
     /// What is known of the pair a–b: its measurement, or the bound D of
-    /// an absent link ([`range_lower`]); `None` when neither is available.
+    /// an absent link ([`absent_lower`]); `None` when neither is available.
     /// A D below 0 (a node whose longest link is shorter than its error
     /// bound) says nothing, and is given as the always-true "at least 0".
     ///
@@ -232,9 +232,7 @@ impl JointUse {
     ) -> Option<ThirdConstraint> {
         Some(match net.measurement(a, b) {
             Some(m) => ThirdConstraint::Measured(m),
-            None => ThirdConstraint::RangeLower(
-                range_lower((net.range(a), net.range(b)), (max_lower(a), max_lower(b)))?.max(0.0),
-            ),
+            None => ThirdConstraint::RangeLower(absent_lower(net, &max_lower, a, b)?.max(0.0)),
         })
     }
 
@@ -243,7 +241,7 @@ impl JointUse {
     /// c): by the triangle inequality through b, and through c when c–w is
     /// measured, every true distance within its interval puts |a − w| in
     /// `[max(lo_bw − hi_ab, lo_ab − hi_bw, D_aw), hi_ab + hi_bw]`, D_aw the
-    /// bound of an absent link ([`range_lower`], as Theorem 1 uses it).
+    /// bound of an absent link ([`absent_lower`], as Theorem 1 uses it).
     /// The ends are rounded outward. `None` when a–w is measured (its
     /// measurement is what is known, and D would not apply), when the
     /// interval is empty (the measurements contradict each other), when a
@@ -349,7 +347,7 @@ fn at_least_d(
     mut lo: f64,
     hi: f64,
 ) -> Option<Measurement> {
-    if let Some(d) = range_lower((net.range(a), net.range(w)), (max_lower(a), max_lower(w))) {
+    if let Some(d) = absent_lower(net, max_lower, a, w) {
         lo = lo.max(d);
     }
     (lo <= hi && hi.is_finite()).then_some(Measurement::Interval([lo, hi]))
@@ -397,7 +395,7 @@ impl Provenance {
 
     /// The configuration node `i` with reference `reference` gets from the
     /// measured data of `net`: the five measured distances, and d̂_qi
-    /// (Theorem 2) or Theorem 1's bound ([`range_lower`]: min(r_q, r_i) with
+    /// (Theorem 2) or Theorem 1's bound ([`absent_lower`]: min(r_q, r_i) with
     /// known ranges, else D_qi of the bi-boundary model); when q is
     /// measured to one base end only, its distance to the other is the
     /// interval [`JointUse::implied_through_any`] gives. `None`
@@ -415,10 +413,7 @@ impl Provenance {
         }
         let third = match net.measurement(q, i) {
             Some(m) => ThirdConstraint::Measured(m),
-            None => ThirdConstraint::RangeLower(range_lower(
-                (net.range(q), net.range(i)),
-                (bb.max_lower(q), bb.max_lower(i)),
-            )?),
+            None => ThirdConstraint::RangeLower(absent_lower(net, |v| bb.max_lower(v), q, i)?),
         };
         // A q measured to one base end only (the patch's references): the
         // other distance is the interval the measurements imply.

@@ -6,6 +6,9 @@ use serde::{Deserialize, Serialize};
 use afala_core::methods::TriangleChoice;
 use afala_core::settings::AfalaSettings;
 
+use afala_core::network::AbsentReading;
+
+use crate::faults::FaultModel;
 use crate::instance::InstanceConfig;
 
 /// The δ grid of Figs. 5 and 6.
@@ -176,6 +179,47 @@ impl SweepSpec {
                 }
             }
         }
+    }
+
+    /// This sweep with the fault model `faults` and the absent reading
+    /// `absent` on every point (the paper's grids have neither), named in
+    /// the title when either is not the default.
+    ///
+    /// ```
+    /// use afala_core::network::AbsentReading;
+    /// use afala_sim::faults::FaultModel;
+    /// use afala_sim::sweep::{Figure, SweepSpec};
+    /// let loss = FaultModel { link_loss: 0.05, ..FaultModel::default() };
+    /// let spec = SweepSpec::paper(Figure::Fig6).with_faults(loss, AbsentReading::Unknown);
+    /// assert!(spec.points.iter().all(|p| p.config.faults == loss));
+    /// assert!(spec.title.ends_with("[link loss 0.05, absent unknown]"));
+    /// let plain = SweepSpec::paper(Figure::Fig6);
+    /// assert_eq!(plain.clone().with_faults(FaultModel::default(), AbsentReading::OutOfRange), plain);
+    /// ```
+    pub fn with_faults(mut self, faults: FaultModel, absent: AbsentReading) -> Self {
+        for p in &mut self.points {
+            p.config.faults = faults;
+            p.config.absent = absent;
+        }
+        let mut said = Vec::new();
+        if faults.link_loss > 0.0 {
+            said.push(format!("link loss {}", faults.link_loss));
+        }
+        if faults.outliers > 0.0 {
+            let [lo, hi] = faults.outlier_magnitude;
+            said.push(format!(
+                "outliers {} {} by {lo} to {hi}",
+                faults.outliers,
+                faults.outlier_sign.as_str()
+            ));
+        }
+        if !absent.is_default() {
+            said.push(format!("absent {absent}"));
+        }
+        if !said.is_empty() {
+            self.title = format!("{} [{}]", self.title, said.join(", "));
+        }
+        self
     }
 
     /// The point of panel `panel` at x value `x` (`None` when there is
