@@ -181,7 +181,7 @@ proptest! {
         range in 12.0..22.0f64,
     ) {
         let pts: Vec<[f64; 2]> = points.iter().map(|&(x, y)| [x, y]).collect();
-        let drop = |a: usize, b: usize| drops[(a * 31 + b) % drops.len()] && (a + b) % 3 == 0;
+        let drop = |a: usize, b: usize| drops[(a * 31 + b) % drops.len()] && (a + b).is_multiple_of(3);
         let edges = network(&pts, range, drop);
         let Ok(net) = Network::new(pts.len(), 0.05, &edges) else { return Ok(()) };
         let net = net.with_absent(AbsentReading::Unknown, &[]).unwrap();

@@ -333,3 +333,22 @@ def test_no_accepted_node_is_flipped(radius, delta):
             assert est_same == want_same, f"seed {seed}: node {i} placed against its verdict"
             checked += 1
     assert checked > 200
+
+
+def test_absent_reading_and_out_of_range_pairs():
+    # o, p, q and a node i two units from q whose link to q was lost: the
+    # paper's reading flips i, `absent="unknown"` leaves it unlocalized.
+    pts = np.array([[0.0, 0.0], [10.0, 0.0], [5.0, 6.0], [5.0, 4.0]])
+    pairs = [(a, b) for a in range(4) for b in range(a + 1, 4) if (a, b) != (2, 3)]
+    edges = np.array(pairs)
+    dist = np.array([np.linalg.norm(pts[a] - pts[b]) for a, b in pairs])
+    paper = afala.localize(4, edges, dist, eps=0.1, triangle=(0, 1, 2))
+    assert paper.status[3] == "localized"
+    unknown = afala.localize(4, edges, dist, eps=0.1, triangle=(0, 1, 2), absent="unknown")
+    assert unknown.status[3] == "unlocalized"
+    assert unknown.to_dict()["params"]["absent"] == "unknown"
+    assert "absent" not in paper.to_dict()["params"]
+    with pytest.raises(ValueError, match="also a measured edge"):
+        afala.localize(4, edges, dist, eps=0.1, absent="unknown", out_of_range=[[0, 1]])
+    with pytest.raises(ValueError, match="absent reading"):
+        afala.localize(4, edges, dist, eps=0.1, absent="maybe")

@@ -17,6 +17,12 @@ import afala
         ({"seed": 5, "method": "tla", "triangle": "random"}, ["--seed", "5", "--method", "tla", "--triangle", "random"]),
         ({"seed": 2, "epsilon": 0.1, "dmax": 0.3, "side": 80.0}, ["--seed", "2", "--epsilon", "0.1", "--dmax", "0.3", "--side", "80"]),
         ({"seed": 4, "patch": False, "joint": "every"}, ["--seed", "4", "--no-patch", "--joint=every"]),
+        (
+            {"seed": 6, "link_loss": 0.05, "outliers": 0.01, "outlier_sign": "both",
+             "outlier_magnitude": (2.0, 6.0), "absent": "unknown"},
+            ["--seed", "6", "--link-loss", "0.05", "--outliers", "0.01", "--outlier-sign", "both",
+             "--outlier-magnitude", "2,6", "--absent", "unknown"],
+        ),
     ],
 )
 def test_simulate_equals_cli_json(run_cli, kwargs, flags):
@@ -224,3 +230,18 @@ def test_uwb_example_runs_and_never_flips(capsys):
     # Localizing the told network again gives the simulator's decisions.
     assert res.localized == sim.metrics["localized"]
     assert "flips 0" in capsys.readouterr().out
+
+
+def test_fault_keywords_are_checked_and_counted():
+    lossy = afala.simulate(nodes=100, radius=30, delta=1, seed=2, link_loss=0.05, absent="unknown")
+    faults = lossy.metrics["faults"]
+    assert faults["dropped"] > 0 and faults["outliers"] == 0
+    assert lossy.metrics["flips"] == faults["wrongly_certified"] == 0
+    assert lossy.to_dict()["params"]["absent"] == "unknown"
+    assert "faults" not in afala.simulate(nodes=60, radius=30, delta=0.2, seed=3).metrics
+    with pytest.raises(ValueError, match="link-loss"):
+        afala.simulate(nodes=60, radius=30, delta=0.2, link_loss=1.5)
+    with pytest.raises(ValueError, match="outlier-sign"):
+        afala.simulate(nodes=60, radius=30, delta=0.2, outliers=0.1, outlier_sign="up")
+    with pytest.raises(ValueError, match="absent reading"):
+        afala.simulate(nodes=60, radius=30, delta=0.2, absent="maybe")
