@@ -443,6 +443,51 @@ mod tests {
     }
 
     #[test]
+    fn a_fault_model_drops_and_corrupts_links_reproducibly() {
+        use crate::faults::FaultKind;
+        let clean = InstanceConfig::new(100, 30.0, 1.0);
+        let cfg = InstanceConfig {
+            faults: FaultModel {
+                link_loss: 0.05,
+                outliers: 0.02,
+                ..FaultModel::default()
+            },
+            absent: AbsentReading::Unknown,
+            ..clean.clone()
+        };
+        let (a, b) = (
+            Instance::generate(&cfg, 3).unwrap(),
+            Instance::generate(&cfg, 3).unwrap(),
+        );
+        let c = Instance::generate(&clean, 3).unwrap();
+        assert_eq!((&a.network, &a.faults), (&b.network, &b.faults));
+        assert_eq!(a.scenario, c.scenario);
+        assert!(c.faults.is_empty());
+        assert_eq!(a.network.absent_reading(), AbsentReading::Unknown);
+        let dropped = a
+            .faults
+            .iter()
+            .filter(|f| f.kind == FaultKind::Dropped)
+            .count();
+        assert!(dropped > 0 && a.faults.len() > dropped);
+        assert_eq!(a.network.edge_count() + dropped, c.network.edge_count());
+        for f in &a.faults {
+            match f.kind {
+                FaultKind::Dropped => assert!(!a.network.adjacent(f.a, f.b)),
+                FaultKind::Outlier { reading } => {
+                    assert_eq!(a.network.distance(f.a, f.b), Some(reading));
+                    assert!((3.0..=10.0).contains(&(reading - f.truth)));
+                }
+            }
+        }
+        // Every other link keeps the reading of the clean instance.
+        let faulted = |x, y| a.faults.iter().any(|f| (f.a, f.b) == (x, y));
+        for e in a.network.edges().filter(|e| !faulted(e.a, e.b)) {
+            assert_eq!(c.network.distance(e.a, e.b), Some(e.distance));
+        }
+    }
+
+    #[test]
     fn exact_measurements_give_exact_estimates() {
         let cfg = InstanceConfig::new(100, 40.0, 0.0);
         let inst = Instance::generate(&cfg, 5).unwrap();
