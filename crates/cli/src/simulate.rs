@@ -24,13 +24,20 @@
 //! `--altitude-spread H --altitude-eps E` (2.5-D). With any of them the
 //! report adds `params.radius_min`, `params.ranging` and per-node
 //! `height`; without them it is unchanged.
+//!
+//! Faults (docs/faults.md): `--link-loss F`, `--outliers F --outlier-sign
+//! long|short|both --outlier-magnitude LO,HI`, and `--absent
+//! out_of_range|unknown`, how the method reads pairs not measured. With a
+//! fault model the report adds `params.faults` and `metrics.faults`
+//! (`dropped`, `outliers`, `wrongly_certified`), with `--absent unknown`
+//! `params.absent`.
 
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use afala_core::methods::TriangleChoice;
-use afala_core::network::NodeId;
+use afala_core::network::{AbsentReading, NodeId};
 use afala_core::settings::AfalaSettings;
 use afala_sim::methods::MethodKind;
 use afala_sim::metrics::flipped_nodes;
@@ -119,9 +126,9 @@ pub struct Args {
     /// With `--epochs`: the largest displacement per epoch.
     #[arg(long, value_name = "V", default_value_t = 0.2, requires = "epochs")]
     pub speed: f64,
-    /// With `--epochs`: the fraction of in-range links missing in each epoch.
-    #[arg(long, value_name = "F", default_value_t = 0.0, requires = "epochs")]
-    pub link_loss: f64,
+    /// `--link-loss`, `--outliers`, `--outlier-sign`, `--outlier-magnitude`, `--absent`.
+    #[command(flatten)]
+    pub faults: crate::faults::FaultArgs,
 }
 
 /// `constant` or `affine:A,B` ([`LosLaw`]'s `FromStr`, shared with Python).
@@ -154,6 +161,8 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
             altitude: AltitudeSpread::from_options(args.altitude_spread, args.altitude_eps)
                 .map_err(|e| e.to_string())?,
         },
+        faults: args.faults.model(),
+        absent: args.faults.absent,
     };
     let sim = params.run().map_err(|e| e.to_string())?;
     let json = serde_json::to_string(&sim.report()).map_err(|e| e.to_string())?;
@@ -195,6 +204,13 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
 /// `afala simulate --epochs N`: the moving swarm of
 /// [`afala_sim::trajectory`], one JSON line per epoch.
 fn run_epochs(args: &Args, epochs: usize) -> Result<ExitCode, String> {
+    // The moving swarm draws its own per-epoch link loss; outliers and the
+    // absent-pair reading are the snapshot simulator's fault model only.
+    if args.faults.outliers != 0.0 || args.faults.absent != AbsentReading::default() {
+        return Err(
+            "--epochs takes --link-loss (per epoch) but not --outliers or --absent".to_string(),
+        );
+    }
     let cfg = afala_sim::trajectory::TrackingConfig {
         nodes: args.nodes,
         side: args.side,
@@ -203,7 +219,7 @@ fn run_epochs(args: &Args, epochs: usize) -> Result<ExitCode, String> {
         eps: args.epsilon.unwrap_or(args.delta),
         epochs,
         speed: args.speed,
-        link_loss: args.link_loss,
+        link_loss: args.faults.link_loss,
         afala: args.afala,
     };
     let metrics = cfg.run(args.seed).map_err(|e| e.to_string())?;

@@ -1,5 +1,5 @@
 //! [`Fusion`]: every pair's certified interval carried from epoch to epoch
-//! (docs/geometry.md §11).
+//! (docs/geometry.md §12).
 //!
 //! Between two epochs node a moves at most m_a, so a true distance moves
 //! at most m_a + m_b: the interval `[lo, hi]` of epoch k − 1 holds the
@@ -335,7 +335,7 @@ impl Fusion {
     /// epoch, so its carried lower end is lowered to min(L_a, L_b) of
     /// `measured` (the largest lower ends of a's and b's measured links),
     /// which keeps every node's range bound L, and with it Theorem 1's
-    /// D_qi, that of the measured links alone (docs/geometry.md §11).
+    /// D_qi, that of the measured links alone (docs/geometry.md §12).
     /// The edge's distance, an estimate only, is the last reading clamped
     /// into the interval (a pair measured now) or the interval's midpoint.
     ///

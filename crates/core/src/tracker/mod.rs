@@ -4,7 +4,7 @@
 //! Each [`Tracker::update`] takes the epoch's readings and every node's
 //! displacement bound since the previous epoch, fuses them into the pair
 //! intervals, builds the epoch's network from the fused intervals (every
-//! pair ever measured an interval edge, docs/geometry.md §11) and localizes
+//! pair ever measured an interval edge, docs/geometry.md §12) and localizes
 //! it with the tracker's [`Localizer`]: every side is decided again, on
 //! the fused network, so every decision and its provenance re-checks
 //! against [`Tracker::network`]. The estimates are then moved by the rigid
