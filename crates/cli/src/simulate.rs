@@ -37,7 +37,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use afala_core::methods::TriangleChoice;
-use afala_core::network::{AbsentReading, NodeId};
+use afala_core::network::NodeId;
 use afala_core::settings::AfalaSettings;
 use afala_sim::methods::MethodKind;
 use afala_sim::metrics::flipped_nodes;
@@ -206,10 +206,8 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
 fn run_epochs(args: &Args, epochs: usize) -> Result<ExitCode, String> {
     // The moving swarm draws its own per-epoch link loss; outliers and the
     // absent-pair reading are the snapshot simulator's fault model only.
-    if args.faults.outliers != 0.0 || args.faults.absent != AbsentReading::default() {
-        return Err(
-            "--epochs takes --link-loss (per epoch) but not --outliers or --absent".to_string(),
-        );
+    if args.faults.outliers != 0.0 {
+        return Err("--epochs takes --link-loss (per epoch) and --absent, not --outliers".into());
     }
     let cfg = afala_sim::trajectory::TrackingConfig {
         nodes: args.nodes,
@@ -220,6 +218,7 @@ fn run_epochs(args: &Args, epochs: usize) -> Result<ExitCode, String> {
         epochs,
         speed: args.speed,
         link_loss: args.faults.link_loss,
+        absent: args.faults.absent,
         afala: args.afala,
     };
     let metrics = cfg.run(args.seed).map_err(|e| e.to_string())?;

@@ -6,7 +6,8 @@
 //! `{"epoch": k, "motion": m | "motions": [m_0, …], "edges": [{"a":0,"b":1,"distance":20.1}, …]}`
 //! (edges as in `afala localize`, own bounds allowed), epochs strictly
 //! increasing; the first line also carries `"nodes"`, the bound (`"eps"`,
-//! or `"e_max"` and `"d_max"`) and optionally `"ranges"`, and its motion
+//! or `"e_max"` and `"d_max"`) and optionally `"ranges"` and `"absent"`
+//! (`"unknown"`: a pair missing from an epoch may be in range), and its motion
 //! may be left out. Output: JSON Lines, one line per epoch, `afala
 //! localize`'s report (`params`, `nodes`, `metrics`) with `"epoch"` first;
 //! the estimates stay in one frame across epochs. Each epoch's line is
@@ -18,7 +19,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use afala_core::methods::{InitialTriangle, TriangleChoice};
-use afala_core::network::{EdgeSpec, ErrorBound};
+use afala_core::network::{AbsentReading, EdgeSpec, ErrorBound};
 use afala_core::report::{LocalizeReport, ReportSettings, TriangleRule};
 use afala_core::settings::AfalaSettings;
 use afala_core::tracker::Motion;
@@ -62,6 +63,7 @@ struct EpochLine {
     e_max: Option<f64>,
     d_max: Option<f64>,
     ranges: Option<Vec<f64>>,
+    absent: Option<AbsentReading>,
 }
 
 /// One output line: the epoch, then `afala localize`'s report.
@@ -121,9 +123,10 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
                     || epoch.e_max.is_some()
                     || epoch.d_max.is_some()
                     || epoch.ranges.is_some()
+                    || epoch.absent.is_some()
                 {
                     return Err(at(
-                        "\"nodes\", the bound and \"ranges\" belong on the first line only".into(),
+                        "\"nodes\", the bound, \"ranges\" and \"absent\" belong on the first line only".into(),
                     ));
                 }
                 t
@@ -193,6 +196,9 @@ fn first_tracker(
     }
     if let Some(r) = &epoch.ranges {
         tracker = tracker.with_ranges(r.clone()).map_err(|e| e.to_string())?;
+    }
+    if let Some(absent) = epoch.absent {
+        tracker = tracker.with_absent(absent);
     }
     Ok(tracker)
 }

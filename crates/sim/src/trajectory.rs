@@ -29,7 +29,7 @@ use std::time::Instant;
 
 use afala_core::Point;
 use afala_core::localizer::{Localization, LocalizerOptions};
-use afala_core::network::{Edge, Network};
+use afala_core::network::{AbsentReading, Edge, Network};
 use afala_core::settings::AfalaSettings;
 use afala_core::tracker::Motion;
 use rand::SeedableRng;
@@ -94,6 +94,10 @@ pub struct TrackingConfig {
     pub speed: f64,
     /// Fraction of in-range links missing in each epoch.
     pub link_loss: f64,
+    /// How both methods read the pairs missing from an epoch (the paper's
+    /// out of range by default; `unknown` keeps the guarantee under loss).
+    #[serde(default)]
+    pub absent: AbsentReading,
     /// The `afala` settings of both the tracker and the fresh localizations.
     pub afala: AfalaSettings,
 }
@@ -111,6 +115,7 @@ impl Default for TrackingConfig {
             epochs: 50,
             speed: 0.2,
             link_loss: 0.0,
+            absent: AbsentReading::default(),
             afala: AfalaSettings::default(),
         }
     }
@@ -185,7 +190,7 @@ impl TrackingConfig {
                     }
                 }
             }
-            let net = Network::new(self.nodes, self.eps, &edges)?;
+            let net = Network::new(self.nodes, self.eps, &edges)?.with_absent(self.absent, &[])?;
             let start = Instant::now();
             let tracked = tracker
                 .update_network(&net, &Motion::Global(self.speed))

@@ -358,10 +358,20 @@ impl Fusion {
             })
             .collect();
         let net = Network::from_edges(self.nodes, ErrorBound::Eps { eps }, &edges)?;
-        match (0..self.nodes).map(|v| measured.range(v)).collect() {
-            Some(ranges) => net.with_ranges(ranges),
-            None => Ok(net),
-        }
+        let net = match (0..self.nodes).map(|v| measured.range(v)).collect() {
+            Some(ranges) => net.with_ranges(ranges)?,
+            None => net,
+        };
+        // The epoch's reading of absent pairs holds for the pairs never
+        // measured; a listed far pair that was measured once is carried as
+        // an interval instead.
+        let far: Vec<[NodeId; 2]> = measured
+            .out_of_range_pairs()
+            .iter()
+            .copied()
+            .filter(|&[a, b]| !self.pairs.contains_key(&key(a, b)))
+            .collect();
+        net.with_absent(measured.absent_reading(), &far)
     }
 }
 
@@ -389,6 +399,37 @@ mod tests {
 
     fn dist(p: [f64; 2], q: [f64; 2]) -> f64 {
         (p[0] - q[0]).hypot(p[1] - q[1])
+    }
+
+    #[test]
+    fn the_fused_network_keeps_the_epochs_reading_of_absent_pairs() {
+        use crate::network::AbsentReading;
+        let e = |a, b, distance| Edge { a, b, distance };
+        let mut f = Fusion::new(4);
+        let first = Network::new(4, 0.1, &[e(0, 1, 10.0), e(1, 2, 8.0)])
+            .unwrap()
+            .with_absent(AbsentReading::Unknown, &[[0, 3], [1, 2]])
+            .unwrap_err();
+        assert!(matches!(first, NetworkError::FarPairMeasured { .. }));
+        let first = Network::new(4, 0.1, &[e(0, 1, 10.0), e(1, 2, 8.0)])
+            .unwrap()
+            .with_absent(AbsentReading::Unknown, &[[0, 3]])
+            .unwrap();
+        f.update(&first, &Motion::Global(0.0)).unwrap();
+        let fused = f.network(&first, 0.1).unwrap();
+        assert_eq!(fused.absent_reading(), AbsentReading::Unknown);
+        assert!(fused.grants_far(0, 3));
+        assert!(!fused.grants_far(0, 2));
+        // Listed far at the next epoch but carried from the first: the pair
+        // 1–2 stays an interval edge, not a far fact.
+        let second = Network::new(4, 0.1, &[e(0, 1, 10.0)])
+            .unwrap()
+            .with_absent(AbsentReading::Unknown, &[[1, 2]])
+            .unwrap();
+        f.update(&second, &Motion::Global(0.05)).unwrap();
+        let fused = f.network(&second, 0.1).unwrap();
+        assert!(fused.measurement(1, 2).is_some());
+        assert!(!fused.grants_far(1, 2));
     }
 
     #[test]

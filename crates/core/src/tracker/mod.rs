@@ -49,7 +49,7 @@ pub use fusion::{Fusion, Motion, TrackError};
 
 use crate::criterion::{Criterion, Exact};
 use crate::localizer::{Estimator, Localization, Localizer, Plain};
-use crate::network::{EdgeSpec, ErrorBound, Network, NetworkError, NodeId};
+use crate::network::{AbsentReading, EdgeSpec, ErrorBound, Network, NetworkError, NodeId};
 use crate::point::Point;
 use crate::rigid::RigidMotion;
 use crate::triangle::{InitialTriangle, MethodError};
@@ -71,6 +71,7 @@ pub struct Tracker<C = Exact, E = Plain> {
     localizer: Localizer<C, E>,
     eps: f64,
     ranges: Option<Vec<f64>>,
+    absent: AbsentReading,
     initial: Option<InitialTriangle>,
     fusion: Fusion,
     network: Option<Network>,
@@ -90,6 +91,7 @@ impl<C: Criterion, E: Estimator> Tracker<C, E> {
             localizer,
             eps,
             ranges: None,
+            absent: AbsentReading::default(),
             initial: None,
             fusion: Fusion::new(nodes),
             network: None,
@@ -105,6 +107,15 @@ impl<C: Criterion, E: Estimator> Tracker<C, E> {
         Network::new(self.fusion.nodes(), self.eps, &[])?.with_ranges(ranges.clone())?;
         self.ranges = Some(ranges);
         Ok(self)
+    }
+
+    /// How the epochs' unmeasured pairs are read ([`AbsentReading`]; the
+    /// default reads them out of range, as the paper does). Under
+    /// [`AbsentReading::Unknown`] a pair never measured is not read far
+    /// apart, which keeps the guarantee when links drop.
+    pub fn with_absent(mut self, absent: AbsentReading) -> Self {
+        self.absent = absent;
+        self
     }
 
     /// Every epoch from this initial triangle rule (default: the rules of
@@ -180,6 +191,7 @@ impl<C: Criterion, E: Estimator> Tracker<C, E> {
         if let Some(r) = &self.ranges {
             measured = measured.with_ranges(r.clone()).map_err(as_track)?;
         }
+        let measured = measured.with_absent(self.absent, &[]).map_err(as_track)?;
         self.update_network_epoch(epoch, &measured, motion)
     }
 
