@@ -24,6 +24,7 @@ const NORMAL_GAP: f64 = 1e-6;
 /// would say. Rounded subtraction is monotone, so `(t − l) mod 2π` is
 /// least at the nearest angle below t or the largest one, and greatest at
 /// the nearest above or the smallest: only those four can be nearest.
+/// Every angle is in [0, 2π] (both callers reduce them).
 fn near_sorted(sorted: &[f64], t: f64, gap: f64) -> bool {
     let Some(last) = sorted.len().checked_sub(1) else {
         return false;
@@ -33,9 +34,65 @@ fn near_sorted(sorted: &[f64], t: f64, gap: f64) -> bool {
         .into_iter()
         .filter(|&j| j <= last)
         .any(|j| {
-            let d = (t - sorted[j]).rem_euclid(2.0 * PI);
+            let d = wrap(t - sorted[j]);
             d < gap || 2.0 * PI - d < gap
         })
+}
+
+/// `x.rem_euclid(2π)` for x in [−2π, 2π], without the division: there the
+/// remainder is x itself (exact), plus 2π when negative, which is what
+/// `rem_euclid` computes. At x = ±2π the two differ (0 and 2π, or
+/// 0 and −0), and both ends are within any gap > 0 of the wrap, so
+/// [`near_sorted`] answers the same.
+fn wrap(x: f64) -> f64 {
+    if x < 0.0 { x + 2.0 * PI } else { x }
+}
+
+/// The unit vectors at angles `2πk/n`, k < n, computed as
+/// `(cos t, sin t)` of `t = (2π/n)·k`, the same numbers
+/// [`dilation_outer`] would compute each time: kept per n for the thread
+/// (a localization builds thousands of dilations with the same few n).
+fn spaced_directions(n: usize) -> std::rc::Rc<[[f64; 2]]> {
+    thread_local! {
+        static TABLES: std::cell::RefCell<Vec<Option<std::rc::Rc<[[f64; 2]]>>>> =
+            const { std::cell::RefCell::new(Vec::new()) };
+    }
+    TABLES.with(|tables| {
+        let mut tables = tables.borrow_mut();
+        if tables.len() <= n {
+            tables.resize(n + 1, None);
+        }
+        tables[n]
+            .get_or_insert_with(|| {
+                let delta = 2.0 * PI / n as f64;
+                (0..n)
+                    .map(|k| {
+                        let t = delta * k as f64;
+                        [t.cos(), t.sin()]
+                    })
+                    .collect()
+            })
+            .clone()
+    })
+}
+
+/// `max_v u·v` over the (non-empty) hull: the maximum of a set, so the
+/// same number in any order of comparison; four running maxima let the
+/// compiler use vector instructions.
+fn support_of(hull: &[[f64; 2]], u: [f64; 2]) -> f64 {
+    let mut acc = [f64::NEG_INFINITY; 4];
+    let mut chunks = hull.chunks_exact(4);
+    for c in &mut chunks {
+        for (a, v) in acc.iter_mut().zip(c) {
+            let x = u[0] * v[0] + u[1] * v[1];
+            *a = if x > *a { x } else { *a };
+        }
+    }
+    let mut best = acc[0].max(acc[1]).max(acc[2].max(acc[3]));
+    for v in chunks.remainder() {
+        best = best.max(u[0] * v[0] + u[1] * v[1]);
+    }
+    best
 }
 
 /// Support half-planes whose intersection contains `conv(hull) ⊕ disk(b +
@@ -69,7 +126,7 @@ pub(crate) fn dilation_outer(
     // spaced directions not within δ/8 of a normal. The angles taken are
     // also kept sorted, so that "near an angle taken" looks at four angles,
     // not all (the half-planes stay in the order they are taken).
-    let mut kept: Vec<f64> = Vec::with_capacity(n + 2 * hull.len());
+    let mut kept: Vec<f64> = Vec::with_capacity(2 * hull.len());
     let mut normals: Vec<f64> = Vec::with_capacity(2 * hull.len());
     for k in 0..hull.len() {
         let (a, b) = (hull[k], hull[(k + 1) % hull.len()]);
@@ -85,24 +142,17 @@ pub(crate) fn dilation_outer(
             }
         }
     }
-    // Increasing in k: `spaced` stays sorted.
-    let mut spaced: Vec<f64> = Vec::with_capacity(n);
-    for k in 0..n {
+    // Two spaced directions are δ apart (n ≥ 8, so also across the wrap),
+    // far more than δ/8: only the normals can be near one.
+    let mut dirs: Vec<[f64; 2]> = kept.iter().map(|t| [t.cos(), t.sin()]).collect();
+    let table = spaced_directions(n);
+    for (k, &u) in table.iter().enumerate() {
         let t = delta * k as f64;
-        if !near_sorted(&normals, t, delta / 8.0) && !near_sorted(&spaced, t, delta / 8.0) {
-            spaced.push(t);
-            kept.push(t);
+        if !near_sorted(&normals, t, delta / 8.0) {
+            dirs.push(u);
         }
     }
-    let dirs: Vec<[f64; 2]> = kept.iter().map(|t| [t.cos(), t.sin()]).collect();
-    let support: Vec<f64> = dirs
-        .iter()
-        .map(|u| {
-            hull.iter()
-                .map(|v| u[0] * v[0] + u[1] * v[1])
-                .fold(f64::NEG_INFINITY, f64::max)
-        })
-        .collect();
+    let support: Vec<f64> = dirs.iter().map(|&u| support_of(hull, u)).collect();
     let h_max = support.iter().fold(0.0f64, |a, v| a.max(v.abs()));
     // |u| = 1 ± 2U, so a point v + z of the dilation has u·(v + z) ≤
     // u·v + r(1 + 2U); each dot product (here and in the clip's side test

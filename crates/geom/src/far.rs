@@ -43,16 +43,28 @@ pub(crate) fn near_all_inner(hull: &[[f64; 2]], a: f64, m: f64, tau: f64) -> Opt
             let t = 2.0 * PI * k as f64 / n as f64;
             let u = [t.cos(), t.sin()];
             // Exit of c + s u from D(v, r): s = −u·w + √((u·w)² − |w|² + r²), w = c − v.
-            let s = hull
+            let exit = |v: &[f64; 2]| {
+                let w = [c[0] - v[0], c[1] - v[1]];
+                let uw = u[0] * w[0] + u[1] * w[1];
+                let disc = uw * uw - (w[0] * w[0] + w[1] * w[1]) + r2;
+                -uw + disc.max(0.0).sqrt()
+            };
+            // The least exit: the minimum of a set, the same number in any
+            // order of comparison (four running minima vectorize).
+            let mut acc = [f64::INFINITY; 4];
+            let mut chunks = hull.chunks_exact(4);
+            for four in &mut chunks {
+                for (a, v) in acc.iter_mut().zip(four) {
+                    let x = exit(v);
+                    *a = if x < *a { x } else { *a };
+                }
+            }
+            let least = chunks
+                .remainder()
                 .iter()
-                .map(|v| {
-                    let w = [c[0] - v[0], c[1] - v[1]];
-                    let uw = u[0] * w[0] + u[1] * w[1];
-                    let disc = uw * uw - (w[0] * w[0] + w[1] * w[1]) + r2;
-                    -uw + disc.max(0.0).sqrt()
-                })
-                .fold(f64::INFINITY, f64::min)
-                .max(0.0);
+                .map(exit)
+                .fold(acc[0].min(acc[1]).min(acc[2].min(acc[3])), f64::min);
+            let s = least.max(0.0);
             [c[0] + s * u[0], c[1] + s * u[1]]
         })
         .collect();

@@ -164,7 +164,9 @@ impl Propagation {
         let mut excluded = [true; 2];
         for j in 0..k {
             let slice = Band::between(cut_at(j), cut_at(j + 1))?;
-            let on = self.excluded_on(cfg, patch, &links, slice)?;
+            // A side some slice left open stays open whatever the later
+            // slices say: only the sides still excluded are tried.
+            let on = self.excluded_on(cfg, patch, &links, slice, excluded)?;
             excluded = [excluded[0] && on[0], excluded[1] && on[1]];
             if excluded == [false; 2] {
                 break;
@@ -173,13 +175,15 @@ impl Propagation {
         Ok(Verdict::from_exclusions(excluded[0], excluded[1]))
     }
 
-    /// Which sides of i the patch excludes with p on `segment`.
+    /// Which sides of i the patch excludes with p on `segment`, of those
+    /// `wanted` (a side not wanted is reported not excluded, untried).
     fn excluded_on(
         &self,
         cfg: &LocalConfig,
         patch: &Patch,
         links: &[(usize, usize, Reach, f64)],
         segment: Band,
+        wanted: [bool; 2],
     ) -> Result<[bool; 2], ConfigError> {
         let exact = Exact::with_tolerance(self.tolerance);
         let rq = exact.region_on(cfg, cfg.oq, cfg.pq, segment)?;
@@ -200,7 +204,8 @@ impl Propagation {
         }
         let all = vec![true; links.len()];
         let mut excluded = [false; 2];
-        for (side, piece) in [ri.clone(), ri.mirrored()].into_iter().enumerate() {
+        for side in (0..2).filter(|&side| wanted[side]) {
+            let piece = if side == 0 { ri.clone() } else { ri.mirrored() };
             let (mut pieces, mut version, mut seen) =
                 (start.clone(), version.clone(), seen.clone());
             pieces[1] = vec![piece];
