@@ -245,56 +245,141 @@ pub(crate) fn boundary_minus_convex(
     outer: &[[f64; 2]],
     holes: &[Vec<[f64; 2]>],
 ) -> Vec<[[f64; 2]; 2]> {
-    let hole_boxes: Vec<Aabb> = holes.iter().map(bbox).collect();
-    // The pieces of segment p–q outside every hole but `skip` (two work
-    // lists reused across segments: this runs once per edge of every
-    // polygon, and the patch cuts regions tens of thousands of times).
-    let (mut pieces, mut next) = (Vec::with_capacity(8), Vec::with_capacity(8));
-    let mut outside_all = |p: [f64; 2], q: [f64; 2], skip: usize, out: &mut Vec<[[f64; 2]; 2]>| {
-        pieces.clear();
-        pieces.push([p, q]);
-        for (k, hole) in holes.iter().enumerate() {
-            if k == skip || pieces.is_empty() {
-                continue;
-            }
-            next.clear();
-            for &[a, b] in &pieces {
-                // A piece whose box misses the hole's box lies wholly outside it.
-                if disjoint(segment_box(a, b), hole_boxes[k]) {
-                    next.push([a, b]);
-                } else if a != b {
-                    segment_outside_convex(a, b, hole, &mut next);
-                }
-            }
-            std::mem::swap(&mut pieces, &mut next);
-        }
-        out.extend_from_slice(&pieces);
-    };
+    let mut cutter = Holes::new(holes);
     let mut segments = Vec::with_capacity(outer.len() + 8);
     for k in 0..outer.len() {
         let (p, q) = (outer[k], outer[(k + 1) % outer.len()]);
         if p != q {
-            outside_all(p, q, usize::MAX, &mut segments);
+            cutter.outside_all(p, q, usize::MAX, &mut segments);
         }
     }
-    let outer_box = bbox(outer);
-    let boxes = edge_boxes(outer);
-    let (mut scratch, mut inside) = (Vec::with_capacity(8), Vec::new());
+    let mut inner = Inside::new(outer);
     for (h, hole) in holes.iter().enumerate() {
-        for k in 0..hole.len() {
-            let (a, b) = (hole[k], hole[(k + 1) % hole.len()]);
-            if a == b || disjoint(segment_box(a, b), outer_box) {
-                continue;
-            }
-            inside.clear();
-            segment_inside_polygon(a, b, outer, &boxes, &mut scratch, &mut inside);
-            for &[c, d] in &inside {
-                outside_all(c, d, h, &mut segments);
-            }
-        }
+        inner.hole_edges(hole, h, &mut cutter, &mut segments);
     }
     segments.retain(|[p, q]| p != q);
     segments
+}
+
+/// [`boundary_minus_convex`] of `outer` and `holes` followed by `hole`,
+/// from `before`, the boundary of `outer` and `holes` alone (as
+/// [`boundary_minus_convex`] gave it): the same segments in the same
+/// order, bit for bit. The full computation cuts every piece by the holes
+/// in their order, so by the new hole last: cutting each segment of
+/// `before` by it does the same operations (the degenerate pieces
+/// `before` no longer holds give no segment either way); the new hole's
+/// own edges come last, as there.
+pub(crate) fn boundary_minus_one_more(
+    outer: &[[f64; 2]],
+    holes: &[Vec<[f64; 2]>],
+    before: &[[[f64; 2]; 2]],
+    hole: &[[f64; 2]],
+) -> Vec<[[f64; 2]; 2]> {
+    let mut last = Holes::new(std::slice::from_ref(&hole));
+    let mut segments = Vec::with_capacity(before.len() + 8);
+    for &[p, q] in before {
+        last.outside_all(p, q, usize::MAX, &mut segments);
+    }
+    let mut cutter = Holes::new(holes);
+    Inside::new(outer).hole_edges(hole, usize::MAX, &mut cutter, &mut segments);
+    segments.retain(|[p, q]| p != q);
+    segments
+}
+
+/// Convex holes with their boxes, and two work lists reused across
+/// segments: [`Holes::outside_all`] runs once per edge of every polygon,
+/// and the patch cuts regions tens of thousands of times.
+struct Holes<'h, H> {
+    holes: &'h [H],
+    boxes: Vec<Aabb>,
+    pieces: Vec<[[f64; 2]; 2]>,
+    next: Vec<[[f64; 2]; 2]>,
+}
+
+impl<'h, H: AsRef<[[f64; 2]]>> Holes<'h, H> {
+    fn new(holes: &'h [H]) -> Self {
+        Self {
+            holes,
+            boxes: holes.iter().map(|h| bbox(h.as_ref())).collect(),
+            pieces: Vec::with_capacity(8),
+            next: Vec::with_capacity(8),
+        }
+    }
+
+    /// The pieces of segment p–q outside every hole but `skip`, cut by
+    /// the holes in their order, appended to `out`.
+    fn outside_all(&mut self, p: [f64; 2], q: [f64; 2], skip: usize, out: &mut Vec<[[f64; 2]; 2]>) {
+        let (pieces, next) = (&mut self.pieces, &mut self.next);
+        pieces.clear();
+        pieces.push([p, q]);
+        for (k, hole) in self.holes.iter().enumerate() {
+            if k == skip || pieces.is_empty() {
+                continue;
+            }
+            next.clear();
+            for &[a, b] in pieces.iter() {
+                // A piece whose box misses the hole's box lies wholly outside it.
+                if disjoint(segment_box(a, b), self.boxes[k]) {
+                    next.push([a, b]);
+                } else if a != b {
+                    segment_outside_convex(a, b, hole.as_ref(), next);
+                }
+            }
+            std::mem::swap(pieces, next);
+        }
+        out.extend_from_slice(pieces);
+    }
+}
+
+/// The outer polygon of a difference, with the boxes of the whole and of
+/// its edges, and work lists reused across the holes.
+struct Inside<'o> {
+    outer: &'o [[f64; 2]],
+    outer_box: Aabb,
+    boxes: Vec<Aabb>,
+    scratch: Vec<f64>,
+    inside: Vec<[[f64; 2]; 2]>,
+}
+
+impl<'o> Inside<'o> {
+    fn new(outer: &'o [[f64; 2]]) -> Self {
+        Self {
+            outer,
+            outer_box: bbox(outer),
+            boxes: edge_boxes(outer),
+            scratch: Vec::with_capacity(8),
+            inside: Vec::new(),
+        }
+    }
+
+    /// The parts of `hole`'s edges inside (or on) the outer polygon and
+    /// outside every hole of `cutter` but `skip` (its own index there).
+    fn hole_edges<H: AsRef<[[f64; 2]]>>(
+        &mut self,
+        hole: &[[f64; 2]],
+        skip: usize,
+        cutter: &mut Holes<'_, H>,
+        out: &mut Vec<[[f64; 2]; 2]>,
+    ) {
+        for k in 0..hole.len() {
+            let (a, b) = (hole[k], hole[(k + 1) % hole.len()]);
+            if a == b || disjoint(segment_box(a, b), self.outer_box) {
+                continue;
+            }
+            self.inside.clear();
+            segment_inside_polygon(
+                a,
+                b,
+                self.outer,
+                &self.boxes,
+                &mut self.scratch,
+                &mut self.inside,
+            );
+            for &[c, d] in &self.inside {
+                cutter.outside_all(c, d, skip, out);
+            }
+        }
+    }
 }
 
 /// Bounding boxes of a closed polygon's edges.

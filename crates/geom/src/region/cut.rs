@@ -2,7 +2,7 @@
 //! [`Region::within_reach`].
 
 use super::{Construction, Region, Shape};
-use crate::clip::{HalfPlane, clip_to_halfplanes};
+use crate::clip::{HalfPlane, boundary_minus_one_more, clip_to_halfplanes};
 use crate::dilation::dilation_outer;
 use crate::far::near_all_inner;
 use crate::margin::inflation;
@@ -160,20 +160,84 @@ impl Cut {
             .is_none_or(|near| disjoint(bbox(near.iter()), (lo, hi)))
     }
 
-    /// `region` cut, built from its polygons.
+    /// `region` cut, built from its polygons: from the region's own
+    /// boundary where the cut only adds a hole ([`Cut::one_more_hole`]),
+    /// else from scratch.
     fn rebuild(&self, region: &Region) -> Region {
-        let (outer, mut holes) = match &region.shape {
-            Shape::Empty => return Region::empty(),
-            Shape::Polygon(v) => (v.clone(), Vec::new()),
-            Shape::Minus(outer, holes) => (outer.clone(), holes.clone()),
+        self.one_more_hole(region)
+            .unwrap_or_else(|| self.from_scratch(region))
+    }
+
+    /// The outer polygon clipped by the dilation, and the region's holes.
+    fn parts<'r>(
+        &self,
+        region: &'r Region,
+    ) -> Option<(&'r [[f64; 2]], Vec<[f64; 2]>, &'r [Vec<[f64; 2]>])> {
+        let (before, holes): (&[[f64; 2]], &[Vec<[f64; 2]>]) = match &region.shape {
+            Shape::Empty => return None,
+            Shape::Polygon(v) => (v, &[]),
+            Shape::Minus(outer, holes) => (outer, holes),
         };
         let outer = match &self.dilation {
-            Some(dilation) => clip_to_halfplanes(&outer, dilation),
-            None => outer,
+            Some(dilation) => clip_to_halfplanes(before, dilation),
+            None => before.to_vec(),
+        };
+        Some((before, outer, holes))
+    }
+
+    /// [`Cut::from_scratch`] of `region`, bit for bit, when the outer
+    /// polygon comes out of the clip unchanged, the region's boundary is
+    /// the one `finish` built from its shape and every hole of it stays:
+    /// its boundary cut by the new hole (`boundary_minus_one_more`).
+    /// Most cuts of the patch are "at least D" cuts, which add a hole and
+    /// leave the outer polygon as it is. `None` otherwise.
+    fn one_more_hole(&self, region: &Region) -> Option<Region> {
+        if !region.canonical {
+            return None;
+        }
+        let (before, outer, holes) = self.parts(region)?;
+        let same = outer.len() == before.len()
+            && outer
+                .iter()
+                .zip(before)
+                .all(|(a, b)| a[0].to_bits() == b[0].to_bits() && a[1].to_bits() == b[1].to_bits());
+        if !same || outer.len() < 3 {
+            return None;
+        }
+        let reach = bbox(outer.iter());
+        let meets = |h: &Vec<[f64; 2]>| !disjoint(bbox(h.iter()), reach);
+        if !holes.iter().all(meets) {
+            return None;
+        }
+        let hole = self.near.as_ref().filter(|h| meets(h));
+        let segments = match hole {
+            Some(h) => boundary_minus_one_more(&outer, holes, &region.segments, h),
+            None => region.segments.clone(),
+        };
+        let mut holes = holes.to_vec();
+        holes.extend(hole.cloned());
+        let shape = if holes.is_empty() {
+            Shape::Polygon(outer)
+        } else {
+            Shape::Minus(outer, holes)
+        };
+        Some(Region::finish(
+            shape,
+            segments,
+            self.scale,
+            Construction::Polygons,
+        ))
+    }
+
+    /// `region` cut, its boundary computed from its polygons.
+    fn from_scratch(&self, region: &Region) -> Region {
+        let Some((_, outer, holes)) = self.parts(region) else {
+            return Region::empty();
         };
         if outer.len() < 3 {
             return Region::empty();
         }
+        let mut holes = holes.to_vec();
         if let Some(near) = &self.near {
             holes.push(near.clone());
         }
@@ -312,6 +376,52 @@ mod tests {
             }
         }
         assert!(kept > 20 && cut > 20, "{kept} kept, {cut} cut");
+    }
+
+    /// Chains of cuts, "at least D" ones (a hole more, the outer polygon
+    /// as it is) among bands: where a cut only adds a hole, the boundary
+    /// built from the region's own is the one built from scratch, bit for
+    /// bit, and that happens often.
+    #[test]
+    fn one_more_hole_is_the_cut_from_scratch() {
+        let all = configurations();
+        let tol = Tolerance::default();
+        let (mut incremental, mut total) = (0, 0);
+        for (k, a) in all.iter().enumerate() {
+            let mut h = a.region();
+            for step in 1..6 {
+                let g = all[(k + step) % all.len()].region();
+                let Some(d) = crate::DistanceBounds::between(&h, &g) else {
+                    break;
+                };
+                let reach = if step % 3 == 0 {
+                    Reach::Band(Band::between(d.min, 0.5 * (d.min + d.max) + 0.1).unwrap())
+                } else {
+                    Reach::AtLeast(d.min + (0.3 + 0.1 * step as f64) * (d.max - d.min))
+                };
+                let Some(c) = Cut::new(&h, &g, reach, tol, a.width()) else {
+                    break;
+                };
+                let slow = c.from_scratch(&h);
+                total += 1;
+                if let Some(fast) = c.one_more_hole(&h) {
+                    incremental += 1;
+                    assert_eq!(fast.segments(), slow.segments());
+                    assert_eq!(fast.hull(), slow.hull());
+                    assert_eq!(fast.bounding_box(), slow.bounding_box());
+                    assert_eq!(fast.scale().to_bits(), slow.scale().to_bits());
+                    assert_eq!(fast.is_empty(), slow.is_empty());
+                }
+                if slow.is_empty() {
+                    break;
+                }
+                h = slow;
+            }
+        }
+        assert!(
+            incremental > 20 && incremental < total,
+            "{incremental} of {total}"
+        );
     }
 
     #[test]
