@@ -48,13 +48,16 @@ fn wrap(x: f64) -> f64 {
     if x < 0.0 { x + 2.0 * PI } else { x }
 }
 
+/// A shared table of unit vectors.
+type Directions = std::rc::Rc<[[f64; 2]]>;
+
 /// The unit vectors at angles `2πk/n`, k < n, computed as
 /// `(cos t, sin t)` of `t = (2π/n)·k`, the same numbers
 /// [`dilation_outer`] would compute each time: kept per n for the thread
 /// (a localization builds thousands of dilations with the same few n).
-fn spaced_directions(n: usize) -> std::rc::Rc<[[f64; 2]]> {
+fn spaced_directions(n: usize) -> Directions {
     thread_local! {
-        static TABLES: std::cell::RefCell<Vec<Option<std::rc::Rc<[[f64; 2]]>>>> =
+        static TABLES: std::cell::RefCell<Vec<Option<Directions>>> =
             const { std::cell::RefCell::new(Vec::new()) };
     }
     TABLES.with(|tables| {

@@ -84,6 +84,9 @@ impl Region {
     }
 }
 
+/// A region's outer polygon, the polygon a cut clips it to, and its holes.
+type Parts<'r> = (&'r [[f64; 2]], Vec<[f64; 2]>, &'r [Vec<[f64; 2]>]);
+
 /// What a cut removes from a region: outside `dilation` (when the reach
 /// is bounded) and inside `near` (when not empty), built from `from` and
 /// the extent of the region cut (its margin and tolerance).
@@ -165,14 +168,12 @@ impl Cut {
     /// else from scratch.
     fn rebuild(&self, region: &Region) -> Region {
         self.one_more_hole(region)
-            .unwrap_or_else(|| self.from_scratch(region))
+            .unwrap_or_else(|| self.rebuilt_whole(region))
     }
 
-    /// The outer polygon clipped by the dilation, and the region's holes.
-    fn parts<'r>(
-        &self,
-        region: &'r Region,
-    ) -> Option<(&'r [[f64; 2]], Vec<[f64; 2]>, &'r [Vec<[f64; 2]>])> {
+    /// The region's outer polygon, that polygon clipped by the dilation,
+    /// and the region's holes.
+    fn parts<'r>(&self, region: &'r Region) -> Option<Parts<'r>> {
         let (before, holes): (&[[f64; 2]], &[Vec<[f64; 2]>]) = match &region.shape {
             Shape::Empty => return None,
             Shape::Polygon(v) => (v, &[]),
@@ -185,7 +186,7 @@ impl Cut {
         Some((before, outer, holes))
     }
 
-    /// [`Cut::from_scratch`] of `region`, bit for bit, when the outer
+    /// [`Cut::rebuilt_whole`] of `region`, bit for bit, when the outer
     /// polygon comes out of the clip unchanged, the region's boundary is
     /// the one `finish` built from its shape and every hole of it stays:
     /// its boundary cut by the new hole (`boundary_minus_one_more`).
@@ -230,7 +231,7 @@ impl Cut {
     }
 
     /// `region` cut, its boundary computed from its polygons.
-    fn from_scratch(&self, region: &Region) -> Region {
+    fn rebuilt_whole(&self, region: &Region) -> Region {
         let Some((_, outer, holes)) = self.parts(region) else {
             return Region::empty();
         };
@@ -402,7 +403,7 @@ mod tests {
                 let Some(c) = Cut::new(&h, &g, reach, tol, a.width()) else {
                     break;
                 };
-                let slow = c.from_scratch(&h);
+                let slow = c.rebuilt_whole(&h);
                 total += 1;
                 if let Some(fast) = c.one_more_hole(&h) {
                     incremental += 1;
