@@ -110,6 +110,25 @@ pub struct AfalaSettings {
                     default wherever the joint criterion runs)")
     )]
     pub patch: bool,
+    /// The fault budget K ([`LocalizerOptions::faults`]; default 0): a
+    /// node is accepted only if its side stays certified when any K of the
+    /// readings its decision rests on are wrong.
+    #[serde(skip_serializing_if = "is_no_budget")]
+    #[cfg_attr(
+        feature = "clap",
+        arg(long, value_name = "K", default_value_t = 0, allow_negative_numbers = true,
+            value_parser = clap::builder::TypedValueParser::map(
+                clap::value_parser!(i64).range(0..=i64::from(u32::MAX)),
+                |k| u32::try_from(k).unwrap_or(u32::MAX)),
+            help = "Fault budget: accept a node only if its side stays certified when any K \
+                    of the readings its decision rests on are beyond their bound (0, the \
+                    default: every reading within its bound; docs/faults.md)")
+    )]
+    pub faults: u32,
+}
+
+fn is_no_budget(k: &u32) -> bool {
+    *k == 0
 }
 
 fn is_default_joint(mode: &JointMode) -> bool {
@@ -129,6 +148,7 @@ impl Default for AfalaSettings {
             initial_triangles: options.initial_triangles,
             joint: options.joint.mode,
             patch: options.joint.patch,
+            faults: options.faults,
         }
     }
 }
@@ -150,6 +170,7 @@ impl AfalaSettings {
         options.initial_triangles = self.initial_triangles;
         options.joint.mode = self.joint;
         options.joint.patch = self.patch;
+        options.faults = self.faults;
     }
 }
 
@@ -188,12 +209,15 @@ mod tests {
             initial_triangles: 1,
             joint: JointMode::Every,
             patch: false,
+            faults: 2,
         };
         let json = serde_json::to_string(&all).unwrap();
         assert_eq!(
             json,
-            r#"{"refine":"none","initial_triangles":1,"joint":"every","patch":false}"#
+            r#"{"refine":"none","initial_triangles":1,"joint":"every","patch":false,"faults":2}"#
         );
+        let negative = serde_json::from_str::<AfalaSettings>(r#"{"faults":-1}"#);
+        assert!(negative.unwrap_err().to_string().contains("invalid value"));
         assert_eq!(serde_json::from_str::<AfalaSettings>(&json).unwrap(), all);
         let old: AfalaSettings = serde_json::from_str(r#"{"refinement":"local"}"#).unwrap();
         assert_eq!(old.refine, Refinement::Local);
@@ -279,6 +303,8 @@ mod tests {
                 "3",
                 "--joint=off",
                 "--no-patch",
+                "--faults",
+                "2",
             ])
             .unwrap();
             let expected = AfalaSettings {
@@ -286,6 +312,7 @@ mod tests {
                 initial_triangles: 3,
                 joint: JointMode::Off,
                 patch: false,
+                faults: 2,
             };
             assert_eq!(s, expected);
             assert_eq!(parse(&["--joint"]).unwrap().joint, JointMode::Every);
@@ -300,6 +327,8 @@ mod tests {
                 .to_string();
             assert!(err.contains("--initial-triangles"), "{err}");
             assert!(parse(&["--refine", "full"]).is_err());
+            let err = parse(&["--faults", "-1"]).unwrap_err().to_string();
+            assert!(err.contains("--faults") && err.contains("-1"), "{err}");
         }
 
         #[test]

@@ -170,6 +170,8 @@ fn initial_triangle(
 /// "every" (also True) or "off" (also False). `patch`: whether nodes still
 /// waiting when the search runs dry are decided through the patch around
 /// them (theorem 4; default True), as the CLI's `--no-patch` when False.
+/// `faults`: the fault budget K, as the CLI's `--faults` (default 0; a
+/// negative budget raises ValueError).
 /// `initial_triangles`: at most this many initial triangles of the rule
 /// when nodes are left unlocalized, as the CLI's `--initial-triangles`.
 ///
@@ -187,7 +189,7 @@ fn initial_triangle(
 #[pyfunction]
 #[pyo3(signature = (n, edges=None, distances=None, eps=None, *, e_max=None, d_max=None,
                     bounds=None, ranges=None, triangle=None, seed=0, range=None, refine=None,
-                    joint=None, patch=true, initial_triangles=None, input=None))]
+                    joint=None, patch=true, initial_triangles=None, input=None, faults=None))]
 #[allow(clippy::too_many_arguments)] // mirrors the Python keyword arguments
 pub fn localize(
     py: Python<'_>,
@@ -207,6 +209,7 @@ pub fn localize(
     patch: bool,
     initial_triangles: Option<usize>,
     input: Option<String>,
+    faults: Option<i64>,
 ) -> PyResult<Localization> {
     let given = |o: Option<&Bound<'_, PyAny>>| o.is_some_and(|o| !o.is_none());
     let network = n.is_instance_of::<PyDict>() || n.is_instance_of::<PyString>();
@@ -247,6 +250,7 @@ pub fn localize(
         joint,
         patch,
         initial_triangles,
+        faults,
     }
     .parse()?;
     let (initial, rule) = match triangle {

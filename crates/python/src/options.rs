@@ -23,6 +23,8 @@ pub struct SettingsKwargs<'a, 'py> {
     pub patch: bool,
     /// `initial_triangles`: at least 1.
     pub initial_triangles: Option<usize>,
+    /// `faults`: the fault budget K, at least 0.
+    pub faults: Option<i64>,
 }
 
 impl SettingsKwargs<'_, '_> {
@@ -33,7 +35,21 @@ impl SettingsKwargs<'_, '_> {
             initial_triangles: initial_triangles(self.initial_triangles)?,
             joint: joint_mode(self.joint)?,
             patch: self.patch,
+            faults: fault_budget(self.faults)?,
         })
+    }
+}
+
+/// The faults argument, as the CLI's `--faults`: a budget of at least 0
+/// readings beyond their bound; `None` is 0.
+fn fault_budget(value: Option<i64>) -> PyResult<u32> {
+    match value {
+        None => Ok(0),
+        Some(k) => u32::try_from(k).map_err(|_| {
+            value_error(format!(
+                "faults {k}: must be a number of readings, at least 0 (0: every reading within its bound)"
+            ))
+        }),
     }
 }
 

@@ -169,8 +169,8 @@ impl Simulation {
 /// `nlos_bias`; `radius_min` draws per-node ranges in [radius_min,
 /// radius]; `altitude_spread` H puts the nodes at heights in [0, H]
 /// (3-D readings, horizontal localization) with barometer bound
-/// `altitude_eps`. `joint` and `patch` as in `localize` (the CLI's
-/// `--joint` and `--no-patch`). Out-of-range values raise ValueError
+/// `altitude_eps`. `joint`, `patch` and `faults` as in `localize` (the
+/// CLI's `--joint`, `--no-patch` and `--faults`). Out-of-range values raise ValueError
 /// naming the parameter.
 ///
 /// >>> import afala
@@ -186,7 +186,7 @@ impl Simulation {
                     method="afala", seed=0, side=DEFAULT_SIDE, refine=None, initial_triangles=None,
                     crlb_max_nodes=DEFAULT_CRLB_MAX_NODES, radius_min=None,
                     error_model="constant", nlos_fraction=0.0, nlos_bias=0.0,
-                    altitude_spread=None, altitude_eps=None, joint=None, patch=true))]
+                    altitude_spread=None, altitude_eps=None, joint=None, patch=true, faults=None))]
 #[allow(clippy::too_many_arguments)] // mirrors `afala simulate`'s options
 pub fn simulate(
     py: Python<'_>,
@@ -210,6 +210,7 @@ pub fn simulate(
     altitude_eps: Option<f64>,
     joint: Option<&Bound<'_, PyAny>>,
     patch: bool,
+    faults: Option<i64>,
 ) -> PyResult<Simulation> {
     let triangle = match triangle {
         "special" => TriangleChoice::Special,
@@ -237,6 +238,7 @@ pub fn simulate(
             joint,
             patch,
             initial_triangles,
+            faults,
         }
         .parse()?,
         crlb_max_nodes,

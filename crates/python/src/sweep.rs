@@ -20,7 +20,7 @@ use crate::options::SettingsKwargs;
 /// `afala sweep --figure N --shard K/N` (`methods`: names, default all;
 /// `threads`: worker threads, default all cores; `refine` as `--refine`;
 /// `joint` as `--joint`, `patch=False` as `--no-patch`,
-/// `initial_triangles` as `--initial-triangles`).
+/// `initial_triangles` as `--initial-triangles`, `faults` as `--faults`).
 /// The GIL is released while it runs.
 ///
 /// >>> import afala, tempfile
@@ -29,7 +29,7 @@ use crate::options::SettingsKwargs;
 /// >>> afala.sweep_merge(parts, out=d).endswith("fig7.csv")
 /// True
 #[pyfunction]
-#[pyo3(signature = (figure, shard, count, *, instances=100, seed=1, methods=None, out=PathBuf::from("."), threads=None, refine=None, joint=None, patch=true, initial_triangles=None))]
+#[pyo3(signature = (figure, shard, count, *, instances=100, seed=1, methods=None, out=PathBuf::from("."), threads=None, refine=None, joint=None, patch=true, initial_triangles=None, faults=None))]
 #[allow(clippy::too_many_arguments)] // mirrors `afala sweep`'s options
 pub fn sweep_shard(
     py: Python<'_>,
@@ -45,6 +45,7 @@ pub fn sweep_shard(
     joint: Option<&Bound<'_, PyAny>>,
     patch: bool,
     initial_triangles: Option<usize>,
+    faults: Option<i64>,
 ) -> PyResult<String> {
     let figure = Figure::from_number(figure)
         .ok_or_else(|| value_error(format!("figure {figure}: must be 5, 6, 7 or 8")))?;
@@ -63,6 +64,7 @@ pub fn sweep_shard(
         joint,
         patch,
         initial_triangles,
+        faults,
     }
     .parse()?;
     py.detach(|| {

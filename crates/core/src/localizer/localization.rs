@@ -138,6 +138,12 @@ pub struct LocalizeStats {
     /// Nodes the propagation criterion placed (absent from the JSON when 0).
     #[serde(default, skip_serializing_if = "is_zero")]
     pub patch_decided: u64,
+    /// Decisions of the single checks that a fault budget
+    /// ([`LocalizerOptions::faults`](super::LocalizerOptions::faults))
+    /// refused: some set of at most K of their readings, blamed, left the
+    /// side undecided (absent from the JSON when 0).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub fault_rejected: u64,
     /// Initial triangles tried after the first
     /// ([`LocalizerOptions::initial_triangles`](super::LocalizerOptions::initial_triangles);
     /// absent from the JSON when 0). The other counts are the kept run's.

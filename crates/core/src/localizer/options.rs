@@ -82,6 +82,22 @@ pub struct LocalizerOptions {
     /// more than the localization on large graphs (measured in
     /// docs/performance.md). Default 500.
     pub dilution_max_nodes: usize,
+    /// The fault budget K: how many readings may break their bound
+    /// without a certified side being wrong. With K > 0 a decision of the
+    /// single checks is accepted only if every set of at most K of its
+    /// readings, blamed and replaced by what the rest of the network
+    /// implies, still decides the same side or is inconsistent
+    /// ([`FaultEvidence`](crate::provenance::FaultEvidence), recorded in
+    /// [`Provenance::faults`](crate::provenance::Provenance::faults);
+    /// docs/geometry.md §11); the joint criterion and the patch, which
+    /// read more readings, do not run. Default 0: the promise assumes
+    /// every reading within its bound.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub faults: u32,
+}
+
+fn is_zero(k: &u32) -> bool {
+    *k == 0
 }
 
 /// On which runs the localizer uses the joint criterion
@@ -274,6 +290,7 @@ impl Default for LocalizerOptions {
             initial_triangles: 8,
             dilution_limit: 3.0,
             dilution_max_nodes: 500,
+            faults: 0,
         }
     }
 }

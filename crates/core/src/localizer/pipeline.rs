@@ -64,6 +64,7 @@ impl Found {
             joint: None,
             chain: Vec::new(),
             patch: None,
+            faults: None,
         };
         Self {
             provenance,
@@ -188,10 +189,15 @@ impl<'s, C: Criterion + 's> Pipeline<'s, C> {
     /// The localizer's stages in their order: the single checks, the
     /// joint criterion, and the patch where
     /// [`JointOptions::patch`](super::JointOptions::patch) asks for it.
+    /// Under a fault budget ([`LocalizerOptions::faults`](super::LocalizerOptions::faults))
+    /// the single checks alone: their evidence is what the budget's
+    /// cases blame.
     pub fn standard(options: &super::LocalizerOptions) -> Self {
-        let pipeline = Self::empty()
-            .then(super::run::SingleStage)
-            .then(super::run::JointStage);
+        let single = Self::empty().then(super::run::SingleStage);
+        if options.faults > 0 {
+            return single;
+        }
+        let pipeline = single.then(super::run::JointStage);
         if options.joint.patch {
             pipeline.then(super::run::PatchStage)
         } else {

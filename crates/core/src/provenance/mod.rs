@@ -10,8 +10,11 @@ use crate::network::link_band;
 use crate::network::{Network, NodeId};
 use crate::{ConfigError, LocalConfig, Measurement, ThirdConstraint, Verdict};
 
+mod fault_evidence;
 mod patch_use;
 
+pub use fault_evidence::{FaultCase, FaultEvidence, decision_readings, robust_max_lower};
+pub(crate) use fault_evidence::pair;
 pub use patch_use::PatchUse;
 
 /// Which theorem decided the side (Guo et al., §IV).
@@ -131,6 +134,12 @@ pub struct Provenance {
     /// side ([`Propagation`]); absent otherwise.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub patch: Option<PatchUse>,
+    /// Under a fault budget K > 0: the configurations with every set of at
+    /// most K of the decision's readings blamed, each of which decided the
+    /// same side or was inconsistent ([`FaultEvidence`]); absent with no
+    /// budget.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub faults: Option<FaultEvidence>,
 }
 
 /// The joint neighbour of a [`Theorem::Three`] decision: which node, and
@@ -374,7 +383,20 @@ impl Provenance {
     /// criterion given is for the single theorems).
     /// A [`Theorem::Four`] decision is re-checked by [`Propagation`] on
     /// its stored patch (false when it has none).
+    /// With [`Provenance::faults`], every case is decided again too and
+    /// must give its stored verdict, and the cases must certify the
+    /// verdict ([`FaultEvidence::certifies`]).
     pub fn recheck_with(&self, criterion: &impl Criterion) -> Result<bool, ConfigError> {
+        if let Some(ev) = &self.faults {
+            for case in &ev.cases {
+                if criterion.decide(&case.config)?.verdict != case.verdict {
+                    return Ok(false);
+                }
+            }
+            if !ev.certifies(self.verdict) {
+                return Ok(false);
+            }
+        }
         if self.theorem == Theorem::Four {
             let Some(used) = &self.patch else {
                 return Ok(false);
@@ -461,8 +483,20 @@ impl Provenance {
             PatchUse::from_network(net, bb, self.reference, i, &u.members).as_ref()
                 == Some(&u.patch)
         });
+        let faults_match = self.faults.as_ref().is_none_or(|ev| {
+            FaultEvidence::configs(net, self.reference, i, ev.budget).is_some_and(|cases| {
+                cases.len() == ev.cases.len()
+                    && cases
+                        .iter()
+                        .zip(&ev.cases)
+                        .all(|((blamed, config), case)| {
+                            *blamed == case.blamed && *config == case.config
+                        })
+            })
+        });
         joint_matches
             && patch_matches
+            && faults_match
             && (self.theorem == Theorem::Four) == self.patch.is_some()
             && Self::config_from_network(net, bb, self.reference, i) == Some(self.config)
     }

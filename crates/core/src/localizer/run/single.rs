@@ -9,7 +9,7 @@ use crate::localizer::pipeline::{Found, Stage};
 use crate::localizer::screen::{Base, Candidate, Screen, norm, screen};
 use crate::network::NodeId;
 use crate::point::orient;
-use crate::provenance::Theorem;
+use crate::provenance::{FaultCase, FaultEvidence, Theorem};
 use crate::{Decision, LocalConfig, Verdict};
 
 /// The single checks as a stage.
@@ -230,17 +230,16 @@ impl<C: Criterion> Run<'_, C> {
         };
         match decided {
             Ok(decision) => match decision.verdict {
-                Verdict::Same | Verdict::Opposite => match self.estimate(i, cand, decision.verdict)
-                {
-                    Some(z) => {
-                        let theorem = Theorem::of(&cfg);
-                        Some(Found::new(cand, cfg, decision, theorem, z))
-                    }
-                    None => {
-                        self.stats.errors += 1;
-                        None
-                    }
-                },
+                Verdict::Same | Verdict::Opposite => {
+                    let faults = match self.fault_evidence(i, cand, decision.verdict) {
+                        Ok(faults) => faults,
+                        Err(()) => {
+                            self.stats.fault_rejected += 1;
+                            return None;
+                        }
+                    };
+                    self.place_decided(i, cand, cfg, decision, faults)
+                }
                 Verdict::Ambiguous => {
                     self.stats.ambiguous += 1;
                     None
@@ -255,6 +254,62 @@ impl<C: Criterion> Run<'_, C> {
                 self.stats.errors += 1;
                 None
             }
+        }
+    }
+
+    /// `i` placed by a decided reference, with the evidence of its fault
+    /// budget; `None` (an error counted) when the estimate is not finite.
+    fn place_decided(
+        &mut self,
+        i: NodeId,
+        cand: &Candidate,
+        cfg: LocalConfig,
+        decision: Decision,
+        faults: Option<FaultEvidence>,
+    ) -> Option<Found> {
+        let Some(z) = self.estimate(i, cand, decision.verdict) else {
+            self.stats.errors += 1;
+            return None;
+        };
+        let mut found = Found::new(cand, cfg, decision, Theorem::of(&cfg), z);
+        found.provenance.faults = faults;
+        Some(found)
+    }
+
+    /// Under a fault budget K > 0 ([`LocalizerOptions::faults`](crate::localizer::LocalizerOptions::faults)),
+    /// the evidence that `verdict` of `i` for `cand` survives any K wrong
+    /// readings ([`FaultEvidence`]); `Ok(None)` without a budget, `Err`
+    /// when the cases do not certify it.
+    fn fault_evidence(
+        &mut self,
+        i: NodeId,
+        cand: &Candidate,
+        verdict: Verdict,
+    ) -> Result<Option<FaultEvidence>, ()> {
+        let budget = self.loc.options.faults;
+        if budget == 0 {
+            return Ok(None);
+        }
+        let reference = [cand.o, cand.p, cand.q];
+        let configs = FaultEvidence::configs(self.net, reference, i, budget).ok_or(())?;
+        let mut cases = Vec::with_capacity(configs.len());
+        for (blamed, config) in configs {
+            self.stats.checks += 1;
+            let got = self.loc.criterion.decide(&config).map_err(|_| ())?.verdict;
+            if got != verdict && got != Verdict::Inconsistent {
+                return Err(());
+            }
+            cases.push(FaultCase {
+                blamed,
+                config,
+                verdict: got,
+            });
+        }
+        let evidence = FaultEvidence { budget, cases };
+        if evidence.certifies(verdict) {
+            Ok(Some(evidence))
+        } else {
+            Err(())
         }
     }
 }
