@@ -54,7 +54,7 @@ pub struct Args {
     /// Seed for the triangle choice.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// `--refine`, `--initial-triangles`, `--joint`, `--no-patch`.
+    /// `--refine`, `--initial-triangles`, `--joint`, `--no-patch`, `--faults`.
     #[command(flatten)]
     pub afala: AfalaSettings,
     /// Same as `--refine none` (kept for old scripts).
@@ -111,11 +111,19 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         refine: args.settings().refine,
     };
     let out = LocalizeReport::new(&settings, &net, &result);
-    if result.stats.inconsistent > 0 {
+    if result.stats.inconsistent > 0 || !result.suspects.is_empty() {
         eprintln!(
-            "afala: warning: {} reference(s) were inconsistent: some measurement is outside ±ε, \
-             so the no-flip guarantee does not hold for this network",
-            result.stats.inconsistent
+            "afala: warning: {} reference(s) were inconsistent and {} reading(s) are suspect \
+             (listed in \"suspects\"): some measurement is outside its bound, so the no-flip \
+             guarantee does not hold for this network; no localized node's decision rests on \
+             a suspect{}",
+            result.stats.inconsistent,
+            result.suspects.len(),
+            if args.afala.faults == 0 {
+                " (--faults K accepts only decisions that survive K wrong readings)"
+            } else {
+                ""
+            }
         );
     }
     let text = serde_json::to_string(&out).map_err(|e| e.to_string())? + "\n";

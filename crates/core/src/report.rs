@@ -36,7 +36,9 @@
 
 use serde::Serialize;
 
-use crate::localizer::{Localization, LocalizeStats, NodeStatus, Refinement, UnlocalizedReason};
+use crate::localizer::{
+    Localization, LocalizeStats, NodeStatus, Refinement, Suspect, UnlocalizedReason,
+};
 use crate::network::{Network, NodeId};
 use crate::provenance::Provenance;
 use crate::{Point, TriangleChoice};
@@ -151,6 +153,10 @@ pub struct LocalizeReport {
     pub nodes: Vec<NodeReport>,
     /// Counts.
     pub metrics: MetricsReport,
+    /// The readings found inconsistent ([`Localization::suspects`]; absent
+    /// when none).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub suspects: Vec<Suspect>,
 }
 
 impl LocalizeReport {
@@ -198,6 +204,7 @@ impl LocalizeReport {
                 },
                 stats: result.stats,
             },
+            suspects: result.suspects.clone(),
         }
     }
 }

@@ -17,6 +17,8 @@
 //! * [`flip`]: the flip test of docs/design.md §1 with exact orientation signs.
 //! * [`counterexample`]: configurations where the paper's sampled criterion
 //!   (`Grid`) decides a side that a witness refutes.
+//! * [`fault_harness`]: the fuzz harness of faulty inputs under a fault
+//!   budget.
 //! * [`cases`]: case counts, raised with `AFALA_VERIFY_CASES`.
 //!
 //! The tests are in `crates/verify/tests/`; see `docs/verification.md`.
@@ -26,6 +28,7 @@
 pub use afala_testkit::cases;
 pub mod counterexample;
 pub mod exact;
+pub mod fault_harness;
 /// The flip test lives in `afala-sim` (its metrics count flips with it).
 pub use afala_sim::flip;
 pub mod harness;

@@ -84,3 +84,11 @@ fn joint_check_corpus() {
 fn patch_check_corpus() {
     run("patch_check", afala_verify::patch_harness::patch_check);
 }
+
+#[test]
+fn faulty_network_corpus() {
+    run(
+        "faulty_network",
+        afala_verify::fault_harness::faulty_network,
+    );
+}

@@ -208,6 +208,11 @@ pub struct Localization {
     /// What the global solve did (`None` when it did not run).
     #[serde(default)]
     pub global: Option<crate::solve::options::GlobalStats>,
+    /// The readings found inconsistent with the others, by pair
+    /// ([`Suspect`](super::Suspect)); no localized node's decision rests on
+    /// one (absent from the JSON when empty).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub suspects: Vec<super::Suspect>,
 }
 
 impl Localization {

@@ -143,10 +143,12 @@ pub mod place;
 mod polish;
 mod run;
 pub mod screen;
+mod suspects;
 
 pub use estimator::{Estimator, Plain};
 pub use localization::{Localization, LocalizeStats, NodeStatus, NodeView, UnlocalizedReason};
 pub use options::{JointMode, JointOptions, LocalizerOptions, Refinement};
+pub use suspects::{Suspect, SuspectWhy};
 
 use crate::criterion::{Criterion, Exact};
 use crate::network::{Network, NodeId};
@@ -262,8 +264,13 @@ impl<C: Criterion, E: Estimator> Localizer<C, E> {
         run.run(pipeline);
         let skipped = self.options.audit.then(|| run.skipped_decidable());
         run.polish();
+        let mut violations = std::mem::take(&mut run.violations);
         let mut out = run.finish();
         out.stats.skipped_decidable = skipped;
+        if !(violations.is_empty() && pipeline.violations.is_empty()) {
+            violations.extend(pipeline.violations.iter().cloned());
+            out.suspects = suspects::explain(&violations);
+        }
         out
     }
 
@@ -435,17 +442,75 @@ impl<C: Criterion, E: Estimator> Localizer<C, E> {
         initial: InitialTriangle,
     ) -> Result<Localization, MethodError> {
         let mut cache = Pipeline::standard(&self.options);
+        cache.violations = suspects::network_violations(net);
+        let mut kept = self.first_run(net, initial, &mut cache)?;
+        // Re-decide without the suspects what rested on them, while new
+        // ones turn up (each pass bans more, so a few passes settle it).
+        let mut found: Vec<Suspect> = kept.out.suspects.clone();
+        for _ in 0..MAX_SUSPECT_PASSES {
+            if !resting_on(net, &kept.out, &found) {
+                break;
+            }
+            cache.banned.extend(found.iter().map(|s| [s.a, s.b]));
+            kept = self.first_run(net, initial, &mut cache)?;
+            merge(&mut found, &kept.out.suspects);
+        }
         let Kept {
             tri,
             placed,
             mut out,
             joint,
-        } = self.first_run(net, initial, &mut cache)?;
+        } = kept;
         if self.options.refinement == Refinement::Global {
             let mut rerun = || self.run(net, tri, placed, true, joint, &mut cache);
             self.estimator
                 .finish(net, &mut out, &self.options, &mut rerun);
         }
+        merge(&mut found, &out.suspects);
+        uncertify(net, &mut out, &found);
+        out.suspects = found;
         Ok(out)
+    }
+}
+
+/// Passes of re-deciding without the suspects found so far.
+const MAX_SUSPECT_PASSES: usize = 3;
+
+/// The suspects as banned pairs.
+fn banned_of(found: &[Suspect]) -> std::collections::HashSet<[NodeId; 2]> {
+    found.iter().map(|s| [s.a, s.b]).collect()
+}
+
+/// Whether a localized node's decision rests on a reading of `found`.
+fn resting_on(net: &Network, out: &Localization, found: &[Suspect]) -> bool {
+    let banned = banned_of(found);
+    (0..out.status.len())
+        .any(|i| out.provenance(i).is_some_and(|p| suspects::rests_on(net, p, i, &banned)))
+}
+
+/// `more` added to `found`, one suspect per pair (the first reason kept),
+/// sorted by pair.
+fn merge(found: &mut Vec<Suspect>, more: &[Suspect]) {
+    for s in more {
+        if !found.iter().any(|f| (f.a, f.b) == (s.a, s.b)) {
+            found.push(*s);
+        }
+    }
+    found.sort_unstable();
+}
+
+/// Leaves unlocalized (as inconsistent) every node whose decision rests on
+/// a suspect: a side certified from a reading found inconsistent is not
+/// reported as certified.
+fn uncertify(net: &Network, out: &mut Localization, found: &[Suspect]) {
+    let banned = banned_of(found);
+    for i in 0..out.status.len() {
+        if out
+            .provenance(i)
+            .is_some_and(|p| suspects::rests_on(net, p, i, &banned))
+        {
+            out.status[i] = NodeStatus::Unlocalized(UnlocalizedReason::Inconsistent);
+            out.estimates[i] = None;
+        }
     }
 }

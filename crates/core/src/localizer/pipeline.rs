@@ -178,12 +178,25 @@ impl<C: Criterion, S: Stage<C>> Slotted<C> for Slot<C, S> {
 /// each of its runs, which walk the stages in order.
 pub(super) struct Pipeline<'s, C: Criterion> {
     stages: Vec<Box<dyn Slotted<C> + 's>>,
+    /// The inconsistencies of the measurements alone
+    /// ([`network_violations`](super::suspects::network_violations)),
+    /// found once for every run.
+    pub violations: Vec<super::suspects::Violation>,
+    /// Readings no decision of a run may rest on (the suspects of an
+    /// earlier pass): the single checks skip the references reading them,
+    /// and the joint criterion's and the patch's decisions, which read
+    /// implied intervals too, are not taken while any is banned.
+    pub banned: std::collections::HashSet<[NodeId; 2]>,
 }
 
 impl<'s, C: Criterion + 's> Pipeline<'s, C> {
     /// No stage: a run decides nothing beyond its initial triangle.
     pub fn empty() -> Self {
-        Self { stages: Vec::new() }
+        Self {
+            stages: Vec::new(),
+            violations: Vec::new(),
+            banned: Default::default(),
+        }
     }
 
     /// The localizer's stages in their order: the single checks, the
@@ -233,19 +246,23 @@ impl<C: Criterion> Pipeline<'_, C> {
         since: u32,
         escalate: bool,
     ) -> Option<Found> {
+        let banned = !self.banned.is_empty();
         self.stages
             .iter_mut()
             .filter(|s| escalate || !s.escalating())
             .find_map(|s| s.visit(run, i, since))
+            .filter(|f| !banned || single_theorem(f))
     }
 
     /// The first decision of a waiting node once the worklist is dry, by
     /// the stages in order (the escalating ones when `escalate`).
     pub(super) fn dry(&mut self, run: &mut Run<'_, C>, escalate: bool) -> Option<(NodeId, Found)> {
+        let banned = !self.banned.is_empty();
         self.stages
             .iter_mut()
             .filter(|s| escalate || !s.escalating())
             .find_map(|s| s.dry(run))
+            .filter(|(_, f)| !banned || single_theorem(f))
     }
 
     /// Ends a run: each stage writes its statistics.
@@ -254,6 +271,11 @@ impl<C: Criterion> Pipeline<'_, C> {
             stage.finish(stats);
         }
     }
+}
+
+/// Whether a decision is a single check's (theorem 1 or 2).
+fn single_theorem(found: &Found) -> bool {
+    matches!(found.provenance.theorem, Theorem::One | Theorem::Two)
 }
 
 #[cfg(test)]

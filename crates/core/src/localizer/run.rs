@@ -19,6 +19,7 @@ use crate::criterion::Criterion;
 use crate::network::{Network, NodeId};
 use crate::point::{Point, orient};
 use crate::provenance::Provenance;
+use super::suspects::Violation;
 use crate::{LocalConfig, Measurement, ThirdConstraint, Verdict};
 
 /// What the run knows of one node.
@@ -99,6 +100,12 @@ pub(super) struct Run<'a, C: Criterion> {
     /// Whether the pipeline's escalating stages (the joint criterion, the
     /// patch) run.
     pub(super) joint: bool,
+    /// The readings of each inconsistent reference met
+    /// ([`suspects`](super::suspects)).
+    pub(super) violations: Vec<Violation>,
+    /// Readings no decision may rest on: the suspects of an earlier pass
+    /// ([`Pipeline::banned`]).
+    pub(super) banned: std::collections::HashSet<[NodeId; 2]>,
 }
 
 impl<'a, C: Criterion> Run<'a, C> {
@@ -131,6 +138,8 @@ impl<'a, C: Criterion> Run<'a, C> {
             joint: loc.options.joint.mode == JointMode::Every,
             placed: 3,
             next_resolve: 8,
+            violations: Vec::new(),
+            banned: Default::default(),
         };
         for (&v, &z) in tri.iter().zip(placed.iter()) {
             run.nodes[v].placed = Some((z, 1));
@@ -191,6 +200,9 @@ impl<'a, C: Criterion> Run<'a, C> {
     /// when the worklist runs dry they may decide a stalled node, whose
     /// placement queues its neighbours again.
     pub fn run(&mut self, pipeline: &mut Pipeline<'_, C>) {
+        if !pipeline.banned.is_empty() {
+            self.ban(&pipeline.banned);
+        }
         pipeline.start(self.net.len());
         loop {
             while let Some((_, _, queued, i)) = self.heap.pop() {
@@ -216,6 +228,34 @@ impl<'a, C: Criterion> Run<'a, C> {
         if let Some(found) = pipeline.visit(self, i, t, self.joint) {
             self.accept(i, found);
         }
+    }
+
+    /// Bans `banned`: no decision reads them, and L (the bound D of
+    /// Theorem 1 is built from) is taken over the other links.
+    fn ban(&mut self, banned: &std::collections::HashSet<[NodeId; 2]>) {
+        self.banned = banned.clone();
+        let net = self.net;
+        for (v, l) in self.max_d1.iter_mut().enumerate() {
+            if l.is_none() || net.try_neighbors(v).is_none() {
+                continue;
+            }
+            *l = net
+                .neighbors(v)
+                .iter()
+                .filter(|&&(u, _)| !banned.contains(&crate::provenance::pair(v, u)))
+                .filter_map(|&(u, _)| crate::network::link_band(net, v, u).map(|b| b.inner()))
+                .fold(None, |m, d| Some(m.map_or(d, |m: f64| m.max(d))))
+                .map(|d| d.min(l.unwrap_or(d)));
+        }
+    }
+
+    /// Whether a reference of `i` reads a banned reading.
+    pub(super) fn reads_banned(&self, i: NodeId, cand: &Candidate) -> bool {
+        let (o, p, q) = (cand.o, cand.p, cand.q);
+        !self.banned.is_empty()
+            && [(o, p), (o, q), (p, q), (o, i), (p, i), (q, i)]
+                .iter()
+                .any(|&(a, b)| self.banned.contains(&crate::provenance::pair(a, b)))
     }
 
     /// Marks i's neighbours for O(1) lookup of d̂_qi; returns the stamp
@@ -420,6 +460,7 @@ impl<'a, C: Criterion> Run<'a, C> {
             status,
             stats: self.stats,
             global: None,
+            suspects: Vec::new(),
         }
     }
 }

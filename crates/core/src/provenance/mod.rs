@@ -13,8 +13,8 @@ use crate::{ConfigError, LocalConfig, Measurement, ThirdConstraint, Verdict};
 mod fault_evidence;
 mod patch_use;
 
-pub use fault_evidence::{FaultCase, FaultEvidence, decision_readings, robust_max_lower};
 pub(crate) use fault_evidence::pair;
+pub use fault_evidence::{FaultCase, FaultEvidence, decision_readings, robust_max_lower};
 pub use patch_use::PatchUse;
 
 /// Which theorem decided the side (Guo et al., §IV).

@@ -9,6 +9,7 @@ use crate::localizer::pipeline::{Found, Stage};
 use crate::localizer::screen::{Base, Candidate, Screen, norm, screen};
 use crate::network::NodeId;
 use crate::point::orient;
+use crate::localizer::suspects::reference_violation;
 use crate::provenance::{FaultCase, FaultEvidence, Theorem};
 use crate::{Decision, LocalConfig, Verdict};
 
@@ -208,6 +209,9 @@ impl<C: Criterion> Run<'_, C> {
 
     /// Runs the criterion on one reference; `Some` when it decides a side.
     fn check(&mut self, i: NodeId, cand: &Candidate, books: &mut Books<'_, C>) -> Option<Found> {
+        if self.reads_banned(i, cand) {
+            return None;
+        }
         let Ok(cfg) = self.config(i, cand) else {
             self.stats.errors += 1;
             return None;
@@ -247,6 +251,10 @@ impl<C: Criterion> Run<'_, C> {
                 Verdict::Inconsistent => {
                     self.stats.inconsistent += 1;
                     self.nodes[i].inconsistent = true;
+                    let reference = [cand.o, cand.p, cand.q];
+                    if let Some(v) = reference_violation(self.net, &self.loc.criterion, reference, i) {
+                        self.violations.push(v);
+                    }
                     None
                 }
             },
