@@ -12,7 +12,7 @@ use afala_core::network::{Edge, Network};
 use afala_core::provenance::decision_readings;
 use afala_core::{InitialTriangle, Point, TriangleChoice};
 use afala_verify::netgen::{ErrorModel, NetParams};
-use rand::{Rng, SeedableRng};
+use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 /// A network of `n` nodes in 100 × 100 (range `r`, errors within ε = 1)
@@ -133,11 +133,17 @@ fn an_outlier_that_makes_a_decision_inconsistent_is_a_suspect() {
             );
         }
         // With one outlier the suspects name it alone.
-        assert!(suspects.len() <= 1 || suspects.contains(&bad[0]), "seed {seed}");
+        assert!(
+            suspects.len() <= 1 || suspects.contains(&bad[0]),
+            "seed {seed}"
+        );
         for i in 0..net.len() {
             if let Some(p) = out.provenance(i) {
                 let read = decision_readings(&net, p.reference, i).unwrap();
-                assert!(read.iter().all(|r| !suspects.contains(r)), "seed {seed}, {i}");
+                assert!(
+                    read.iter().all(|r| !suspects.contains(r)),
+                    "seed {seed}, {i}"
+                );
             }
         }
     }

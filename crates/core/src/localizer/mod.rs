@@ -484,8 +484,10 @@ fn banned_of(found: &[Suspect]) -> std::collections::HashSet<[NodeId; 2]> {
 /// Whether a localized node's decision rests on a reading of `found`.
 fn resting_on(net: &Network, out: &Localization, found: &[Suspect]) -> bool {
     let banned = banned_of(found);
-    (0..out.status.len())
-        .any(|i| out.provenance(i).is_some_and(|p| suspects::rests_on(net, p, i, &banned)))
+    (0..out.status.len()).any(|i| {
+        out.provenance(i)
+            .is_some_and(|p| suspects::rests_on(net, p, i, &banned))
+    })
 }
 
 /// `more` added to `found`, one suspect per pair (the first reason kept),

@@ -9,6 +9,7 @@ use std::collections::BinaryHeap;
 use super::pipeline::{Found, Pipeline};
 use super::place::Side;
 use super::screen::{Candidate, norm};
+use super::suspects::Violation;
 use super::{
     Estimator, JointMode, Localization, LocalizeStats, Localizer, NodeStatus, Refinement,
     UnlocalizedReason,
@@ -19,7 +20,6 @@ use crate::criterion::Criterion;
 use crate::network::{Network, NodeId};
 use crate::point::{Point, orient};
 use crate::provenance::Provenance;
-use super::suspects::Violation;
 use crate::{LocalConfig, Measurement, ThirdConstraint, Verdict};
 
 /// What the run knows of one node.
@@ -230,23 +230,12 @@ impl<'a, C: Criterion> Run<'a, C> {
         }
     }
 
-    /// Bans `banned`: no decision reads them, and L (the bound D of
-    /// Theorem 1 is built from) is taken over the other links.
+    /// Bans `banned`: no decision reads them. L keeps every link, so
+    /// that a provenance still matches the network
+    /// ([`Provenance::matches_network`]); under a fault budget the cases
+    /// take D from the (K + 1)-th longest link anyway.
     fn ban(&mut self, banned: &std::collections::HashSet<[NodeId; 2]>) {
         self.banned = banned.clone();
-        let net = self.net;
-        for (v, l) in self.max_d1.iter_mut().enumerate() {
-            if l.is_none() || net.try_neighbors(v).is_none() {
-                continue;
-            }
-            *l = net
-                .neighbors(v)
-                .iter()
-                .filter(|&&(u, _)| !banned.contains(&crate::provenance::pair(v, u)))
-                .filter_map(|&(u, _)| crate::network::link_band(net, v, u).map(|b| b.inner()))
-                .fold(None, |m, d| Some(m.map_or(d, |m: f64| m.max(d))))
-                .map(|d| d.min(l.unwrap_or(d)));
-        }
     }
 
     /// Whether a reference of `i` reads a banned reading.

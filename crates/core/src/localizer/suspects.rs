@@ -22,8 +22,8 @@ use std::collections::{HashMap, HashSet};
 
 use serde::{Deserialize, Serialize};
 
-use crate::network::{Network, NodeId, link_band};
 use crate::criterion::Criterion;
+use crate::network::{Network, NodeId, link_band};
 use crate::provenance::{FaultEvidence, Provenance, Theorem, decision_readings};
 
 /// A reading the localizer found inconsistent with the others: the pair
@@ -92,9 +92,8 @@ pub(super) fn network_violations(net: &Network) -> Vec<Violation> {
                     continue;
                 };
                 // Rounded so that a triangle exactly on the limit is kept.
-                let over = |x: (f64, f64), y: (f64, f64), z: (f64, f64)| {
-                    x.0 > (y.1 + z.1) * (1.0 + 1e-12)
-                };
+                let over =
+                    |x: (f64, f64), y: (f64, f64), z: (f64, f64)| x.0 > (y.1 + z.1) * (1.0 + 1e-12);
                 if over(ab, ac, bc) || over(ac, ab, bc) || over(bc, ab, ac) {
                     out.push(Violation {
                         readings: vec![[a, b], [a, c], [b, c]],

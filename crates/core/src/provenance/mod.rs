@@ -474,7 +474,9 @@ impl Provenance {
     /// For a [`Theorem::Three`] decision the joint neighbour's
     /// measurements must match too ([`JointUse::from_network`]), for a
     /// [`Theorem::Four`] one the patch ([`PatchUse::from_network`]), and
-    /// a patch is there exactly with theorem 4.
+    /// a patch is there exactly with theorem 4. With
+    /// [`Provenance::faults`], the cases must be those
+    /// [`FaultEvidence::configs`] builds from `net`.
     pub fn matches_network(&self, net: &Network, bb: &BiBoundary, i: NodeId) -> bool {
         let joint_matches = self.chain.iter().chain(&self.joint).all(|j| {
             JointUse::from_network(net, bb, self.reference, i, j.node) == Some(j.neighbor)
@@ -486,12 +488,9 @@ impl Provenance {
         let faults_match = self.faults.as_ref().is_none_or(|ev| {
             FaultEvidence::configs(net, self.reference, i, ev.budget).is_some_and(|cases| {
                 cases.len() == ev.cases.len()
-                    && cases
-                        .iter()
-                        .zip(&ev.cases)
-                        .all(|((blamed, config), case)| {
-                            *blamed == case.blamed && *config == case.config
-                        })
+                    && cases.iter().zip(&ev.cases).all(|((blamed, config), case)| {
+                        *blamed == case.blamed && *config == case.config
+                    })
             })
         });
         joint_matches

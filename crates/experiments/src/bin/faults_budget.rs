@@ -18,7 +18,7 @@ use afala_core::network::{Edge, Network};
 use afala_core::provenance::decision_readings;
 use afala_core::{InitialTriangle, Point, TriangleChoice};
 use afala_verify::netgen::{ErrorModel, NetParams};
-use rand::{Rng, SeedableRng};
+use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 /// A network of `n` nodes in 100 × 100 with range `r`, and `rate` of its

@@ -7,9 +7,9 @@ use crate::criterion::{CheckCache, Criterion};
 use crate::localizer::LocalizeStats;
 use crate::localizer::pipeline::{Found, Stage};
 use crate::localizer::screen::{Base, Candidate, Screen, norm, screen};
+use crate::localizer::suspects::reference_violation;
 use crate::network::NodeId;
 use crate::point::orient;
-use crate::localizer::suspects::reference_violation;
 use crate::provenance::{FaultCase, FaultEvidence, Theorem};
 use crate::{Decision, LocalConfig, Verdict};
 
@@ -252,7 +252,9 @@ impl<C: Criterion> Run<'_, C> {
                     self.stats.inconsistent += 1;
                     self.nodes[i].inconsistent = true;
                     let reference = [cand.o, cand.p, cand.q];
-                    if let Some(v) = reference_violation(self.net, &self.loc.criterion, reference, i) {
+                    if let Some(v) =
+                        reference_violation(self.net, &self.loc.criterion, reference, i)
+                    {
                         self.violations.push(v);
                     }
                     None
