@@ -13,9 +13,8 @@
 use std::collections::HashSet;
 use std::time::Instant;
 
-use afala_core::localizer::{Localization, LocalizerOptions};
+use afala_core::localizer::LocalizerOptions;
 use afala_core::network::{Edge, Network};
-use afala_core::provenance::decision_readings;
 use afala_core::{InitialTriangle, Point, TriangleChoice};
 use afala_verify::netgen::{ErrorModel, NetParams};
 use rand::{RngExt, SeedableRng};
@@ -49,17 +48,6 @@ fn outlier_network(
     (t.positions, net, bad)
 }
 
-/// The readings some accepted decision of `out` read.
-fn used(net: &Network, out: &Localization) -> HashSet<[usize; 2]> {
-    (0..net.len())
-        .filter_map(|i| {
-            let p = out.provenance(i)?;
-            decision_readings(net, p.reference, i)
-        })
-        .flatten()
-        .collect()
-}
-
 #[derive(Default)]
 struct Cell {
     networks: usize,
@@ -79,7 +67,7 @@ fn main() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(20);
     println!(
-        "r\trate\tfaults\tnetworks\tflips\tflipped_nets\tfraction\tms_per_net\tsuspects\tprecision\trecall_used"
+        "r\trate\tfaults\tnetworks\tflips\tflipped_nets\tfraction\tms_per_net\tsuspects\tprecision\trecall"
     );
     for r in [20.0, 30.0] {
         for rate in [0.0, 0.01, 0.05] {
@@ -111,17 +99,11 @@ fn main() {
                         out.suspects.iter().map(|s| [s.a, s.b]).collect();
                     cell.suspects += suspects.len();
                     cell.true_suspects += suspects.intersection(&bad).count();
-                    // Recall over the outliers a decision read: those of
-                    // the default run on the same network (the run that
-                    // reads the most).
-                    let default = afala_estimate::localizer(LocalizerOptions::default())
-                        .localize_from(&net, initial);
-                    if let Ok(d) = default {
-                        let read: HashSet<[usize; 2]> =
-                            used(&net, &d).intersection(&bad).copied().collect();
-                        cell.used_outliers += read.len();
-                        cell.found_used += read.intersection(&suspects).count();
-                    }
+                    // Recall over every injected outlier: a run never
+                    // reads a suspect once re-decided, so the readings its
+                    // decisions used cannot measure it.
+                    cell.used_outliers += bad.len();
+                    cell.found_used += bad.intersection(&suspects).count();
                 }
                 let k = cell.networks.max(1) as f64;
                 let ratio = |a: usize, b: usize| {
