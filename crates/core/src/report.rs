@@ -38,7 +38,9 @@
 
 use serde::Serialize;
 
-use crate::localizer::{Localization, LocalizeStats, NodeStatus, Refinement, UnlocalizedReason};
+use crate::localizer::{
+    Localization, LocalizeStats, NodeStatus, Refinement, Suspect, UnlocalizedReason,
+};
 use crate::network::{AbsentReading, Network, NodeId};
 use crate::provenance::Provenance;
 use crate::solve::self_check::SelfCheck;
@@ -161,6 +163,10 @@ pub struct LocalizeReport {
     pub nodes: Vec<NodeReport>,
     /// Counts.
     pub metrics: MetricsReport,
+    /// The readings found inconsistent ([`Localization::suspects`]; absent
+    /// when none).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub suspects: Vec<Suspect>,
 }
 
 impl LocalizeReport {
@@ -210,6 +216,7 @@ impl LocalizeReport {
                 stats: result.stats,
                 self_check: result.self_check(net),
             },
+            suspects: result.suspects.clone(),
         }
     }
 }

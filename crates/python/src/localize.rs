@@ -174,6 +174,8 @@ fn initial_triangle(
 /// "every" (also True) or "off" (also False). `patch`: whether nodes still
 /// waiting when the search runs dry are decided through the patch around
 /// them (theorem 4; default True), as the CLI's `--no-patch` when False.
+/// `faults`: the fault budget K, as the CLI's `--faults` (default 0; a
+/// negative budget raises ValueError).
 /// `initial_triangles`: at most this many initial triangles of the rule
 /// when nodes are left unlocalized, as the CLI's `--initial-triangles`.
 ///
@@ -192,7 +194,7 @@ fn initial_triangle(
 #[pyo3(signature = (n, edges=None, distances=None, eps=None, *, e_max=None, d_max=None,
                     bounds=None, ranges=None, triangle=None, seed=0, range=None, refine=None,
                     joint=None, patch=true, initial_triangles=None, input=None, absent=None,
-                    out_of_range=None))]
+                    out_of_range=None, faults=None))]
 #[allow(clippy::too_many_arguments)] // mirrors the Python keyword arguments
 pub fn localize(
     py: Python<'_>,
@@ -214,6 +216,7 @@ pub fn localize(
     input: Option<String>,
     absent: Option<&str>,
     out_of_range: Option<&Bound<'_, PyAny>>,
+    faults: Option<i64>,
 ) -> PyResult<Localization> {
     let given = |o: Option<&Bound<'_, PyAny>>| o.is_some_and(|o| !o.is_none());
     let network = n.is_instance_of::<PyDict>() || n.is_instance_of::<PyString>();
@@ -262,6 +265,7 @@ pub fn localize(
         joint,
         patch,
         initial_triangles,
+        faults,
     }
     .parse()?;
     let (initial, rule) = match triangle {

@@ -171,8 +171,8 @@ impl Simulation {
 /// `nlos_bias`; `radius_min` draws per-node ranges in [radius_min,
 /// radius]; `altitude_spread` H puts the nodes at heights in [0, H]
 /// (3-D readings, horizontal localization) with barometer bound
-/// `altitude_eps`. `joint` and `patch` as in `localize` (the CLI's
-/// `--joint` and `--no-patch`). Out-of-range values raise ValueError
+/// `altitude_eps`. `joint`, `patch` and `faults` as in `localize` (the
+/// CLI's `--joint`, `--no-patch` and `--faults`). Out-of-range values raise ValueError
 /// naming the parameter.
 ///
 /// Faults, as the CLI's options of the same names (docs/faults.md):
@@ -202,7 +202,7 @@ impl Simulation {
                     crlb_max_nodes=DEFAULT_CRLB_MAX_NODES, radius_min=None,
                     error_model="constant", nlos_fraction=0.0, nlos_bias=0.0,
                     altitude_spread=None, altitude_eps=None, joint=None, patch=true,
-                    link_loss=0.0, outliers=0.0, outlier_sign="long",
+                    faults=None, link_loss=0.0, outliers=0.0, outlier_sign="long",
                     outlier_magnitude=(3.0, 10.0), absent="out_of_range"))]
 #[allow(clippy::too_many_arguments)] // mirrors `afala simulate`'s options
 pub fn simulate(
@@ -227,6 +227,7 @@ pub fn simulate(
     altitude_eps: Option<f64>,
     joint: Option<&Bound<'_, PyAny>>,
     patch: bool,
+    faults: Option<i64>,
     link_loss: f64,
     outliers: f64,
     outlier_sign: &str,
@@ -244,7 +245,7 @@ pub fn simulate(
     };
     let method: MethodKind = method.parse().map_err(value_error)?;
     let law: LosLaw = error_model.parse().map_err(value_error)?;
-    let faults = afala_sim::faults::FaultModel {
+    let fault_model = afala_sim::faults::FaultModel {
         link_loss,
         outliers,
         outlier_sign: outlier_sign.parse().map_err(value_error)?,
@@ -266,6 +267,7 @@ pub fn simulate(
             joint,
             patch,
             initial_triangles,
+            faults,
         }
         .parse()?,
         crlb_max_nodes,
@@ -277,7 +279,7 @@ pub fn simulate(
             altitude: AltitudeSpread::from_options(altitude_spread, altitude_eps)
                 .map_err(value_error)?,
         },
-        faults,
+        faults: fault_model,
         absent,
     };
     let sim = py.detach(|| params.run()).map_err(value_error)?;

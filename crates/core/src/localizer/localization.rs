@@ -138,6 +138,12 @@ pub struct LocalizeStats {
     /// Nodes the propagation criterion placed (absent from the JSON when 0).
     #[serde(default, skip_serializing_if = "is_zero")]
     pub patch_decided: u64,
+    /// Decisions of the single checks that a fault budget
+    /// ([`LocalizerOptions::faults`](super::LocalizerOptions::faults))
+    /// refused: some set of at most K of their readings, blamed, left the
+    /// side undecided (absent from the JSON when 0).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub fault_rejected: u64,
     /// Initial triangles tried after the first
     /// ([`LocalizerOptions::initial_triangles`](super::LocalizerOptions::initial_triangles);
     /// absent from the JSON when 0). The other counts are the kept run's.
@@ -202,6 +208,11 @@ pub struct Localization {
     /// What the global solve did (`None` when it did not run).
     #[serde(default)]
     pub global: Option<crate::solve::options::GlobalStats>,
+    /// The readings found inconsistent with the others, by pair
+    /// ([`Suspect`](super::Suspect)); no localized node's decision rests on
+    /// one (absent from the JSON when empty).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub suspects: Vec<super::Suspect>,
 }
 
 impl Localization {

@@ -9,6 +9,7 @@ use std::collections::BinaryHeap;
 use super::pipeline::{Found, Pipeline};
 use super::place::Side;
 use super::screen::{Candidate, norm};
+use super::suspects::Violation;
 use super::{
     Estimator, JointMode, Localization, LocalizeStats, Localizer, NodeStatus, Refinement,
     UnlocalizedReason,
@@ -99,6 +100,12 @@ pub(super) struct Run<'a, C: Criterion> {
     /// Whether the pipeline's escalating stages (the joint criterion, the
     /// patch) run.
     pub(super) joint: bool,
+    /// The readings of each inconsistent reference met
+    /// ([`suspects`](super::suspects)).
+    pub(super) violations: Vec<Violation>,
+    /// Readings no decision may rest on: the suspects of an earlier pass
+    /// ([`Pipeline::banned`]).
+    pub(super) banned: std::collections::HashSet<[NodeId; 2]>,
 }
 
 impl<'a, C: Criterion> Run<'a, C> {
@@ -131,6 +138,8 @@ impl<'a, C: Criterion> Run<'a, C> {
             joint: loc.options.joint.mode == JointMode::Every,
             placed: 3,
             next_resolve: 8,
+            violations: Vec::new(),
+            banned: Default::default(),
         };
         for (&v, &z) in tri.iter().zip(placed.iter()) {
             run.nodes[v].placed = Some((z, 1));
@@ -191,6 +200,9 @@ impl<'a, C: Criterion> Run<'a, C> {
     /// when the worklist runs dry they may decide a stalled node, whose
     /// placement queues its neighbours again.
     pub fn run(&mut self, pipeline: &mut Pipeline<'_, C>) {
+        if !pipeline.banned.is_empty() {
+            self.ban(&pipeline.banned);
+        }
         pipeline.start(self.net.len());
         loop {
             while let Some((_, _, queued, i)) = self.heap.pop() {
@@ -216,6 +228,23 @@ impl<'a, C: Criterion> Run<'a, C> {
         if let Some(found) = pipeline.visit(self, i, t, self.joint) {
             self.accept(i, found);
         }
+    }
+
+    /// Bans `banned`: no decision reads them. L keeps every link, so
+    /// that a provenance still matches the network
+    /// ([`Provenance::matches_network`]); under a fault budget the cases
+    /// take D from the (K + 1)-th longest link anyway.
+    fn ban(&mut self, banned: &std::collections::HashSet<[NodeId; 2]>) {
+        self.banned = banned.clone();
+    }
+
+    /// Whether a reference of `i` reads a banned reading.
+    pub(super) fn reads_banned(&self, i: NodeId, cand: &Candidate) -> bool {
+        let (o, p, q) = (cand.o, cand.p, cand.q);
+        !self.banned.is_empty()
+            && [(o, p), (o, q), (p, q), (o, i), (p, i), (q, i)]
+                .iter()
+                .any(|&(a, b)| self.banned.contains(&crate::provenance::pair(a, b)))
     }
 
     /// Marks i's neighbours for O(1) lookup of d̂_qi; returns the stamp
@@ -419,6 +448,7 @@ impl<'a, C: Criterion> Run<'a, C> {
             status,
             stats: self.stats,
             global: None,
+            suspects: Vec::new(),
         }
     }
 }
