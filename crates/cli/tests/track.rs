@@ -194,3 +194,33 @@ fn simulate_epochs_compares_track_with_a_fresh_localize() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("link_loss"));
 }
+
+#[test]
+fn the_first_line_states_how_absent_pairs_are_read() {
+    let input = [
+        epoch(0, 0.0, &[], r#""nodes":12,"eps":0.05,"absent":"unknown","#),
+        epoch(1, 0.1, &[(0, 1)], r#""motion":0.25,"#),
+    ]
+    .join("\n")
+        + "\n";
+    let out = track(&input);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for line in lines(&out) {
+        assert_eq!(line["params"]["absent"], "unknown", "{line}");
+    }
+    // Only the first line sets it up.
+    let late = [
+        epoch(0, 0.0, &[], r#""nodes":12,"eps":0.05,"#),
+        epoch(1, 0.1, &[], r#""motion":0.25,"absent":"unknown","#),
+    ]
+    .join("\n")
+        + "\n";
+    let out = track(&late);
+    assert!(!out.status.success());
+    assert_eq!(lines(&out).len(), 1);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("\"absent\" belong on the first line"));
+}
