@@ -183,12 +183,12 @@ impl Simulation {
 /// reads pairs not measured. With a fault model `metrics["faults"]` counts
 /// what was injected and the nodes certified on the wrong side.
 ///
+/// >>> import afala
 /// >>> lossy = afala.simulate(nodes=100, radius=30, delta=1, seed=2,
 /// ...     link_loss=0.05, absent="unknown")
 /// >>> lossy.metrics["flips"], lossy.metrics["faults"]["dropped"] > 0
 /// (0, True)
 ///
-/// >>> import afala
 /// >>> sim = afala.simulate(nodes=60, radius=30, delta=0.2, seed=3)
 /// >>> sim.metrics["flips"]
 /// 0
