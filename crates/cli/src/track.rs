@@ -9,7 +9,9 @@
 //! or `"e_max"` and `"d_max"`) and optionally `"ranges"` and `"absent"`
 //! (`"unknown"`: a pair missing from an epoch may be in range), and its motion
 //! may be left out. Output: JSON Lines, one line per epoch, `afala
-//! localize`'s report (`params`, `nodes`, `metrics`) with `"epoch"` first;
+//! localize`'s report (`params`, `nodes`, `metrics`) with `"epoch"` first
+//! and `"carried": true` on a node whose side was carried from the
+//! previous epoch;
 //! the estimates stay in one frame across epochs. Each epoch's line is
 //! written as soon as it is localized, so a stream cut mid-line keeps every
 //! complete epoch's output before the error.

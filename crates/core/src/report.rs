@@ -98,6 +98,11 @@ pub struct NodeReport {
     pub provenance: Option<Provenance>,
     /// Why it is unlocalized, for unlocalized nodes.
     pub unlocalized_reason: Option<UnlocalizedReason>,
+    /// Whether its side was carried from the previous epoch of a tracked
+    /// swarm ([`Theorem::Carried`](crate::provenance::Theorem::Carried));
+    /// absent from the JSON when false.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub carried: bool,
 }
 
 /// `params` of the report.
@@ -184,6 +189,9 @@ impl LocalizeReport {
                     estimate: result.estimates[i],
                     reference: result.provenance(i).map(|p| p.reference),
                     initial: result.initial.contains(&i),
+                    carried: result
+                        .provenance(i)
+                        .is_some_and(|p| p.theorem == crate::provenance::Theorem::Carried),
                     provenance,
                     unlocalized_reason,
                 }

@@ -134,6 +134,11 @@ pub struct EpochSide {
     pub rms_fit: Option<f64>,
     /// Wall time of the epoch's localization, seconds.
     pub seconds: f64,
+    /// Nodes whose side was carried from the previous epoch
+    /// ([`Theorem::Carried`](afala_core::provenance::Theorem::Carried)):
+    /// 0 for a fresh localization.
+    #[serde(default)]
+    pub carried: usize,
 }
 
 /// One epoch of a tracking run: the tracker and a fresh localization.
@@ -223,5 +228,11 @@ fn side(truth: &[Point], net: &Network, loc: &Localization, seconds: f64) -> Epo
         flips: flips(truth, &outcome).len(),
         rms_fit: accuracy(truth, net, &outcome, 0.0, f64::INFINITY, 0).rms_fit,
         seconds,
+        carried: (0..loc.status.len())
+            .filter(|&i| {
+                loc.provenance(i)
+                    .is_some_and(|p| p.theorem == afala_core::provenance::Theorem::Carried)
+            })
+            .count(),
     }
 }

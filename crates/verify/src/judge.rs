@@ -49,6 +49,9 @@ pub struct ByTheorem {
     pub chained: usize,
     /// The propagation criterion through the patch (docs/geometry.md §10).
     pub four: usize,
+    /// Carried from the previous epoch of a tracked swarm
+    /// (docs/geometry.md §12, "Carried sides").
+    pub carried: usize,
 }
 
 /// How a localization broke the promise.
@@ -130,6 +133,7 @@ pub fn judge(
             Theorem::Two => by.two += 1,
             Theorem::Three => by.three += 1,
             Theorem::Four => by.four += 1,
+            Theorem::Carried => by.carried += 1,
         }
         by.chained += usize::from(!prov.chain.is_empty());
     }

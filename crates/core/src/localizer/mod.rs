@@ -441,7 +441,81 @@ impl<C: Criterion, E: Estimator> Localizer<C, E> {
         net: &Network,
         initial: InitialTriangle,
     ) -> Result<Localization, MethodError> {
-        let mut cache = Pipeline::standard(&self.options);
+        self.localize_through(net, initial, Pipeline::standard(&self.options))
+    }
+
+    /// [`Localizer::localize_from`] (or, with no `initial`,
+    /// [`Localizer::localize`]) where some decisions are carried from the
+    /// previous epoch of a tracked swarm: `carried[i]`, a
+    /// [`Theorem::Carried`](crate::provenance::Theorem::Carried)
+    /// provenance, places node i with its reference and verdict as soon as
+    /// o, p and q are placed, before any criterion runs (docs/geometry.md
+    /// §12, "Carried sides"). Only carried decisions that match `net` and
+    /// re-check are taken; the caller vouches for what they rest on from
+    /// the previous epoch (its intervals held the truth and its verdict
+    /// was certified), as [`crate::tracker::Tracker`] does. Under a fault
+    /// budget nothing is carried.
+    ///
+    /// ```
+    /// use afala_core::localizer::Localizer;
+    /// use afala_core::network::Network;
+    /// let net = Network::from_distances(3, 0.1, [(0, 1, 10.0), (1, 2, 10.0), (0, 2, 200f64.sqrt())])?;
+    /// let fresh = Localizer::default().localize(&net)?;
+    /// let same = Localizer::default().localize_carried(&net, None, &[None, None, None])?;
+    /// assert_eq!(fresh.estimates, same.estimates);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`Localizer::localize_from`].
+    pub fn localize_carried(
+        &self,
+        net: &Network,
+        initial: Option<InitialTriangle>,
+        carried: &[Option<crate::provenance::Provenance>],
+    ) -> Result<Localization, MethodError> {
+        let bb = crate::bi_boundary::BiBoundary::new(net);
+        let checked: Vec<Option<crate::provenance::Provenance>> = (0..net.len())
+            .map(|i| {
+                let prov = carried.get(i)?.as_ref()?;
+                let ok = prov.theorem == crate::provenance::Theorem::Carried
+                    && prov.matches_network(net, &bb, i)
+                    && prov.recheck() == Ok(true);
+                ok.then(|| prov.clone())
+            })
+            .collect();
+        let pipeline = || {
+            if self.options.faults > 0 {
+                Pipeline::standard(&self.options)
+            } else {
+                Pipeline::empty()
+                    .then(run::CarriedStage { carried: &checked })
+                    .then_standard(&self.options)
+            }
+        };
+        if let Some(initial) = initial {
+            return self.localize_through(net, initial, pipeline());
+        }
+        let [first, rest @ ..] = InitialTriangle::DEFAULT_RULES;
+        let mut result = self.localize_through(net, first, pipeline());
+        for rule in rest {
+            match result {
+                Err(MethodError::NoTriangle(_)) => {
+                    result = self.localize_through(net, rule, pipeline())
+                }
+                _ => break,
+            }
+        }
+        result
+    }
+
+    /// [`Localizer::localize_from`] through the stages of `cache`.
+    fn localize_through(
+        &self,
+        net: &Network,
+        initial: InitialTriangle,
+        mut cache: Pipeline<'_, C>,
+    ) -> Result<Localization, MethodError> {
         cache.violations = suspects::network_violations(net);
         let mut kept = self.first_run(net, initial, &mut cache)?;
         // Re-decide without the suspects what rested on them, while new

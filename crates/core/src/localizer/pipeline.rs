@@ -65,6 +65,7 @@ impl Found {
             chain: Vec::new(),
             patch: None,
             faults: None,
+            carried: None,
         };
         Self {
             provenance,
@@ -206,7 +207,13 @@ impl<'s, C: Criterion + 's> Pipeline<'s, C> {
     /// the single checks alone: their evidence is what the budget's
     /// cases blame.
     pub fn standard(options: &super::LocalizerOptions) -> Self {
-        let single = Self::empty().then(super::run::SingleStage);
+        Self::empty().then_standard(options)
+    }
+
+    /// The pipeline with the stages of [`Pipeline::standard`] after its
+    /// own.
+    pub fn then_standard(self, options: &super::LocalizerOptions) -> Self {
+        let single = self.then(super::run::SingleStage);
         if options.faults > 0 {
             return single;
         }

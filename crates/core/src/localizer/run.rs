@@ -55,11 +55,13 @@ impl NodeState {
     }
 }
 
+mod carried;
 mod joint;
 mod patch;
 mod references;
 mod single;
 
+pub(super) use carried::CarriedStage;
 pub(super) use joint::JointStage;
 pub(super) use patch::PatchStage;
 pub(super) use single::SingleStage;

@@ -229,8 +229,10 @@ pub(super) fn rests_on(
     banned: &HashSet<[NodeId; 2]>,
 ) -> bool {
     !banned.is_empty()
-        && (matches!(prov.theorem, Theorem::Three | Theorem::Four)
-            || touched(net, prov, i).iter().any(|r| banned.contains(r)))
+        && (matches!(
+            prov.theorem,
+            Theorem::Three | Theorem::Four | Theorem::Carried
+        ) || touched(net, prov, i).iter().any(|r| banned.contains(r)))
 }
 
 #[cfg(test)]

@@ -8,6 +8,7 @@ use crate::bi_boundary::{BiBoundary, absent_lower};
 use crate::criterion::{Criterion, Exact, Joint, JointNeighbor, Propagation};
 use crate::network::link_band;
 use crate::network::{Network, NodeId};
+use crate::tracker::{CarriedSide, carried_config};
 use crate::{ConfigError, LocalConfig, Measurement, ThirdConstraint, Verdict};
 
 mod fault_evidence;
@@ -33,6 +34,10 @@ pub enum Theorem {
     /// around the reference excluded the side ([`Provenance::patch`]).
     /// Serialized as `4`.
     Four,
+    /// Carried from the previous epoch of a tracked swarm: neither i nor q
+    /// can have crossed line o–p since the decision
+    /// ([`Provenance::carried`], [`CarriedSide`]). Serialized as `5`.
+    Carried,
 }
 
 impl Theorem {
@@ -52,13 +57,14 @@ impl From<Theorem> for u8 {
             Theorem::Two => 2,
             Theorem::Three => 3,
             Theorem::Four => 4,
+            Theorem::Carried => 5,
         }
     }
 }
 
-/// A theorem number other than 1, 2, 3 or 4.
+/// A theorem number other than 1, 2, 3, 4 or 5.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
-#[error("theorem must be 1, 2, 3 or 4, got {0}")]
+#[error("theorem must be 1, 2, 3, 4 or 5, got {0}")]
 pub struct UnknownTheorem(pub u8);
 
 impl TryFrom<u8> for Theorem {
@@ -69,6 +75,7 @@ impl TryFrom<u8> for Theorem {
             2 => Ok(Theorem::Two),
             3 => Ok(Theorem::Three),
             4 => Ok(Theorem::Four),
+            5 => Ok(Theorem::Carried),
             _ => Err(UnknownTheorem(v)),
         }
     }
@@ -140,6 +147,11 @@ pub struct Provenance {
     /// budget.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub faults: Option<FaultEvidence>,
+    /// With [`Theorem::Carried`]: the previous epoch's intervals and the
+    /// motion bounds the carried verdict rests on (`config` holds this
+    /// epoch's intervals); absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub carried: Option<CarriedSide>,
 }
 
 /// The joint neighbour of a [`Theorem::Three`] decision: which node, and
@@ -384,7 +396,14 @@ impl Provenance {
     /// With [`Provenance::faults`], every case is decided again too and
     /// must give its stored verdict, and the cases must certify the
     /// verdict ([`FaultEvidence::certifies`]).
+    /// A [`Theorem::Carried`] decision is re-checked by computing its
+    /// margins again ([`CarriedSide::recheck`]).
     pub fn recheck_with(&self, criterion: &impl Criterion) -> Result<bool, ConfigError> {
+        if self.theorem == Theorem::Carried || self.carried.is_some() {
+            self.config.validate()?;
+            return Ok(self.theorem == Theorem::Carried
+                && self.carried.is_some_and(|c| c.recheck(&self.config)));
+        }
         if let Some(ev) = &self.faults {
             for case in &ev.cases {
                 if criterion.decide(&case.config)?.verdict != case.verdict {
@@ -472,7 +491,20 @@ impl Provenance {
     /// a patch is there exactly with theorem 4. With
     /// [`Provenance::faults`], the cases must be those
     /// [`FaultEvidence::configs`] builds from `net`.
+    /// A [`Theorem::Carried`] decision matches when its configuration is
+    /// [`carried_config`] of `net` (no joint neighbour, patch or fault
+    /// cases); the previous epoch's intervals it stores are checked
+    /// against that epoch's network ([`Provenance::matches_previous`]).
     pub fn matches_network(&self, net: &Network, bb: &BiBoundary, i: NodeId) -> bool {
+        if self.theorem == Theorem::Carried || self.carried.is_some() {
+            return self.theorem == Theorem::Carried
+                && self.carried.is_some()
+                && self.joint.is_none()
+                && self.chain.is_empty()
+                && self.patch.is_none()
+                && self.faults.is_none()
+                && carried_config(net, self.reference, i) == Some(self.config);
+        }
         let joint_matches = self.chain.iter().chain(&self.joint).all(|j| {
             JointUse::from_network(net, bb, self.reference, i, j.node) == Some(j.neighbor)
         });
@@ -493,6 +525,17 @@ impl Provenance {
             && faults_match
             && (self.theorem == Theorem::Four) == self.patch.is_some()
             && Self::config_from_network(net, bb, self.reference, i) == Some(self.config)
+    }
+}
+
+impl Provenance {
+    /// For a [`Theorem::Carried`] decision of node `i`: whether the
+    /// previous epoch's intervals it stores are those of `before`, the
+    /// network that epoch was localized on. False for other decisions.
+    pub fn matches_previous(&self, before: &Network, i: NodeId) -> bool {
+        self.carried.is_some_and(|c| {
+            crate::tracker::network_intervals(before, self.reference, i) == Some(c.previous)
+        })
     }
 }
 

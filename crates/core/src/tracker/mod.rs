@@ -5,9 +5,13 @@
 //! displacement bound since the previous epoch, fuses them into the pair
 //! intervals, builds the epoch's network from the fused intervals (every
 //! pair ever measured an interval edge, docs/geometry.md §12) and localizes
-//! it with the tracker's [`Localizer`]: every side is decided again, on
-//! the fused network, so every decision and its provenance re-checks
-//! against [`Tracker::network`]. The estimates are then moved by the rigid
+//! it with the tracker's [`Localizer`]. A side decided in the previous
+//! epoch carries where neither the node nor its reference's q can have
+//! crossed the reference line against the motion bounds
+//! ([`carried_decisions`], docs/geometry.md §12 "Carried sides"); every
+//! other side is decided again, on the fused network, so every decision
+//! and its provenance re-checks against [`Tracker::network`] (a carried
+//! one against the previous epoch's network too). The estimates are then moved by the rigid
 //! motion (reflection allowed: it keeps every certified side, which is
 //! relative to its reference) that brings the nodes localized in both
 //! epochs closest to their previous estimates, so the frame stays
@@ -43,14 +47,20 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+mod carry;
 mod fusion;
 
+pub(crate) use carry::network_intervals;
+pub use carry::{
+    CarriedSide, Interval, carried_config, carried_decisions, height_lower, side_margin,
+};
 pub use fusion::{Fusion, Motion, TrackError};
 
 use crate::criterion::{Criterion, Exact};
 use crate::localizer::{Estimator, Localization, Localizer, Plain};
 use crate::network::{AbsentReading, EdgeSpec, ErrorBound, Network, NetworkError, NodeId};
 use crate::point::Point;
+use crate::provenance::Provenance;
 use crate::rigid::RigidMotion;
 use crate::triangle::{InitialTriangle, MethodError};
 
@@ -76,6 +86,10 @@ pub struct Tracker<C = Exact, E = Plain> {
     fusion: Fusion,
     network: Option<Network>,
     previous: Vec<Option<Point>>,
+    /// The decisions of the last epoch, on [`Tracker::network`].
+    decisions: Vec<Option<Provenance>>,
+    /// Whether sides carry from epoch to epoch ([`Tracker::with_carry`]).
+    carry: bool,
 }
 
 impl<C: Criterion, E: Estimator> Tracker<C, E> {
@@ -96,6 +110,8 @@ impl<C: Criterion, E: Estimator> Tracker<C, E> {
             fusion: Fusion::new(nodes),
             network: None,
             previous: vec![None; nodes],
+            decisions: Vec::new(),
+            carry: true,
         })
     }
 
@@ -122,6 +138,16 @@ impl<C: Criterion, E: Estimator> Tracker<C, E> {
     /// [`Localizer::localize`]).
     pub fn with_initial(mut self, initial: InitialTriangle) -> Self {
         self.initial = Some(initial);
+        self
+    }
+
+    /// Whether a side decided in one epoch carries to the next without
+    /// being decided again where neither the node nor its reference's q
+    /// can have crossed the reference line ([`carried_decisions`],
+    /// docs/geometry.md §12; default: on). Off, every side is decided
+    /// again.
+    pub fn with_carry(mut self, carry: bool) -> Self {
+        self.carry = carry;
         self
     }
 
@@ -224,12 +250,19 @@ impl<C: Criterion, E: Estimator> Tracker<C, E> {
             .fusion
             .network(measured, self.eps)
             .map_err(|source| TrackError::Network { epoch, source })?;
-        let result = match self.initial {
-            Some(initial) => self.localizer.localize_from(&net, initial),
-            None => self.localizer.localize(&net),
+        let carried = match &self.network {
+            Some(before) if self.carry => carried_decisions(before, &self.decisions, &net, motion),
+            _ => Vec::new(),
         };
+        let result = self
+            .localizer
+            .localize_carried(&net, self.initial, &carried);
         self.network = Some(net);
+        self.decisions.clear();
         let mut out = result.map_err(|source| EpochError { epoch, source })?;
+        self.decisions = (0..out.status.len())
+            .map(|i| out.provenance(i).cloned())
+            .collect();
         self.keep_frame(&mut out.estimates);
         self.previous.clone_from(&out.estimates);
         Ok(out)
