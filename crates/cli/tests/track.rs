@@ -76,6 +76,19 @@ fn one_line_per_epoch_in_one_frame() {
         assert_eq!(line["nodes"].as_array().unwrap().len(), 12);
         assert_eq!(line["metrics"]["localized"].as_u64(), Some(12));
     }
+    // Sides carry from the second epoch on ("carried": true, theorem 5);
+    // the first has nothing to carry, and "carried" is absent when false.
+    let carried = |l: &serde_json::Value| {
+        let nodes = l["nodes"].as_array().unwrap();
+        for n in nodes {
+            let flag = n.get("carried");
+            assert!(flag.is_none() || flag == Some(&serde_json::Value::Bool(true)));
+            assert_eq!(flag.is_some(), n["provenance"]["theorem"] == 5);
+        }
+        nodes.iter().filter(|n| n.get("carried").is_some()).count()
+    };
+    assert_eq!(carried(&lines[0]), 0);
+    assert!(carried(&lines[1]) > 0 && carried(&lines[2]) > 0);
     // The lost links are carried: the epoch's network still has them.
     let edges = |l: &serde_json::Value| l["params"]["edges"].as_u64().unwrap();
     assert_eq!(edges(&lines[1]), edges(&lines[0]));
@@ -174,6 +187,8 @@ fn simulate_epochs_compares_track_with_a_fresh_localize() {
         assert_eq!(line["epoch"].as_u64(), Some(k as u64));
         assert!(line["track"]["localized"].as_u64().unwrap() >= 3);
         assert!(line["snapshot"]["seconds"].as_f64().unwrap() >= 0.0);
+        assert_eq!(line["snapshot"]["carried"].as_u64(), Some(0));
+        assert_eq!(line["track"]["carried"].as_u64().unwrap() > 0, k > 0);
     }
     let bad = run(
         afala().args([
