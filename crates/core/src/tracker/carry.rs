@@ -21,6 +21,9 @@
 //! assert!(side_margin(tri, tri, [12.0; 3]).is_none());
 //! ```
 
+// Negated float comparisons are deliberate: they reject NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use serde::{Deserialize, Serialize};
 
 use crate::LocalConfig;
@@ -105,7 +108,7 @@ fn heron(a: Interval, b: Interval, c: Interval) -> f64 {
 /// o + t (p − o)): t = 1/2 + (d_ox² − d_px²) / (2 d_op²), its ends rounded
 /// outward. `None` when d_op may be 0 or an interval is not valid.
 fn foot_range([a, b, c]: [Interval; 3]) -> Option<Interval> {
-    if !(valid(a) && valid(b) && valid(c)) || !(a[0] > 0.0) {
+    if !(valid(a) && valid(b) && valid(c) && a[0] > 0.0) {
         return None;
     }
     let n_lo = dn(dn(b[0] * b[0]) - up(c[1] * c[1]));
