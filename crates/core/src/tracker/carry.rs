@@ -52,7 +52,7 @@ fn valid([lo, hi]: Interval) -> bool {
 /// A certified lower bound of x's distance from line o–p, from the
 /// intervals of d_op, d_ox and d_px; 0 when x may be on the line or the
 /// intervals are not valid. Where the foot parameter t
-/// ([`foot_range`]) is certified to stay on one side of 0 and of 1, the
+/// (t = 1/2 + (d_ox² − d_px²) / (2 d_op²)) is certified to stay on one side of 0 and of 1, the
 /// distance is monotone in each side length over the box of intervals and
 /// its minimum is Heron's formula at one corner; otherwise Heron's formula
 /// with every factor at its lower end. Rounded down (docs/geometry.md §12,
