@@ -552,7 +552,11 @@ mod tests {
             Theorem::Three
         );
         assert_eq!(serde_json::from_str::<Theorem>("4").unwrap(), Theorem::Four);
-        assert!(serde_json::from_str::<Theorem>("5").is_err());
+        assert_eq!(
+            serde_json::from_str::<Theorem>("5").unwrap(),
+            Theorem::Carried
+        );
+        assert!(serde_json::from_str::<Theorem>("6").is_err());
         let cfg = LocalConfig::new(
             0.1,
             10.0,

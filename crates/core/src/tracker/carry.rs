@@ -188,7 +188,8 @@ impl CarriedSide {
     /// // o = (0, 0), p = (20, 0), q = (10, 10), i = (8, −9).
     /// let five = [b(20.0), b(200f64.sqrt()), b(200f64.sqrt()), b(145f64.sqrt()), b(12f64.hypot(9.0))];
     /// assert!(CarriedSide::new(five, five, [0.2; 4]).is_some());
-    /// assert!(CarriedSide::new(five, five, [5.0; 4]).is_none());
+    /// // A base that may turn freely carries nothing.
+    /// assert!(CarriedSide::new(five, five, [12.0; 4]).is_none());
     /// ```
     pub fn new(previous: [Interval; 5], now: [Interval; 5], motions: [f64; 4]) -> Option<Self> {
         let [m_o, m_p, m_q, m_i] = motions;
