@@ -120,7 +120,8 @@ pub struct Args {
     pub altitude_eps: Option<f64>,
     /// Simulate a moving swarm over N epochs after the first (random
     /// waypoints at `--speed` per epoch): JSON Lines, one per epoch, of
-    /// `afala track` against a fresh localize of the epoch.
+    /// `afala track` against a fresh localize and SELA on the epoch;
+    /// `--plot` draws coverage, RMS and time per epoch.
     #[arg(long, value_name = "N")]
     pub epochs: Option<usize>,
     /// With `--epochs`: the largest displacement per epoch.
@@ -204,10 +205,24 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
 /// `afala simulate --epochs N`: the moving swarm of
 /// [`afala_sim::trajectory`], one JSON line per epoch.
 fn run_epochs(args: &Args, epochs: usize) -> Result<ExitCode, String> {
-    // The moving swarm draws its own per-epoch link loss; outliers and the
-    // absent-pair reading are the snapshot simulator's fault model only.
-    if args.faults.outliers != 0.0 {
-        return Err("--epochs takes --link-loss (per epoch) and --absent, not --outliers".into());
+    // The moving swarm draws its own per-epoch link loss and ranges with
+    // the constant error law; a snapshot-only flag would be silently
+    // ignored, so it is an error instead.
+    let ignored = [
+        ("--outliers", args.faults.outliers != 0.0),
+        ("--dmax", args.dmax != 0.0),
+        ("--method", args.method != MethodKind::Afala),
+        ("--radius-min", args.radius_min.is_some()),
+        ("--error-model", args.error_model != LosLaw::Constant),
+        ("--nlos-fraction", args.nlos_fraction != 0.0),
+        ("--nlos-bias", args.nlos_bias != 0.0),
+        ("--altitude-spread", args.altitude_spread.is_some()),
+    ];
+    if let Some((flag, _)) = ignored.iter().find(|(_, given)| *given) {
+        return Err(format!(
+            "--epochs takes --speed, --link-loss (per epoch), --absent and the afala \
+             settings, not {flag}"
+        ));
     }
     let cfg = afala_sim::trajectory::TrackingConfig {
         nodes: args.nodes,
@@ -226,11 +241,20 @@ fn run_epochs(args: &Args, epochs: usize) -> Result<ExitCode, String> {
     for m in &metrics {
         text += &(serde_json::to_string(m).map_err(|e| e.to_string())? + "\n");
     }
-    match args.json.as_deref() {
-        None | Some("-") => std::io::stdout()
+    match (args.json.as_deref(), &args.plot) {
+        (None, Some(_)) => {}
+        (None | Some("-"), _) => std::io::stdout()
             .write_all(text.as_bytes())
             .map_err(|e| format!("stdout: {e}"))?,
-        Some(path) => std::fs::write(path, &text).map_err(|e| format!("{path}: {e}"))?,
+        (Some(path), _) => std::fs::write(path, &text).map_err(|e| format!("{path}: {e}"))?,
+    }
+    if let Some(path) = &args.plot {
+        let title = format!(
+            "n = {}, r = {}, speed {}, link loss {}, seed {}",
+            cfg.nodes, cfg.radius, cfg.speed, cfg.link_loss, args.seed
+        );
+        afala_sim::trajectory_chart::tracking_figure(path, &title, &metrics)
+            .map_err(|e| e.to_string())?;
     }
     let flips: usize = metrics
         .iter()

@@ -114,8 +114,13 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         if line.trim().is_empty() {
             continue;
         }
-        let epoch: EpochLine = serde_json::from_str(&line)
-            .map_err(|e| at(format!("not an epoch JSON (a cut line?): {e}")))?;
+        let epoch: EpochLine = serde_json::from_str(&line).map_err(|e| {
+            at(if e.is_eof() {
+                format!("a cut line, not a complete epoch JSON: {e}")
+            } else {
+                format!("not an epoch line: {e}")
+            })
+        })?;
         let t = match tracker.as_mut() {
             Some(t) => {
                 if epoch.nodes.is_some()

@@ -42,6 +42,8 @@ pub mod seed;
 pub mod simulate;
 pub mod sweep;
 pub mod trajectory;
+#[cfg(feature = "plot")]
+pub mod trajectory_chart;
 
 use thiserror::Error;
 

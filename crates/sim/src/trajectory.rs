@@ -27,8 +27,10 @@
 
 use std::time::Instant;
 
+use afala_core::Outcome;
 use afala_core::Point;
-use afala_core::localizer::{Localization, LocalizerOptions};
+use afala_core::localizer::LocalizerOptions;
+use afala_core::methods::{InitialTriangle, MethodKind, TriangleChoice};
 use afala_core::network::{AbsentReading, Edge, Network};
 use afala_core::settings::AfalaSettings;
 use afala_core::tracker::Motion;
@@ -37,10 +39,12 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use crate::SimError;
-use crate::accuracy::accuracy;
+use crate::accuracy::{BoundMemo, Noise, accuracy_memo};
 use crate::flip::flips;
+use crate::instance::DEFAULT_CRLB_MAX_NODES;
 use crate::measurement::{MeasurementModel, uniform};
 use crate::seed::mix;
+use afala_estimate::crlb::ErrorVariance;
 
 /// A random-waypoint trajectory: `epochs + 1` snapshots of `nodes`
 /// positions in `[0, side]²`, each node moving at most `speed` per epoch
@@ -132,11 +136,16 @@ pub struct EpochSide {
     pub flips: usize,
     /// RMS error after the rigid fit of all localized nodes.
     pub rms_fit: Option<f64>,
+    /// The Cramér–Rao bound of the epoch's measured graph (σ² of the
+    /// clipped Gaussian) over the localized nodes it determines rigidly
+    /// ([`crate::accuracy`]); `None` below three such nodes.
+    pub crlb: Option<f64>,
     /// Wall time of the epoch's localization, seconds.
     pub seconds: f64,
 }
 
-/// One epoch of a tracking run: the tracker and a fresh localization.
+/// One epoch of a tracking run: the tracker, a fresh localization and
+/// SELA run on the epoch alone.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct EpochMetrics {
     /// The epoch, from 0.
@@ -147,33 +156,88 @@ pub struct EpochMetrics {
     pub track: EpochSide,
     /// `afala localize` of this epoch alone.
     pub snapshot: EpochSide,
+    /// SELA on this epoch alone, from the special initial triangle (`None`
+    /// when it finds none).
+    pub sela: Option<EpochSide>,
 }
 
 impl TrackingConfig {
-    /// Runs the simulation with `seed`: every epoch tracked and localized
-    /// afresh.
+    /// Checks every parameter before anything is drawn, and returns the
+    /// measurement model: at least three nodes (the initial triangle), a
+    /// finite side and radius > 0, δ and ε finite and ≥ 0, at least one
+    /// epoch after the first, a speed the tracker accepts as a motion
+    /// bound ([`Motion::validate`]) and a link loss in [0, 1).
+    ///
+    /// ```
+    /// use afala_sim::trajectory::TrackingConfig;
+    /// assert!(TrackingConfig::default().validate().is_ok());
+    /// let bad = TrackingConfig { side: f64::NAN, ..TrackingConfig::default() };
+    /// assert!(bad.validate().unwrap_err().to_string().contains("side"));
+    /// ```
     ///
     /// # Errors
-    /// [`SimError::BadParameter`] for parameters out of range; a network,
-    /// method or tracking error (none for valid parameters but a
-    /// [`SimError::Method`] when an epoch has no initial triangle).
-    pub fn run(&self, seed: u64) -> Result<Vec<EpochMetrics>, SimError> {
-        let bad = |name, value: f64| crate::bad(name, value, "out of range");
-        if !(0.0..1.0).contains(&self.link_loss) {
-            return Err(bad("link_loss", self.link_loss));
+    /// [`SimError::BadParameter`] naming the first bad parameter.
+    pub fn validate(&self) -> Result<MeasurementModel, SimError> {
+        let positive = |name, value: f64| {
+            if value.is_finite() && value > 0.0 {
+                Ok(())
+            } else {
+                Err(crate::bad(name, value, "must be a finite number > 0"))
+            }
+        };
+        if self.nodes < 3 {
+            return Err(crate::bad(
+                "nodes",
+                self.nodes,
+                "need at least three nodes (the initial triangle)",
+            ));
         }
-        if !(self.speed.is_finite() && self.speed >= 0.0) {
-            return Err(bad("speed", self.speed));
-        }
-        if !(self.radius.is_finite() && self.radius > 0.0) {
-            return Err(bad("radius", self.radius));
-        }
+        positive("side", self.side)?;
+        positive("radius", self.radius)?;
         let model = MeasurementModel::with_clip(self.delta, self.eps)?;
+        if self.epochs == 0 {
+            return Err(crate::bad(
+                "epochs",
+                self.epochs,
+                "need at least one epoch after the first",
+            ));
+        }
+        if Motion::Global(self.speed).validate(self.nodes).is_err() {
+            return Err(crate::bad(
+                "speed",
+                self.speed,
+                "must be a finite number >= 0 (at most 1e150)",
+            ));
+        }
+        if !(0.0..1.0).contains(&self.link_loss) {
+            return Err(crate::bad("link_loss", self.link_loss, "must be in [0, 1)"));
+        }
+        Ok(model)
+    }
+
+    /// Runs the simulation with `seed`: every epoch tracked, localized
+    /// afresh and localized by SELA.
+    ///
+    /// # Errors
+    /// [`SimError::BadParameter`] for parameters out of range
+    /// ([`TrackingConfig::validate`]); a network, method or tracking error
+    /// (none for valid parameters but a [`SimError::Method`] when an epoch
+    /// has no initial triangle).
+    pub fn run(&self, seed: u64) -> Result<Vec<EpochMetrics>, SimError> {
+        let model = self.validate()?;
         let path = random_waypoint(self.nodes, self.side, self.speed, self.epochs, seed);
         let mut rng = ChaCha8Rng::seed_from_u64(mix(seed ^ 0x6d65_6173));
         let options: LocalizerOptions = self.afala.into();
         let mut tracker = afala_estimate::tracker(self.nodes, self.eps, options)?;
         let fresh = afala_estimate::localizer(options);
+        let sela = afala_estimate::build(MethodKind::Sela, self.radius, options);
+        let sela_start = InitialTriangle::Choose {
+            choice: TriangleChoice::Special,
+            seed,
+            range: Some(self.radius),
+        };
+        let noise =
+            Noise::Common(ErrorVariance::new(self.delta, self.eps, 0.0).map_or(0.0, |v| v.total()));
         let mut out = Vec::with_capacity(path.len());
         for (epoch, truth) in path.iter().enumerate() {
             let mut edges = Vec::new();
@@ -202,26 +266,58 @@ impl TrackingConfig {
             let start = Instant::now();
             let single = fresh.localize(&net)?;
             let snapshot_seconds = start.elapsed().as_secs_f64();
-            let fused = tracker.network().unwrap_or(&net);
+            let start = Instant::now();
+            let by_sela = sela.localize(&net, sela_start);
+            let sela_seconds = start.elapsed().as_secs_f64();
+            // Every method's bound on the same measured graph (the carried
+            // intervals are no Gaussian readings); one memo per epoch.
+            let judge = Judge {
+                truth,
+                net: &net,
+                noise: &noise,
+                memo: BoundMemo::default(),
+            };
             out.push(EpochMetrics {
                 epoch,
                 links: edges.len(),
-                track: side(truth, fused, &tracked, track_seconds),
-                snapshot: side(truth, &net, &single, snapshot_seconds),
+                track: judge.side(&tracked.to_outcome(), track_seconds),
+                snapshot: judge.side(&single.to_outcome(), snapshot_seconds),
+                sela: by_sela.ok().map(|o| judge.side(&o, sela_seconds)),
             });
         }
         Ok(out)
     }
 }
 
-/// The metrics of one localization against the truth.
-fn side(truth: &[Point], net: &Network, loc: &Localization, seconds: f64) -> EpochSide {
-    let outcome = loc.to_outcome();
-    EpochSide {
-        localized: loc.localized(),
-        fraction: loc.fraction(),
-        flips: flips(truth, &outcome).len(),
-        rms_fit: accuracy(truth, net, &outcome, 0.0, f64::INFINITY, 0).rms_fit,
-        seconds,
+/// One epoch's truth and measured graph, against which each method's
+/// outcome is measured.
+struct Judge<'a> {
+    truth: &'a [Point],
+    net: &'a Network,
+    noise: &'a Noise,
+    memo: BoundMemo,
+}
+
+impl Judge<'_> {
+    /// The metrics of one outcome against the truth.
+    fn side(&self, outcome: &Outcome, seconds: f64) -> EpochSide {
+        let acc = accuracy_memo(
+            self.truth,
+            self.net,
+            outcome,
+            self.noise,
+            f64::INFINITY,
+            DEFAULT_CRLB_MAX_NODES,
+            &self.memo,
+        );
+        let localized = outcome.estimates.iter().flatten().count();
+        EpochSide {
+            localized,
+            fraction: localized as f64 / self.truth.len().max(1) as f64,
+            flips: flips(self.truth, outcome).len(),
+            rms_fit: acc.rms_fit,
+            crlb: acc.crlb,
+            seconds,
+        }
     }
 }

@@ -99,6 +99,18 @@ impl Figure for LineChart {
     where
         DB::ErrorType: 'static,
     {
+        self.draw_on(&root)?;
+        root.present()?;
+        Ok(())
+    }
+}
+
+impl LineChart {
+    /// Draws the chart on `root` (the whole figure, or one row of a stack).
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DynResult
+    where
+        DB::ErrorType: 'static,
+    {
         root.fill(&WHITE)?;
         let root = root.titled(&self.title, (FAMILY, 22))?;
         let (w, _) = root.dim_in_pixel();
@@ -120,6 +132,57 @@ impl Figure for LineChart {
             }
         }
         legend::rows(&legend_area, &legend(self), (10, 60), 1, 24, 15)?;
+        Ok(())
+    }
+}
+
+/// Line charts stacked top to bottom in one file, each with its own axes
+/// and legend (e.g. quantities of different units over the same x).
+///
+/// ```
+/// use afala_sim::plot::{LineChart, Panel, Series, chart_stack};
+/// let row = |y_label: &str, y: f64| LineChart {
+///     title: y_label.into(),
+///     x_label: "epoch".into(),
+///     y_label: y_label.into(),
+///     log_y: false,
+///     y_range: None,
+///     panels: vec![Panel {
+///         title: String::new(),
+///         series: vec![Series { label: "track".into(), points: vec![(0.0, y), (1.0, y)], color: 0, dashed: false }],
+///     }],
+/// };
+/// let path = std::env::temp_dir().join(format!("afala-doc-stack-{}.svg", std::process::id()));
+/// chart_stack(&path, &[row("localized (%)", 97.0), row("s per epoch", 0.2)])?;
+/// assert!(std::fs::read_to_string(&path)?.contains("s per epoch"));
+/// # std::fs::remove_file(&path).ok();
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+///
+/// # Errors
+/// [`SimError::Plot`] for an unknown extension or a backend failure.
+pub fn chart_stack(path: &Path, charts: &[LineChart]) -> Result<(), SimError> {
+    let panels = charts.iter().map(|c| c.panels.len()).max().unwrap_or(1);
+    let w = (520 * panels.max(1) as u32).max(860) + LEGEND_WIDTH;
+    render(path, (w, 400 * charts.len().max(1) as u32), &Stack(charts))
+}
+
+/// The rows of [`chart_stack`].
+struct Stack<'a>(&'a [LineChart]);
+
+impl Figure for Stack<'_> {
+    fn draw<DB: DrawingBackend>(&self, root: DrawingArea<DB, Shift>) -> DynResult
+    where
+        DB::ErrorType: 'static,
+    {
+        root.fill(&WHITE)?;
+        for (area, chart) in root
+            .split_evenly((self.0.len().max(1), 1))
+            .iter()
+            .zip(self.0)
+        {
+            chart.draw_on(area)?;
+        }
         root.present()?;
         Ok(())
     }

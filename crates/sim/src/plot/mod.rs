@@ -1,7 +1,7 @@
 //! Figures with plotters: the network picture of the paper's Fig. 4
 //! ([`network_figure`]), its estimates-only form for measured networks
 //! ([`estimate_figure`], `afala localize --plot`) and the line charts of
-//! Figs. 5–8 ([`line_chart`]).
+//! Figs. 5–8 ([`line_chart`]), also stacked in one file ([`chart_stack`]).
 //!
 //! The backend follows the file extension: `.svg` (vector, text kept as
 //! text in the `sans-serif` family) or `.png` (bitmap). Text is laid out and
@@ -44,7 +44,7 @@ mod legend;
 mod network;
 mod palette;
 
-pub use chart::{LineChart, Panel, Series, line_chart};
+pub use chart::{LineChart, Panel, Series, chart_stack, line_chart};
 pub use estimates::{EstimatePicture, estimate_figure};
 pub use network::{NetworkPicture, network_figure};
 pub use palette::method_color;
