@@ -19,6 +19,8 @@
 //!   (`Grid`) decides a side that a witness refutes.
 //! * [`fault_harness`]: the fuzz harness of faulty inputs under a fault
 //!   budget.
+//! * [`trajectory_harness`]: moving swarms tracked epoch by epoch, every
+//!   epoch judged (the trajectory suite and the epoch-stream fuzz target).
 //! * [`cases`]: case counts, raised with `AFALA_VERIFY_CASES`.
 //!
 //! The tests are in `crates/verify/tests/`; see `docs/verification.md`.
@@ -36,4 +38,5 @@ pub mod joint_harness;
 pub mod judge;
 pub mod netgen;
 pub mod patch_harness;
+pub mod trajectory_harness;
 pub mod witness;

@@ -92,3 +92,29 @@ fn faulty_network_corpus() {
         afala_verify::fault_harness::faulty_network,
     );
 }
+
+#[test]
+fn epoch_stream_corpus() {
+    run("epoch_stream", |data| {
+        afala_verify::trajectory_harness::epoch_stream(data);
+    });
+}
+
+/// The seeds of both modes reach the localizer: their streams decide sides
+/// beyond the initial triangle, so the fuzzer starts from streams that are
+/// tracked and judged, not only rejected.
+#[test]
+fn epoch_stream_seeds_reach_the_localizer() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/corpus/epoch_stream");
+    for seed in [
+        "seed-bounded-global",
+        "seed-bounded-per-node",
+        "seed-bounded-unknown",
+        "seed-bounded-per-node-unknown",
+        "seed-arbitrary",
+    ] {
+        let data = std::fs::read(root.join(seed)).unwrap();
+        let decided = afala_verify::trajectory_harness::epoch_stream(&data);
+        assert!(decided > 0, "{seed}: no side decided");
+    }
+}

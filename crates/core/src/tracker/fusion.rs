@@ -506,7 +506,9 @@ mod tests {
                 proptest::collection::vec((0.0..0.999f64, 0.0..std::f64::consts::TAU), n),
                 epochs,
             ),
-            proptest::collection::vec(0.0..2.0f64, n),
+            // A quarter of the nodes hover (bound 0: their pairs' intervals
+            // only shrink).
+            proptest::collection::vec(prop_oneof![1 => Just(0.0), 3 => 0.0..2.0f64], n),
         )
             .prop_map(move |(start, steps, motion)| {
                 let mut at: Vec<[f64; 2]> = start.into_iter().map(|(x, y)| [x, y]).collect();
@@ -530,9 +532,21 @@ mod tests {
             noise in proptest::collection::vec(-1.0..1.0f64, 6 * 6 * 13),
             keep in proptest::collection::vec(0.0..1.0f64, 6 * 6 * 13),
             eps in 0.01..1.0f64,
+            pinned in any::<bool>(),
+            global in any::<bool>(),
+            max_width in prop_oneof![Just(f64::INFINITY), 0.5..5.0f64],
         ) {
             let n = 6;
-            let mut fusion = Fusion::new(n);
+            // Readings exactly ±ε (the tightest the bound allows) or within
+            // it; one bound for every node (the largest) or one each; wide
+            // carried intervals kept or forgotten.
+            let noise: Vec<f64> = if pinned { noise.iter().map(|x| x.signum()).collect() } else { noise };
+            let motion = if global {
+                Motion::Global(motion.iter().copied().fold(0.0, f64::max))
+            } else {
+                Motion::PerNode(motion)
+            };
+            let mut fusion = Fusion::new(n).with_max_width(max_width);
             for (k, at) in path.iter().enumerate() {
                 let mut edges = Vec::new();
                 for a in 0..n {
@@ -545,7 +559,7 @@ mod tests {
                     }
                 }
                 let net = Network::new(n, eps, &edges).unwrap();
-                fusion.update(&net, &Motion::PerNode(motion.clone())).unwrap();
+                fusion.update(&net, &motion).unwrap();
                 for a in 0..n {
                     for b in a + 1..n {
                         if let Some([lo, hi]) = fusion.interval(a, b) {
