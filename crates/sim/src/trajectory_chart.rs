@@ -27,6 +27,9 @@ fn color(kind: MethodKind) -> usize {
     MethodKind::ALL.iter().position(|&k| k == kind).unwrap_or(0)
 }
 
+/// Which method's metrics of an epoch a series shows.
+type Pick = fn(&EpochMetrics) -> Option<&EpochSide>;
+
 /// The grey after the methods' colours.
 const GREY: usize = MethodKind::ALL.len();
 
@@ -38,7 +41,7 @@ const GREY: usize = MethodKind::ALL.len();
 /// # Errors
 /// [`SimError::Plot`] as [`chart_stack`].
 pub fn tracking_figure(path: &Path, title: &str, epochs: &[EpochMetrics]) -> Result<(), SimError> {
-    let methods: [(&str, usize, fn(&EpochMetrics) -> Option<&EpochSide>); 3] = [
+    let methods: [(&str, usize, Pick); 3] = [
         ("afala track", color(MethodKind::Afala), |m| Some(&m.track)),
         ("localize per epoch", color(MethodKind::AfalaGrid), |m| {
             Some(&m.snapshot)
