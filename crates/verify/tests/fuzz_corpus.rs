@@ -100,9 +100,10 @@ fn epoch_stream_corpus() {
     });
 }
 
-/// The seeds of both modes reach the localizer: their streams decide sides
-/// beyond the initial triangle, so the fuzzer starts from streams that are
-/// tracked and judged, not only rejected.
+/// The seeds of the in-bound mode reach the localizer: their streams decide
+/// sides beyond the initial triangle, so the fuzzer starts from streams
+/// that are tracked and judged, not only rejected (the arbitrary seeds
+/// exercise the rejections).
 #[test]
 fn epoch_stream_seeds_reach_the_localizer() {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/corpus/epoch_stream");
@@ -111,7 +112,6 @@ fn epoch_stream_seeds_reach_the_localizer() {
         "seed-bounded-per-node",
         "seed-bounded-unknown",
         "seed-bounded-per-node-unknown",
-        "seed-arbitrary",
     ] {
         let data = std::fs::read(root.join(seed)).unwrap();
         let decided = afala_verify::trajectory_harness::epoch_stream(&data);

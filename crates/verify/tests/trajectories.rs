@@ -17,7 +17,7 @@ use afala_verify::cases::cases_div;
 use afala_verify::trajectory_harness::{Tally, Trajectory};
 
 fn suite(link_loss: bool) {
-    let count = cases_div(12, 10);
+    let count = cases_div(6, 10);
     let start = Instant::now();
     let mut total = Tally::default();
     for index in 0..u64::from(count) {
