@@ -13,7 +13,7 @@
 
 use afala_core::localizer::LocalizerOptions;
 use afala_core::network::{AbsentReading, Edge, EdgeBound, EdgeSpec};
-use afala_core::point::Point;
+use afala_core::point::{Point, dist};
 use afala_core::tracker::{Motion, TrackError, TrackUpdateError};
 use afala_sim::trajectory::random_waypoint;
 use rand::{RngExt, SeedableRng};
@@ -239,10 +239,6 @@ impl Trajectory {
         }
         Ok(tally)
     }
-}
-
-fn dist(p: Point, q: Point) -> f64 {
-    (p[0] - q[0]).hypot(p[1] - q[1])
 }
 
 /// A value of [`Floats`] folded into [0, 1) (0 for NaN and infinities).
