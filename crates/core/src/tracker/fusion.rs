@@ -540,7 +540,9 @@ mod tests {
             // Readings exactly ±ε (the tightest the bound allows) or within
             // it; one bound for every node (the largest) or one each; wide
             // carried intervals kept or forgotten.
-            let noise: Vec<f64> = if pinned { noise.iter().map(|x| x.signum()).collect() } else { noise };
+            // Pinned a hair inside ±ε: d + ε computed in f64 may land an ulp past
+            // the bound, which would be a reading outside it.
+            let noise: Vec<f64> = if pinned { noise.iter().map(|x| x.signum() * (1.0 - 1e-9)).collect() } else { noise };
             let motion = if global {
                 Motion::Global(motion.iter().copied().fold(0.0, f64::max))
             } else {
