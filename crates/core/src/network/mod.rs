@@ -8,6 +8,7 @@ mod ranges;
 mod spec;
 #[cfg(test)]
 mod tests;
+mod weight;
 
 pub use absent::AbsentReading;
 pub use error::NetworkError;
@@ -71,6 +72,9 @@ pub struct Network {
     absent: AbsentReading,
     /// The pairs known to be out of range, `a < b`, sorted.
     out_of_range: Vec<[NodeId; 2]>,
+    /// Per entry of `flat`, the estimation's weight of the edge; `None`
+    /// when every edge has weight 1 (`weight.rs`).
+    weights: Option<Vec<f64>>,
 }
 
 impl Network {
@@ -181,7 +185,7 @@ impl Network {
         if own.iter().all(Option::is_none) {
             own.clear();
         }
-        Self::build(nodes, bound, &plain, &own)
+        Self::build(nodes, bound, &plain, &own)?.with_edge_weights(edges)
     }
 
     /// The shared constructor: `own` is empty or holds one entry per edge.
@@ -334,6 +338,7 @@ impl Network {
             altitudes: None,
             absent: AbsentReading::OutOfRange,
             out_of_range: Vec::new(),
+            weights: None,
         })
     }
 
@@ -471,9 +476,13 @@ impl Network {
             bound: self.bound,
             edges: self
                 .edges()
-                .map(|e| match self.own_bound(e.a, e.b) {
-                    Some((b, _)) => EdgeSpec::with_bound(e, b),
-                    None => EdgeSpec::from(e),
+                .map(|e| {
+                    let mut spec = match self.own_bound(e.a, e.b) {
+                        Some((b, _)) => EdgeSpec::with_bound(e, b),
+                        None => EdgeSpec::from(e),
+                    };
+                    spec.weight = self.has_weights().then(|| self.weight(e.a, e.b));
+                    spec
                 })
                 .collect(),
             ranges: self.ranges.clone(),

@@ -140,6 +140,11 @@ pub struct EdgeSpec {
     /// Own interval.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub interval: Option<[f64; 2]>,
+    /// The estimation's weight of the reading (default 1; 0: the interval
+    /// serves the decisions only, the reading is no target of the
+    /// estimation). Decisions never read it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub weight: Option<f64>,
 }
 
 /// The forms of an edge bound given together, or half of one.
@@ -194,6 +199,7 @@ impl From<Edge> for EdgeSpec {
             below: None,
             above: None,
             interval: None,
+            weight: None,
         }
     }
 }

@@ -337,7 +337,10 @@ impl Fusion {
     /// which keeps every node's range bound L, and with it Theorem 1's
     /// D_qi, that of the measured links alone (docs/geometry.md §12).
     /// The edge's distance, an estimate only, is the last reading clamped
-    /// into the interval (a pair measured now) or the interval's midpoint.
+    /// into the interval (a pair measured now) or the interval's midpoint;
+    /// a pair not measured now has weight 0
+    /// ([`Network::neighbor_weights`]): its interval serves the decisions,
+    /// its midpoint is no target of the estimation.
     ///
     /// # Errors
     /// [`NetworkError`] as [`Network::from_edges`] (none for intervals
@@ -354,7 +357,12 @@ impl Fusion {
                 } else {
                     (f.lo.min(floor(a)).min(floor(b)), 0.5 * (f.lo + f.hi))
                 };
-                EdgeSpec::with_bound(Edge { a, b, distance }, EdgeBound::Interval([lo, f.hi]))
+                let mut e =
+                    EdgeSpec::with_bound(Edge { a, b, distance }, EdgeBound::Interval([lo, f.hi]));
+                // A carried interval is a fact for the decisions; its
+                // midpoint is no reading for the estimation to fit.
+                e.weight = (!now).then_some(0.0);
+                e
             })
             .collect();
         let net = Network::from_edges(self.nodes, ErrorBound::Eps { eps }, &edges)?;

@@ -1,6 +1,7 @@
 //! The global, side-keeping solve: all rigidly determined placed nodes are
 //! refined jointly by nonlinear least squares over every measured distance
-//! among them, `min Σ_links (|ẑ_a − ẑ_b| − d̂_ab)²`, by Levenberg–Marquardt
+//! among them, `min Σ_links c_ab (|ẑ_a − ẑ_b| − d̂_ab)²` (c_ab the edge's
+//! weight, [`Network::neighbor_weights`], 1 by default), by Levenberg–Marquardt
 //! on the sparse normal equations (`faer` sparse Cholesky,
 //! [`crate::solve::sparse`]; the pattern is analysed once).
 //!
@@ -171,6 +172,24 @@ fn solve(
                 .map(move |&(b, d)| (index[a], index[b], d))
         })
         .collect();
+    // Each reading's weight as a target (`Network::neighbor_weights`; an
+    // edge of weight 0 is held by the bounded solve's interval term only).
+    let weights: Vec<f64> = if net.has_weights() {
+        ids.iter()
+            .flat_map(|&a| {
+                let index = &index;
+                let row = net.neighbor_weights(a).unwrap_or(&[]);
+                net.neighbors(a)
+                    .iter()
+                    .zip(row)
+                    .filter(move |&(&(b, _), _)| a < b && b < n && index[b] != usize::MAX)
+                    .map(|(_, &w)| w)
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let weight = |k: usize| weights.get(k).copied().unwrap_or(1.0);
     // Only the bounded solve reads the intervals (a link without one is
     // not held).
     let bands: Vec<(f64, f64)> = if w > 0.0 {
@@ -224,7 +243,7 @@ fn solve(
                 let len = (dx * dx + dy * dy).sqrt();
                 let r = len - d;
                 let e = if w > 0.0 { excess(k, len) } else { 0.0 };
-                r * r + w * e * e
+                weight(k) * r * r + w * e * e
             })
             .sum()
     };
@@ -259,9 +278,10 @@ fn solve(
             }
             let u = [dx / len, dy / len];
             let e = if w > 0.0 { excess(k, len) } else { 0.0 };
-            let r = len - d + w * e;
-            let weight = if e != 0.0 { (1.0 + w).sqrt() } else { 1.0 };
-            dirs[k] = [weight * u[0], weight * u[1]];
+            let target = weight(k);
+            let r = target * (len - d) + w * e;
+            let root = if e != 0.0 { (target + w).sqrt() } else { target.sqrt() };
+            dirs[k] = [root * u[0], root * u[1]];
             for c in 0..2 {
                 grad[2 * a + c] += u[c] * r;
                 grad[2 * b + c] -= u[c] * r;
