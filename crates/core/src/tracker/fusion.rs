@@ -80,7 +80,7 @@ impl Motion {
     }
 
     /// The bound of `node` (validated input: in range).
-    fn of(&self, node: NodeId) -> f64 {
+    pub(super) fn of(&self, node: NodeId) -> f64 {
         match self {
             Motion::Global(m) => *m,
             Motion::PerNode(ms) => ms[node],

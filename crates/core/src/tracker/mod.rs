@@ -44,6 +44,7 @@
 //! ```
 
 mod fusion;
+mod prior;
 
 pub use fusion::{Fusion, Motion, TrackError};
 
@@ -76,6 +77,7 @@ pub struct Tracker<C = Exact, E = Plain> {
     fusion: Fusion,
     network: Option<Network>,
     previous: Vec<Option<Point>>,
+    prior: Option<prior::Prior>,
 }
 
 impl<C: Criterion, E: Estimator> Tracker<C, E> {
@@ -96,6 +98,7 @@ impl<C: Criterion, E: Estimator> Tracker<C, E> {
             fusion: Fusion::new(nodes),
             network: None,
             previous: vec![None; nodes],
+            prior: Some(prior::Prior::default()),
         })
     }
 
@@ -129,6 +132,15 @@ impl<C: Criterion, E: Estimator> Tracker<C, E> {
     /// ([`Fusion::with_max_width`]).
     pub fn with_max_width(mut self, width: f64) -> Self {
         self.fusion = self.fusion.with_max_width(width);
+        self
+    }
+
+    /// Whether each epoch's estimates are pulled toward the previous
+    /// epoch's by a random-walk Kalman step that keeps every certified
+    /// side (default: yes; docs/tracking.md "The estimates"). Without it
+    /// each epoch's estimates are its own solve's, moved into the frame.
+    pub fn with_prior(mut self, on: bool) -> Self {
+        self.prior = on.then(prior::Prior::default);
         self
     }
 
@@ -228,9 +240,13 @@ impl<C: Criterion, E: Estimator> Tracker<C, E> {
             Some(initial) => self.localizer.localize_from(&net, initial),
             None => self.localizer.localize(&net),
         };
+        let out = result.map_err(|source| EpochError { epoch, source });
         self.network = Some(net);
-        let mut out = result.map_err(|source| EpochError { epoch, source })?;
+        let mut out = out?;
         self.keep_frame(&mut out.estimates);
+        if let (Some(prior), Some(net)) = (&mut self.prior, &self.network) {
+            prior.step(net, &mut out, &self.previous, motion, self.eps);
+        }
         self.previous.clone_from(&out.estimates);
         Ok(out)
     }

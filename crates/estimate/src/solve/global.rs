@@ -280,7 +280,11 @@ fn solve(
             let e = if w > 0.0 { excess(k, len) } else { 0.0 };
             let target = weight(k);
             let r = target * (len - d) + w * e;
-            let root = if e != 0.0 { (target + w).sqrt() } else { target.sqrt() };
+            let root = if e != 0.0 {
+                (target + w).sqrt()
+            } else {
+                target.sqrt()
+            };
             dirs[k] = [root * u[0], root * u[1]];
             for c in 0..2 {
                 grad[2 * a + c] += u[c] * r;
