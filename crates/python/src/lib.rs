@@ -22,6 +22,7 @@ mod localize;
 mod options;
 mod simulate;
 mod sweep;
+mod tracker;
 
 /// The extension module.
 #[pymodule]
@@ -35,5 +36,6 @@ fn _afala(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<simulate::Simulation>()?;
     m.add_function(wrap_pyfunction!(sweep::sweep_shard, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_merge, m)?)?;
+    m.add_class::<tracker::Tracker>()?;
     Ok(())
 }

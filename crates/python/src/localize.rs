@@ -24,6 +24,29 @@ pub struct Localization {
     status: Vec<&'static str>,
 }
 
+impl Localization {
+    /// The report of `result` on `net`, with each node's status named.
+    pub(crate) fn new(
+        settings: &ReportSettings,
+        net: &Network,
+        result: &afala_core::localizer::Localization,
+    ) -> Self {
+        let status = result
+            .status
+            .iter()
+            .map(|s| match s {
+                NodeStatus::Initial => "initial",
+                NodeStatus::Localized(_) => "localized",
+                NodeStatus::Unlocalized(_) => "unlocalized",
+            })
+            .collect();
+        Self {
+            report: LocalizeReport::new(settings, net, result),
+            status,
+        }
+    }
+}
+
 #[pymethods]
 impl Localization {
     /// n × 2 float array of estimates in the network frame (o of the
@@ -108,7 +131,7 @@ impl Localization {
 }
 
 /// The initial triangle argument: "special", "random" or (o, p, q).
-fn initial_triangle(
+pub(crate) fn initial_triangle(
     triangle: &Bound<'_, PyAny>,
     seed: u64,
     range: Option<f64>,
@@ -291,35 +314,27 @@ pub fn localize(
         let result = afala_estimate::localizer(afala.into())
             .localize_from(&net, initial)
             .map_err(|e| e.to_string())?;
-        Ok::<_, String>((LocalizeReport::new(&settings, &net, &result), result.status))
+        Ok::<_, String>(Localization::new(&settings, &net, &result))
     });
-    let (report, status) = report.map_err(value_error)?;
-    let status = status
-        .iter()
-        .map(|s| match s {
-            NodeStatus::Initial => "initial",
-            NodeStatus::Localized(_) => "localized",
-            NodeStatus::Unlocalized(_) => "unlocalized",
-        })
-        .collect();
-    Ok(Localization { report, status })
+    report.map_err(value_error)
 }
 
 /// The array form of a network, before it becomes the library's
 /// [`NetworkSpec`] (which checks everything else, by item).
-struct Arrays<'a, 'py> {
-    n: usize,
-    edges: &'a Bound<'py, PyAny>,
-    distances: &'a Bound<'py, PyAny>,
-    eps: Option<f64>,
-    e_max: Option<f64>,
-    d_max: Option<f64>,
-    bounds: Option<&'a Bound<'py, PyAny>>,
-    ranges: Option<&'a Bound<'py, PyAny>>,
+pub(crate) struct Arrays<'a, 'py> {
+    pub n: usize,
+    pub edges: &'a Bound<'py, PyAny>,
+    pub distances: &'a Bound<'py, PyAny>,
+    pub eps: Option<f64>,
+    pub e_max: Option<f64>,
+    pub d_max: Option<f64>,
+    pub bounds: Option<&'a Bound<'py, PyAny>>,
+    pub ranges: Option<&'a Bound<'py, PyAny>>,
 }
 
 impl Arrays<'_, '_> {
-    fn spec(&self) -> PyResult<NetworkSpec> {
+    /// The network these arrays give, checked by the library.
+    pub fn spec(&self) -> PyResult<NetworkSpec> {
         let bound = match (self.eps, self.e_max, self.d_max) {
             (Some(eps), None, None) => ErrorBound::Eps { eps },
             (None, Some(e_max), d_max) => ErrorBound::Motion {

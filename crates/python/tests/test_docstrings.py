@@ -11,6 +11,7 @@ import afala
 DOCUMENTED = [
     afala,
     afala.localize,
+    afala.Tracker,
     afala.check,
     afala.check_many,
     afala.simulate,

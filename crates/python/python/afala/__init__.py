@@ -14,6 +14,7 @@ True
 from afala._afala import (
     Localization,
     Simulation,
+    Tracker,
     __version__,
     check,
     check_many,
@@ -26,6 +27,7 @@ from afala._afala import (
 __all__ = [
     "Localization",
     "Simulation",
+    "Tracker",
     "__version__",
     "check",
     "check_many",

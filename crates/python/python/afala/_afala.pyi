@@ -112,6 +112,46 @@ def localize(
     paper's single triangle).
     """
 
+class Tracker:
+    """A moving swarm localized epoch after epoch on certified intervals
+    carried from the earlier epochs (``afala track``)."""
+
+    def __init__(
+        self,
+        n: int,
+        eps: Optional[float] = None,
+        *,
+        e_max: Optional[float] = None,
+        d_max: Optional[float] = None,
+        ranges: Optional[npt.ArrayLike] = None,
+        absent: Optional[Literal["out_of_range", "unknown"]] = None,
+        triangle: Optional[Triangle] = None,
+        seed: int = 0,
+        range: Optional[float] = None,
+        refine: Optional[Refine] = None,
+        joint: Optional[Union[bool, str]] = None,
+        patch: bool = True,
+        initial_triangles: Optional[int] = None,
+        faults: Optional[int] = None,
+    ) -> None: ...
+    def update(
+        self,
+        edges: npt.ArrayLike,
+        distances: npt.ArrayLike,
+        motion: Optional[float] = None,
+        *,
+        motions: Optional[npt.ArrayLike] = None,
+        bounds: Optional[npt.ArrayLike] = None,
+        epoch: Optional[int] = None,
+    ) -> Localization:
+        """One epoch's readings and every node's displacement bound since the
+        previous epoch (``motion``, or ``motions`` per node)."""
+    @property
+    def epochs(self) -> int: ...
+    @property
+    def nodes(self) -> int: ...
+    def interval(self, a: int, b: int) -> Optional[Tuple[float, float]]: ...
+
 def check(
     eps: float,
     op: float,
