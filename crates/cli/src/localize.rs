@@ -47,16 +47,9 @@ pub struct Args {
     /// Initial triangle rule.
     #[arg(long, value_enum, default_value = "special")]
     pub triangle: TriangleChoice,
-    /// Use this initial triangle o,p,q instead of a rule.
-    #[arg(long, value_name = "O,P,Q", value_parser = parse_triple)]
-    pub given: Option<[usize; 3]>,
-    /// Communication range for the special rule (default: the largest
-    /// measured distance).
-    #[arg(long)]
-    pub range: Option<f64>,
-    /// Seed for the triangle choice.
-    #[arg(long, default_value_t = 0)]
-    pub seed: u64,
+    /// `--given`, `--range`, `--seed`.
+    #[command(flatten)]
+    pub pick: TriangleArgs,
     /// `--refine`, `--initial-triangles`, `--joint`, `--no-patch`, `--faults`.
     #[command(flatten)]
     pub afala: AfalaSettings,
@@ -69,6 +62,57 @@ pub struct Args {
     /// are read as far apart).
     #[arg(long, value_name = "out_of_range|unknown", value_parser = crate::faults::parse_absent)]
     pub absent: Option<afala_core::network::AbsentReading>,
+}
+
+/// How the initial triangle is picked besides its rule, the flags `afala
+/// localize` and `afala track` share.
+#[derive(Debug, Clone, Copy, clap::Args)]
+pub struct TriangleArgs {
+    /// Use this initial triangle o,p,q instead of a rule.
+    #[arg(long, value_name = "O,P,Q", value_parser = parse_triple)]
+    pub given: Option<[usize; 3]>,
+    /// Communication range for the special rule (default: the largest
+    /// measured distance).
+    #[arg(long)]
+    pub range: Option<f64>,
+    /// Seed for the triangle choice.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+}
+
+impl TriangleArgs {
+    /// The initial triangle: the given one, else `choice` with the seed and
+    /// range.
+    pub fn initial(&self, choice: TriangleChoice) -> InitialTriangle {
+        match self.given {
+            Some(t) => InitialTriangle::Given(t),
+            None => InitialTriangle::Choose {
+                choice,
+                seed: self.seed,
+                range: self.range,
+            },
+        }
+    }
+
+    /// The report's settings for `input` (the rule `choice` unless a
+    /// triangle is given) and the refinement `refine`.
+    pub fn report(
+        &self,
+        input: String,
+        choice: TriangleChoice,
+        refine: Refinement,
+    ) -> ReportSettings {
+        ReportSettings {
+            input,
+            triangle: match self.given {
+                Some(_) => TriangleRule::Given,
+                None => choice.into(),
+            },
+            range: self.range,
+            seed: self.seed,
+            refine,
+        }
+    }
 }
 
 impl Args {
@@ -101,27 +145,15 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         spec.absent = absent;
     }
     let net = Network::from_spec(&spec).map_err(|e| format!("{}: {e}", args.input.display()))?;
-    let initial = match &args.given {
-        Some(t) => InitialTriangle::Given(*t),
-        None => InitialTriangle::Choose {
-            choice: args.triangle,
-            seed: args.seed,
-            range: args.range,
-        },
-    };
+    let initial = args.pick.initial(args.triangle);
     let result = afala_estimate::localizer(args.settings().into())
         .localize_from(&net, initial)
         .map_err(|e| e.to_string())?;
-    let settings = ReportSettings {
-        input: args.input.display().to_string(),
-        triangle: match args.given {
-            Some(_) => TriangleRule::Given,
-            None => args.triangle.into(),
-        },
-        range: args.range,
-        seed: args.seed,
-        refine: args.settings().refine,
-    };
+    let settings = args.pick.report(
+        args.input.display().to_string(),
+        args.triangle,
+        args.settings().refine,
+    );
     let out = LocalizeReport::new(&settings, &net, &result);
     if result.stats.inconsistent > 0 || !result.suspects.is_empty() {
         eprintln!(

@@ -20,10 +20,12 @@ use std::process::ExitCode;
 
 use afala_core::methods::{InitialTriangle, TriangleChoice};
 use afala_core::network::{AbsentReading, EdgeSpec, ErrorBound};
-use afala_core::report::{LocalizeReport, ReportSettings, TriangleRule};
+use afala_core::report::LocalizeReport;
 use afala_core::settings::AfalaSettings;
 use afala_core::tracker::Motion;
 use serde::{Deserialize, Serialize};
+
+use crate::localize::TriangleArgs;
 
 /// Arguments of `afala track`.
 #[derive(Debug, clap::Args)]
@@ -35,16 +37,9 @@ pub struct Args {
     /// where it finds none, in every epoch).
     #[arg(long, value_enum)]
     pub triangle: Option<TriangleChoice>,
-    /// Use this initial triangle o,p,q in every epoch instead of a rule.
-    #[arg(long, value_name = "O,P,Q", value_parser = crate::localize::parse_triple)]
-    pub given: Option<[usize; 3]>,
-    /// Communication range for the special rule (default: the largest
-    /// measured distance).
-    #[arg(long)]
-    pub range: Option<f64>,
-    /// Seed for the triangle choice.
-    #[arg(long, default_value_t = 0)]
-    pub seed: u64,
+    /// `--given` (in every epoch), `--range`, `--seed`.
+    #[command(flatten)]
+    pub pick: TriangleArgs,
     /// `--refine`, `--initial-triangles`, `--joint`, `--no-patch`.
     #[command(flatten)]
     pub afala: AfalaSettings,
@@ -86,25 +81,16 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         )),
         _ => Box::new(std::io::stdin().lock()),
     };
-    let initial = match (&args.given, args.triangle) {
-        (Some(t), _) => Some(InitialTriangle::Given(*t)),
-        (None, Some(choice)) => Some(InitialTriangle::Choose {
-            choice,
-            seed: args.seed,
-            range: args.range,
-        }),
-        (None, None) => None,
-    };
-    let settings = ReportSettings {
-        input: name.clone(),
-        triangle: match args.given {
-            Some(_) => TriangleRule::Given,
-            None => args.triangle.unwrap_or(TriangleChoice::Special).into(),
-        },
-        range: args.range,
-        seed: args.seed,
-        refine: args.afala.refine,
-    };
+    // No rule and no triangle: the rules of `Localizer::localize`.
+    let initial = (args.pick.given.is_some() || args.triangle.is_some()).then(|| {
+        args.pick
+            .initial(args.triangle.unwrap_or(TriangleChoice::Special))
+    });
+    let settings = args.pick.report(
+        name.clone(),
+        args.triangle.unwrap_or(TriangleChoice::Special),
+        args.afala.refine,
+    );
     let mut tracker: Option<afala_estimate::Tracker> = None;
     let mut last_epoch: Option<u64> = None;
     let mut out = std::io::stdout().lock();
