@@ -151,6 +151,7 @@ impl Tracker {
 
     /// One epoch (see the class docs).
     #[pyo3(signature = (edges, distances, motion=None, *, motions=None, bounds=None, epoch=None))]
+    #[allow(clippy::too_many_arguments)] // mirrors the Python keyword arguments
     fn update(
         &mut self,
         py: Python<'_>,
