@@ -319,6 +319,24 @@ pub fn localize(
     report.map_err(value_error)
 }
 
+/// The bound from the `eps`, `e_max` and `d_max` keywords: eps, or e_max
+/// (and d_max, default 0), never both.
+pub(crate) fn error_bound(
+    eps: Option<f64>,
+    e_max: Option<f64>,
+    d_max: Option<f64>,
+) -> PyResult<ErrorBound> {
+    match (eps, e_max, d_max) {
+        (Some(eps), None, None) => Ok(ErrorBound::Eps { eps }),
+        (None, Some(e_max), d_max) => Ok(ErrorBound::Motion {
+            e_max,
+            d_max: d_max.unwrap_or(0.0),
+        }),
+        (None, None, _) => Err(value_error("give eps, or e_max (and d_max)")),
+        _ => Err(value_error("give eps or e_max/d_max, not both")),
+    }
+}
+
 /// The array form of a network, before it becomes the library's
 /// [`NetworkSpec`] (which checks everything else, by item).
 pub(crate) struct Arrays<'a, 'py> {
@@ -335,15 +353,7 @@ pub(crate) struct Arrays<'a, 'py> {
 impl Arrays<'_, '_> {
     /// The network these arrays give, checked by the library.
     pub fn spec(&self) -> PyResult<NetworkSpec> {
-        let bound = match (self.eps, self.e_max, self.d_max) {
-            (Some(eps), None, None) => ErrorBound::Eps { eps },
-            (None, Some(e_max), d_max) => ErrorBound::Motion {
-                e_max,
-                d_max: d_max.unwrap_or(0.0),
-            },
-            (None, None, _) => return Err(value_error("give eps, or e_max (and d_max)")),
-            _ => return Err(value_error("give eps or e_max/d_max, not both")),
-        };
+        let bound = error_bound(self.eps, self.e_max, self.d_max)?;
         let pairs = id_pairs(self.edges, "edges")?;
         let dist = floats(self.distances, "distances")?;
         if pairs.len() != dist.len() {

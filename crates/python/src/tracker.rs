@@ -7,13 +7,13 @@
 use pyo3::prelude::*;
 
 use afala_core::methods::{InitialTriangle, TriangleChoice};
-use afala_core::network::{ErrorBound, Network};
+use afala_core::network::Network;
 use afala_core::report::{ReportSettings, TriangleRule};
 use afala_core::tracker::Motion;
 
 use crate::arrays::floats;
 use crate::errors::value_error;
-use crate::localize::{Arrays, Localization, initial_triangle};
+use crate::localize::{Arrays, Localization, error_bound, initial_triangle};
 use crate::options::SettingsKwargs;
 
 /// A tracker of a moving swarm: `Tracker(n, eps)` (or `e_max` and
@@ -90,15 +90,7 @@ impl Tracker {
         initial_triangles: Option<usize>,
         faults: Option<i64>,
     ) -> PyResult<Self> {
-        let bound = match (eps, e_max, d_max) {
-            (Some(eps), None, None) => ErrorBound::Eps { eps },
-            (None, Some(e_max), d_max) => ErrorBound::Motion {
-                e_max,
-                d_max: d_max.unwrap_or(0.0),
-            },
-            (None, None, _) => return Err(value_error("give eps, or e_max (and d_max)")),
-            _ => return Err(value_error("give eps or e_max/d_max, not both")),
-        };
+        let bound = error_bound(eps, e_max, d_max)?;
         Network::with_bound(n, bound, &[]).map_err(value_error)?;
         let afala = SettingsKwargs {
             refine,
