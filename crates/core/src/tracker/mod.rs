@@ -49,6 +49,7 @@
 
 mod carry;
 mod fusion;
+mod prior;
 
 pub(crate) use carry::network_intervals;
 pub use carry::{
@@ -90,6 +91,7 @@ pub struct Tracker<C = Exact, E = Plain> {
     decisions: Vec<Option<Provenance>>,
     /// Whether sides carry from epoch to epoch ([`Tracker::with_carry`]).
     carry: bool,
+    prior: Option<prior::Prior>,
 }
 
 impl<C: Criterion, E: Estimator> Tracker<C, E> {
@@ -112,6 +114,7 @@ impl<C: Criterion, E: Estimator> Tracker<C, E> {
             previous: vec![None; nodes],
             decisions: Vec::new(),
             carry: true,
+            prior: Some(prior::Prior::default()),
         })
     }
 
@@ -155,6 +158,15 @@ impl<C: Criterion, E: Estimator> Tracker<C, E> {
     /// ([`Fusion::with_max_width`]).
     pub fn with_max_width(mut self, width: f64) -> Self {
         self.fusion = self.fusion.with_max_width(width);
+        self
+    }
+
+    /// Whether each epoch's estimates are pulled toward the previous
+    /// epoch's by a random-walk Kalman step that keeps every certified
+    /// side (default: yes; docs/tracking.md "The estimates"). Without it
+    /// each epoch's estimates are its own solve's, moved into the frame.
+    pub fn with_prior(mut self, on: bool) -> Self {
+        self.prior = on.then(prior::Prior::default);
         self
     }
 
@@ -264,6 +276,9 @@ impl<C: Criterion, E: Estimator> Tracker<C, E> {
             .map(|i| out.provenance(i).cloned())
             .collect();
         self.keep_frame(&mut out.estimates);
+        if let (Some(prior), Some(net)) = (&mut self.prior, &self.network) {
+            prior.step(net, &mut out, &self.previous, motion, self.eps);
+        }
         self.previous.clone_from(&out.estimates);
         Ok(out)
     }
