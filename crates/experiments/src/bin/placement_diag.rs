@@ -4,8 +4,10 @@
 //! where the drift it starts is largest.
 //!
 //! ```text
-//! cargo run --release -p afala-experiments --bin placement_diag -- NODES SIDE SEED REFINE [PNG]
+//! cargo run --release -p afala-experiments --bin placement_diag -- NODES SIDE SEED REFINE [PNG [all-bases]]
 //! ```
+//! (`all-bases`: the placement's further starts from well-conditioned
+//! pairs at every size, not only up to `GlobalOptions::resolve_max_nodes`.)
 //! REFINE is `local` or `none` (the placement estimates themselves: the
 //! polish is switched off, so every estimate is the one its placement
 //! made). For each placed node i the earlier-placed neighbours' estimates
@@ -47,11 +49,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let inst = Instance::generate(&config, seed)?;
     let truth = &inst.scenario.positions;
     let net = &inst.network;
-    let opts = LocalizerOptions {
+    let mut opts = LocalizerOptions {
         refinement,
         polish_passes: 0,
         ..LocalizerOptions::default()
     };
+    // `all-bases`: the placement's further starts at every size (the
+    // default tries them only up to `resolve_max_nodes`).
+    if get(5, "") == "all-bases" {
+        opts.global.resolve_max_nodes = usize::MAX;
+    }
     let started = std::time::Instant::now();
     let res = afala_estimate::localizer(opts)
         .localize_from(net, inst.initial(TriangleChoice::Special, seed))?;
@@ -131,16 +138,28 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "local error histogram (<1e-2, <1e-1, <1, <10, <100, <1e3, more, unread): {:?}",
         &hist[..]
     );
-    let first: Vec<usize> = bad
+    // The first placements off by more than one unit (the start of the
+    // damage), then the first off by more than r/2.
+    let off: Vec<usize> = order
         .iter()
         .copied()
-        .filter(|&i| fit_res[i] < 1.0)
-        .take(8)
+        .filter(|&i| local_err[i] > 1.0)
         .collect();
+    if let Some(&i) = off.first() {
+        println!(
+            "first placement off by > 1: #{} of {}; by > r/2: #{}",
+            order.iter().position(|&v| v == i).unwrap_or(0),
+            order.len(),
+            bad.first()
+                .and_then(|&b| order.iter().position(|&v| v == b))
+                .unwrap_or(0)
+        );
+    }
+    let first: Vec<usize> = off.iter().copied().take(6).chain(bad.first().copied()).collect();
     for &i in &first {
         describe(i, &res, net, truth, est, step(i), local_err[i], fit_res[i], &order);
     }
-    if let (Some(&i), Some(path)) = (first.first(), a.get(4)) {
+    if let (Some(&i), Some(path)) = (first.first(), a.get(4).filter(|p| *p != "-")) {
         picture(path, i, truth, est, net, step, &order)?;
         println!("picture: {path}");
     }
