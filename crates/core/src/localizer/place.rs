@@ -160,24 +160,57 @@ impl<C: Criterion> Run<'_, C> {
     /// [`LocalizerOptions::placement_bases`](super::LocalizerOptions::placement_bases)
     /// pairs on networks of at most
     /// [`GlobalOptions::resolve_max_nodes`](crate::solve::options::GlobalOptions::resolve_max_nodes)
-    /// nodes, one start on larger ones.
+    /// nodes, one start on larger ones. `None` on a larger network when the
+    /// estimate is [`pinned`]: the reference is then not used for the
+    /// placement, and another decides the node.
     pub(super) fn refine_from_starts(
         &self,
         start: Point,
         anchors: &[(Point, f64)],
         side: Side,
-    ) -> Point {
+    ) -> Option<Point> {
         let opts = self.loc.options;
+        let small = self.net.len() <= opts.global.resolve_max_nodes;
         // Large networks keep one start: their placements are well
         // conditioned by density, and the extra refinements would cost
         // most at the scale where the localization's time matters.
-        let k = if self.net.len() <= opts.global.resolve_max_nodes {
-            opts.placement_bases
-        } else {
-            0
-        };
-        refine_best(start, anchors, side, k, opts.refine_iterations)
+        let k = if small { opts.placement_bases } else { 0 };
+        let z = refine_best(start, anchors, side, k, opts.refine_iterations);
+        // Small networks re-solve everything placed so far, which corrects
+        // such a placement before it is built on; large ones do not.
+        (small || !pinned(z, anchors, side, self.net.eps())).then_some(z)
     }
+}
+
+/// Whether the refined estimate `z` is held by its side rather than by its
+/// anchors: within `eps` of line ô–p̂ and fitting its anchors worse than
+/// `eps` (root mean square). A base a few ε long seen from a node 25 away
+/// has an estimated direction the estimates do not fix, so q̂ may lie on
+/// the side of ô–p̂ where the truth has not q; the certified side then
+/// holds the node on the line, units from its truth, and the nodes placed
+/// from it fold the layout (docs/accuracy.md, "Where a large layout
+/// scrambles"). Declining such a placement decides nothing: the node waits
+/// for another reference.
+///
+/// ```
+/// use afala_core::localizer::place::{Side, pinned};
+/// let side = Side { reference: [[0.0, 0.0], [1.0, 0.0], [0.5, 3.0]], side: 1.0 };
+/// let truth = [10.0f64, -8.0];
+/// let anchors: Vec<_> = [[0.0, 20.0], [20.0, 0.0], [-5.0, -20.0]]
+///     .iter()
+///     .map(|&c: &[f64; 2]| (c, (c[0] - truth[0]).hypot(c[1] - truth[1])))
+///     .collect();
+/// assert!(pinned([10.0, 1e-6], &anchors, side, 0.2));
+/// assert!(!pinned(truth, &anchors, Side { side: -1.0, ..side }, 0.2));
+/// ```
+pub fn pinned(z: Point, anchors: &[(Point, f64)], side: Side, eps: f64) -> bool {
+    let [o, p, _] = side.reference;
+    let len = dist(o, p);
+    if anchors.is_empty() || !(len > 0.0) {
+        return false;
+    }
+    let height = orient(o, p, z).abs() / len;
+    height < eps && local_cost(z, anchors) > eps * eps * anchors.len() as f64
 }
 
 #[cfg(test)]

@@ -338,7 +338,8 @@ impl<'a, C: Criterion> Run<'a, C> {
 
     /// The estimate of `i` from a decided reference: bilateration placed on
     /// the decided side, then (optionally) refined. `None` when it is not
-    /// finite (absurdly large inputs); the reference is then not used.
+    /// finite (absurdly large inputs), or when the refinement declines it
+    /// ([`pinned`](super::place::pinned)); the reference is then not used.
     pub(super) fn estimate(
         &mut self,
         i: NodeId,
@@ -368,6 +369,7 @@ impl<'a, C: Criterion> Run<'a, C> {
                 },
             );
             self.anchors = anchors;
+            let refined = refined?;
             if refined[0].is_finite() && refined[1].is_finite() {
                 z = refined;
             }

@@ -155,9 +155,24 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 .unwrap_or(0)
         );
     }
-    let first: Vec<usize> = off.iter().copied().take(6).chain(bad.first().copied()).collect();
+    let first: Vec<usize> = off
+        .iter()
+        .copied()
+        .take(6)
+        .chain(bad.first().copied())
+        .collect();
     for &i in &first {
-        describe(i, &res, net, truth, est, step(i), local_err[i], fit_res[i], &order);
+        describe(
+            i,
+            &res,
+            net,
+            truth,
+            est,
+            step(i),
+            local_err[i],
+            fit_res[i],
+            &order,
+        );
     }
     if let (Some(&i), Some(path)) = (first.first(), a.get(4).filter(|p| *p != "-")) {
         picture(path, i, truth, est, net, step, &order)?;
@@ -224,7 +239,11 @@ fn picture(
     let mut near: Vec<usize> = order.to_vec();
     near.sort_by(|&a, &b| dist(truth[a], truth[i]).total_cmp(&dist(truth[b], truth[i])));
     near.truncate(600);
-    let before: Vec<usize> = near.iter().copied().filter(|&v| step(v) < step(i)).collect();
+    let before: Vec<usize> = near
+        .iter()
+        .copied()
+        .filter(|&v| step(v) < step(i))
+        .collect();
     let f: Vec<Point> = before.iter().map(|&v| est[v].unwrap_or_default()).collect();
     let t: Vec<Point> = before.iter().map(|&v| truth[v]).collect();
     let m = RigidMotion::fit(&f, &t).ok_or("no local fit")?;
