@@ -161,7 +161,8 @@ impl<C: Criterion> Run<'_, C> {
     /// pairs on networks of at most
     /// [`GlobalOptions::resolve_max_nodes`](crate::solve::options::GlobalOptions::resolve_max_nodes)
     /// nodes, one start on larger ones. `None` on a larger network when the
-    /// estimate is [`pinned`]: the reference is then not used for the
+    /// reference is [`unsteady`] or the estimate is [`pinned`]: the
+    /// reference is then not used for the
     /// placement, and another decides the node.
     pub(super) fn refine_from_starts(
         &self,
@@ -178,8 +179,31 @@ impl<C: Criterion> Run<'_, C> {
         let z = refine_best(start, anchors, side, k, opts.refine_iterations);
         // Small networks re-solve everything placed so far, which corrects
         // such a placement before it is built on; large ones do not.
-        (small || !pinned(z, anchors, side, self.net.eps())).then_some(z)
+        let eps = self.net.eps();
+        (small || !(unsteady(side, eps) || pinned(z, anchors, side, eps))).then_some(z)
     }
+}
+
+/// Whether q̂'s side of line ô–p̂ is within what the estimates' errors can
+/// turn: q̂'s height above the line below 3 ε·|ô q̂| / |ô p̂|, the height a
+/// rotation of the base by its ends' errors (each of the order of ε) moves
+/// it at q̂'s distance. The side a verdict names relative to q is then
+/// placed relative to a q̂ that may be across the line from where the
+/// truth has q, and i lands in the mirror image of its truth
+/// (docs/accuracy.md, "Where a large layout scrambles").
+///
+/// ```
+/// use afala_core::localizer::place::{Side, unsteady};
+/// // A base 0.6 long, q̂ 1 above it and 25 away: its side is unsteady.
+/// let short = Side { reference: [[0.0, 0.0], [0.6, 0.0], [25.0, 1.0]], side: 1.0 };
+/// assert!(unsteady(short, 0.2));
+/// let long = Side { reference: [[0.0, 0.0], [15.0, 0.0], [10.0, 12.0]], side: 1.0 };
+/// assert!(!unsteady(long, 0.2));
+/// ```
+pub fn unsteady(side: Side, eps: f64) -> bool {
+    let [o, p, q] = side.reference;
+    let len = dist(o, p);
+    len > 0.0 && orient(o, p, q).abs() < 3.0 * eps * dist(o, q)
 }
 
 /// Whether the refined estimate `z` is held by its side rather than by its
