@@ -33,10 +33,11 @@ pub struct Args {
     /// `merge`: combine the partial files of a sharded sweep.
     #[command(subcommand)]
     pub command: Option<SweepCommand>,
-    /// Which figure of the paper: 5 (initial triangle), 6 (measurement
-    /// error), 7 (density), 8 (motion).
-    #[arg(long, required = true, value_parser = clap::value_parser!(u32).range(5..=8))]
-    pub figure: Option<u32>,
+    /// Which figure: 5 (initial triangle), 6 (measurement error), 7
+    /// (density), 8 (motion) of the paper, or `faults` (flips and
+    /// localized fraction against the fault rate, docs/faults.md).
+    #[arg(long, required = true, value_name = "5|6|7|8|faults", value_parser = parse_figure)]
+    pub figure: Option<Figure>,
     /// Random instances per point.
     #[arg(long, default_value_t = 100)]
     pub instances: usize,
@@ -47,7 +48,8 @@ pub struct Args {
     /// (seed, j, k).
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Methods to run, comma separated (default: all).
+    /// Methods to run, comma separated (default: all; for `--figure
+    /// faults`: afala, sela, tla).
     #[arg(long, value_enum, value_delimiter = ',')]
     pub methods: Vec<MethodKind>,
     /// Chart format.
@@ -111,6 +113,18 @@ impl Format {
     }
 }
 
+/// The figure as stderr names it: `fig 6`, `faults`.
+fn label(figure: Figure) -> String {
+    match figure {
+        Figure::Faults => "faults".into(),
+        f => format!("fig {}", f.number()),
+    }
+}
+
+fn parse_figure(s: &str) -> Result<Figure, String> {
+    Figure::from_name(s).ok_or_else(|| format!("{s:?}: must be 5, 6, 7, 8 or faults"))
+}
+
 fn parse_shard(s: &str) -> Result<Shard, String> {
     s.parse().map_err(|e: sweep::ShardError| e.to_string())
 }
@@ -120,16 +134,28 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
     if let Some(SweepCommand::Merge(m)) = args.command {
         return merge(m);
     }
-    let number = args.figure.ok_or("--figure is required")?;
-    let figure = Figure::from_number(number).ok_or("--figure must be 5, 6, 7 or 8")?;
+    let figure = args.figure.ok_or("--figure is required")?;
+    let number = label(figure);
     let faults = args.faults.model();
     faults.validate().map_err(|e| e.to_string())?;
+    let own_faults = figure == Figure::Faults;
+    if own_faults
+        && (!faults.is_none() || !args.faults.absent.is_default() || args.afala.faults > 0)
+    {
+        return Err(
+            "--figure faults sets its own fault models, absent readings and budgets: \
+             drop --link-loss, --outliers, --absent and --faults"
+                .into(),
+        );
+    }
     let mut spec = SweepSpec::paper(figure).with_faults(faults, args.faults.absent);
     spec.afala = args.afala;
-    let methods = if args.methods.is_empty() {
-        MethodKind::ALL.to_vec()
-    } else {
+    let methods = if !args.methods.is_empty() {
         args.methods.clone()
+    } else if own_faults {
+        vec![MethodKind::Afala, MethodKind::Sela, MethodKind::Tla]
+    } else {
+        MethodKind::ALL.to_vec()
     };
     std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
     let all = spec.points.len() * args.instances;
@@ -142,8 +168,8 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
         .map_err(|e| e.to_string())?,
     );
     bar.set_message(match args.shard {
-        Some(s) => format!("fig {number} shard {s}"),
-        None => format!("fig {number}"),
+        Some(s) => format!("{number} shard {s}"),
+        None => number.clone(),
     });
     let start = Instant::now();
     let tick = || bar.inc(1);
@@ -163,7 +189,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
             let path = args.out.join(part.file_name());
             part.write(&path).map_err(|e| e.to_string())?;
             eprintln!(
-                "fig {number} shard {}: {} of {} instances, {} methods, {wall:.1} s wall on {threads} threads; wrote {}",
+                "{number} shard {}: {} of {} instances, {} methods, {wall:.1} s wall on {threads} threads; wrote {}",
                 part.shard,
                 part.tasks.len(),
                 all,
@@ -175,7 +201,7 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
             let (csv, charts) = sweep::write_outputs(&spec, &rows, &args.out, args.format.ext())
                 .map_err(|e| e.to_string())?;
             eprintln!(
-                "fig {}: {} points x {} instances, {} methods, {:.1} s wall on {} threads; wrote {} and {} charts",
+                "{}: {} points x {} instances, {} methods, {:.1} s wall on {} threads; wrote {} and {} charts",
                 number,
                 spec.points.len(),
                 args.instances,
@@ -210,8 +236,8 @@ fn merge(args: MergeArgs) -> Result<ExitCode, String> {
         sweep::write_outputs(&merged.spec, &merged.rows, &args.out, args.format.ext())
             .map_err(|e| e.to_string())?;
     eprintln!(
-        "fig {}: merged {} shards ({} points x {} instances, {} methods); wrote {} and {} charts",
-        merged.spec.figure.number(),
+        "{}: merged {} shards ({} points x {} instances, {} methods); wrote {} and {} charts",
+        label(merged.spec.figure),
         parts.len(),
         merged.spec.points.len(),
         merged.instances,

@@ -10,6 +10,7 @@ use crate::methods::MethodKind;
 use crate::plot::{LineChart, Panel, Series, line_chart};
 
 use super::row::Row;
+use super::run::combos;
 use super::spec::SweepSpec;
 
 /// Which quantity a chart shows.
@@ -69,9 +70,24 @@ impl Quantity {
     }
 }
 
+/// The palette entry of a method's series under fault budget `budget`: its
+/// own colour at 0, then the colours of methods a fault figure does not
+/// draw (afala-grid's orange, robust-quad's purple), so no two series of
+/// one chart share a colour and a dash.
+fn budget_color(own: usize, budget: u32) -> usize {
+    let spare = |m: MethodKind| MethodKind::ALL.iter().position(|&k| k == m).unwrap_or(0);
+    match budget {
+        0 => own,
+        1 => spare(MethodKind::AfalaGrid),
+        2 => spare(MethodKind::RobustQuad),
+        _ => MethodKind::ALL.len(),
+    }
+}
+
 /// Draws one chart per quantity (panels side by side, one line per method
-/// and triangle rule) into `dir` as `fig{N}_{quantity}.{ext}`; returns the
-/// files written.
+/// and triangle rule, and per fault budget of `afala`) into `dir` as
+/// `{stem}_{quantity}.{ext}` ([`super::Figure::stem`]); returns the files
+/// written.
 ///
 /// # Errors
 /// [`SimError::Plot`].
@@ -92,33 +108,38 @@ pub fn plot(
             .into_iter()
             .map(|panel| {
                 let mut series = Vec::new();
-                for &t in &spec.triangles {
-                    // Reverse order: afala is drawn last, on top.
-                    for &m in methods.iter().rev() {
-                        let points: Vec<(f64, f64)> = rows
-                            .iter()
-                            .filter(|r| r.panel == panel && r.method == m && r.triangle == t)
-                            .map(|r| (r.x, q.value(r)))
-                            .collect();
-                        let label = if two {
-                            format!(
-                                "{m} ({}△)",
-                                if t == TriangleChoice::Random {
-                                    "r"
-                                } else {
-                                    "s"
-                                }
-                            )
-                        } else {
-                            m.to_string()
-                        };
-                        series.push(Series {
-                            label,
-                            points,
-                            color: MethodKind::ALL.iter().position(|&k| k == m).unwrap_or(0),
-                            dashed: t == TriangleChoice::Random,
-                        });
+                // Reverse order: afala is drawn last, on top, its default
+                // budget above the others.
+                for (t, m, budget) in combos(spec, &methods).into_iter().rev() {
+                    let points: Vec<(f64, f64)> = rows
+                        .iter()
+                        .filter(|r| {
+                            r.panel == panel
+                                && r.method == m
+                                && r.triangle == t
+                                && r.faults == budget
+                        })
+                        .map(|r| (r.x, q.value(r)))
+                        .collect();
+                    let mut label = m.to_string();
+                    if budget > 0 {
+                        label = format!("{label} --faults {budget}");
                     }
+                    if two {
+                        let rule = if t == TriangleChoice::Random {
+                            "r"
+                        } else {
+                            "s"
+                        };
+                        label = format!("{label} ({rule}△)");
+                    }
+                    let own = MethodKind::ALL.iter().position(|&k| k == m).unwrap_or(0);
+                    series.push(Series {
+                        label,
+                        points,
+                        color: budget_color(own, budget),
+                        dashed: t == TriangleChoice::Random || budget > 0,
+                    });
                 }
                 Panel {
                     title: panel,
@@ -134,7 +155,7 @@ pub fn plot(
             y_range: (q == Quantity::Fraction).then_some((0.0, 105.0)),
             panels,
         };
-        let path = dir.join(format!("fig{}_{}.{ext}", spec.figure.number(), q.file()));
+        let path = dir.join(format!("{}_{}.{ext}", spec.figure.stem(), q.file()));
         line_chart(&path, &chart)?;
         files.push(path);
     }

@@ -7,6 +7,7 @@
 //! | 6 | δ (same grid), panels r ∈ {20, 30, 40} | n = 100, special, d_max = 0 | method |
 //! | 7 | n ∈ {50, 75, …, 200} | r = 30, δ = 0.5, special, d_max = 0 | method |
 //! | 8 | d_max ∈ {0, 0.2, …, 2} | n = 150, r = 20, δ = 0.2, special | method |
+//! | faults | fault rate ∈ {0, 0.02, …, 0.1}, panels r ∈ {20, 30} × {link loss read as out of range, as unknown, long outliers} | n = 100, δ = 1, special, d_max = 0 | method, `afala` × budget {0, 1, 2} |
 //!
 //! The paper does not state n for Fig. 5 (its text discusses n = 100 and
 //! "every network density"), nor δ for Figs. 7 and 8: the choices above are
@@ -34,10 +35,10 @@ pub mod spec;
 
 #[cfg(feature = "plot")]
 pub use chart::{Quantity, plot};
-pub use row::{COLUMNS, Column, Row, csv_header, csv_text, write_csv};
+pub use row::{COLUMNS, Column, FAULTS_COLUMN, Row, columns, csv_header, csv_text, write_csv};
 pub use run::{Cell, aggregate, combos, on_threads, run, run_task, run_tasks};
 pub use shard::{Merged, PARTIAL_FORMAT, Partial, Shard, ShardError, TaskCells, merge, run_shard};
-pub use spec::{DELTAS, Figure, SweepPoint, SweepSpec};
+pub use spec::{DELTAS, FAULT_BUDGETS, FAULT_RATES, Figure, SweepPoint, SweepSpec};
 
 #[cfg(feature = "plot")]
 use std::path::{Path, PathBuf};
@@ -45,8 +46,8 @@ use std::path::{Path, PathBuf};
 #[cfg(feature = "plot")]
 use crate::SimError;
 
-/// Writes what a sweep run writes into `dir`: `fig{N}.csv` and one chart
-/// per quantity as `fig{N}_{quantity}.{ext}`; returns the CSV path and the
+/// Writes what a sweep run writes into `dir`: `fig{N}.csv` (`faults.csv`)
+/// and one chart per quantity as `fig{N}_{quantity}.{ext}`; returns the CSV path and the
 /// charts. A single run and a merge of shards both write through here.
 ///
 /// # Errors
@@ -58,7 +59,7 @@ pub fn write_outputs(
     dir: &Path,
     ext: &str,
 ) -> Result<(PathBuf, Vec<PathBuf>), SimError> {
-    let csv = dir.join(format!("fig{}.csv", spec.figure.number()));
+    let csv = dir.join(format!("{}.csv", spec.figure.stem()));
     write_csv(rows, &csv)?;
     let charts = plot(spec, rows, dir, ext)?;
     Ok((csv, charts))

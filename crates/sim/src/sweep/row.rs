@@ -37,6 +37,10 @@ pub struct Row {
     pub triangle: TriangleChoice,
     /// Method.
     pub method: MethodKind,
+    /// The fault budget `afala` ran under (0 for the other methods; a CSV
+    /// column only when some row has one, [`columns`]).
+    #[serde(default)]
+    pub faults: u32,
     /// Instances run.
     pub instances: usize,
     /// Instances where the method could not start (no such triangle); they
@@ -214,7 +218,30 @@ pub const COLUMNS: [Column; 28] = [
     },
 ];
 
-/// The CSV header line written by [`write_csv`] (without newline).
+/// The `faults` column: the budget `afala` ran under.
+pub const FAULTS_COLUMN: Column = Column {
+    name: "faults",
+    cell: |r| r.faults.to_string(),
+};
+
+/// The columns of the CSV of `rows`: [`COLUMNS`], then [`FAULTS_COLUMN`]
+/// when some row ran under a fault budget (the paper's figures have none,
+/// and their files keep their columns).
+///
+/// ```
+/// use afala_sim::sweep::{COLUMNS, columns};
+/// assert_eq!(columns(&[]).len(), COLUMNS.len());
+/// ```
+pub fn columns(rows: &[Row]) -> Vec<Column> {
+    let mut out = COLUMNS.to_vec();
+    if rows.iter().any(|r| r.faults > 0) {
+        out.push(FAULTS_COLUMN);
+    }
+    out
+}
+
+/// The CSV header line of the paper's figures (without newline; a sweep
+/// under fault budgets adds [`FAULTS_COLUMN`], [`columns`]).
 ///
 /// ```
 /// use afala_sim::sweep::csv_header;
@@ -233,13 +260,17 @@ impl Row {
 }
 
 /// The whole CSV text: header, then one line per row, each ending in a
-/// newline.
+/// newline, in the [`columns`] of `rows`.
 pub fn csv_text(rows: &[Row]) -> String {
-    let mut s = csv_header();
-    s.push('\n');
+    let cols = columns(rows);
+    let line = |cell: &dyn Fn(&Column) -> String| {
+        let mut l = cols.iter().map(cell).collect::<Vec<_>>().join(",");
+        l.push('\n');
+        l
+    };
+    let mut s = line(&|c| c.name.to_string());
     for r in rows {
-        s.push_str(&r.csv_line());
-        s.push('\n');
+        s.push_str(&line(&|c| (c.cell)(r)));
     }
     s
 }
@@ -275,6 +306,7 @@ mod tests {
             d_max: 0.0,
             triangle: TriangleChoice::Special,
             method: MethodKind::Tla,
+            faults: 0,
             instances: 10,
             failed: 1,
             fraction: 0.25,
@@ -311,6 +343,21 @@ mod tests {
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(lines.len(), 3);
         assert_eq!(lines[0], csv_header());
+        assert_eq!(lines[1], row().csv_line());
         assert!(text.ends_with('\n'));
+        let budget = Row {
+            method: MethodKind::Afala,
+            faults: 2,
+            ..row()
+        };
+        let text = csv_text(&[row(), budget]);
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines[0], format!("{},faults", csv_header()));
+        assert_eq!(lines[1], format!("{},0", row().csv_line()));
+        assert!(
+            lines[2].ends_with(
+                ",afala,10,1,0.250000,,3,0.3000,2,40,1.500000,42,0.1235,0.500000,,,,0,1,2"
+            )
+        );
     }
 }

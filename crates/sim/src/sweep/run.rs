@@ -33,12 +33,37 @@ pub struct Cell {
     pub seed: u64,
 }
 
-/// The triangle rule × method combinations of a sweep, in row order.
-pub fn combos(spec: &SweepSpec, methods: &[MethodKind]) -> Vec<(TriangleChoice, MethodKind)> {
-    spec.triangles
-        .iter()
-        .flat_map(|&t| methods.iter().map(move |&m| (t, m)))
-        .collect()
+/// The triangle rule × method × fault budget combinations of a sweep, in
+/// row order: `afala` once per budget of [`SweepSpec::budgets`] (once with
+/// its settings' budget when there are none), every other method once
+/// (budget 0: only `afala` has one).
+///
+/// ```
+/// use afala_sim::methods::MethodKind;
+/// use afala_sim::sweep::{Figure, SweepSpec, combos};
+/// let methods = [MethodKind::Afala, MethodKind::Tla];
+/// assert_eq!(combos(&SweepSpec::paper(Figure::Fig6), &methods).len(), 2);
+/// let faults = combos(&SweepSpec::paper(Figure::Faults), &methods);
+/// let budgets: Vec<u32> = faults.iter().map(|c| c.2).collect();
+/// assert_eq!(budgets, [0, 1, 2, 0]);
+/// ```
+pub fn combos(spec: &SweepSpec, methods: &[MethodKind]) -> Vec<(TriangleChoice, MethodKind, u32)> {
+    let budgets = if spec.budgets.is_empty() {
+        vec![spec.afala.faults]
+    } else {
+        spec.budgets.clone()
+    };
+    let mut out = Vec::new();
+    for &t in &spec.triangles {
+        for &m in methods {
+            if m == MethodKind::Afala {
+                out.extend(budgets.iter().map(|&k| (t, m, k)));
+            } else {
+                out.push((t, m, 0));
+            }
+        }
+    }
+    out
 }
 
 /// Runs task `t` of the sweep (point `t / instances`, instance
@@ -61,7 +86,12 @@ pub fn run_task(
     inst.afala = spec.afala;
     Ok(combos(spec, methods)
         .iter()
-        .map(|&(t, m)| {
+        .map(|&(t, m, budget)| {
+            inst.afala.faults = if m == MethodKind::Afala {
+                budget
+            } else {
+                spec.afala.faults
+            };
             // The method's own time, without the metrics (the Cramér–Rao
             // bound is not part of the method).
             let (metrics, seconds) = match inst.run(m, t, seed) {
@@ -123,7 +153,7 @@ pub fn aggregate(
     assert_eq!(per_task.len(), spec.points.len() * instances);
     let mut rows = Vec::new();
     for (p, point) in spec.points.iter().enumerate() {
-        for (c, &(triangle, method)) in combos.iter().enumerate() {
+        for (c, &(triangle, method, faults)) in combos.iter().enumerate() {
             let cells: Vec<&Cell> = (0..instances)
                 .map(|k| &per_task[p * instances + k][c])
                 .collect();
@@ -144,6 +174,7 @@ pub fn aggregate(
                 d_max: cfg.d_max,
                 triangle,
                 method,
+                faults,
                 instances,
                 failed: instances - ok.len(),
                 fraction: if instances == 0 {
@@ -214,6 +245,7 @@ fn pooled_accuracy(ok: &[&Metrics]) -> Row {
         d_max: 0.0,
         triangle: TriangleChoice::Special,
         method: MethodKind::Afala,
+        faults: 0,
         instances: 0,
         failed: 0,
         fraction: 0.0,
@@ -303,5 +335,29 @@ mod tests {
             a.iter()
                 .all(|r| r.fraction > 0.0 || r.failed == r.instances)
         );
+    }
+
+    #[test]
+    fn the_fault_figure_runs_afala_once_per_budget() {
+        let mut spec = SweepSpec::paper(Figure::Faults);
+        spec.points
+            .retain(|p| p.panel == "r = 30, long outliers" && p.x == 0.1);
+        let methods = [MethodKind::Afala, MethodKind::Tla];
+        let rows = run(&spec, &methods, 2, 1, &|| {}).unwrap();
+        let series: Vec<(MethodKind, u32)> = rows.iter().map(|r| (r.method, r.faults)).collect();
+        assert_eq!(
+            series,
+            [
+                (MethodKind::Afala, 0),
+                (MethodKind::Afala, 1),
+                (MethodKind::Afala, 2),
+                (MethodKind::Tla, 0)
+            ]
+        );
+        // A budget refuses decisions the default takes on these networks
+        // (a tenth of the readings long): the rows are not copies.
+        assert!(rows[2].fraction < rows[0].fraction, "{rows:?}");
+        let csv = crate::sweep::csv_text(&rows);
+        assert!(csv.lines().next().unwrap().ends_with(",faults"));
     }
 }

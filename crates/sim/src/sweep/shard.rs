@@ -251,11 +251,12 @@ pub fn run_shard(
 
 impl Partial {
     /// The file name `afala sweep --shard` gives this partial:
-    /// `fig{N}.shard-{K}-of-{count}.json`.
+    /// `fig{N}.shard-{K}-of-{count}.json` (`faults.shard-…` for
+    /// [`super::Figure::Faults`]).
     pub fn file_name(&self) -> String {
         format!(
-            "fig{}.shard-{}-of-{}.json",
-            self.spec.figure.number(),
+            "{}.shard-{}-of-{}.json",
+            self.spec.figure.stem(),
             self.shard.index,
             self.shard.count
         )

@@ -25,6 +25,10 @@ pub enum Figure {
     Fig7,
     /// Fig. 8: node motion.
     Fig8,
+    /// Not one of the paper's: flips and localized fraction against the
+    /// fault rate (link loss read both ways, long outliers), `afala` under
+    /// the fault budgets 0, 1 and 2 against SELA and TLA (docs/faults.md).
+    Faults,
 }
 
 impl Figure {
@@ -45,16 +49,53 @@ impl Figure {
         }
     }
 
-    /// The paper's number.
+    /// The paper's number (0 for [`Figure::Faults`], not one of the
+    /// paper's; the CSV's `figure` column).
     pub fn number(self) -> u32 {
         match self {
             Figure::Fig5 => 5,
             Figure::Fig6 => 6,
             Figure::Fig7 => 7,
             Figure::Fig8 => 8,
+            Figure::Faults => 0,
+        }
+    }
+
+    /// The stem of the files a sweep writes: `fig5` … `fig8`, `faults`.
+    ///
+    /// ```
+    /// use afala_sim::sweep::Figure;
+    /// assert_eq!(Figure::Fig6.stem(), "fig6");
+    /// assert_eq!(Figure::Faults.stem(), "faults");
+    /// ```
+    pub fn stem(self) -> String {
+        match self {
+            Figure::Faults => "faults".into(),
+            f => format!("fig{}", f.number()),
+        }
+    }
+
+    /// From the command line's name: `5` … `8` or `faults`.
+    ///
+    /// ```
+    /// use afala_sim::sweep::Figure;
+    /// assert_eq!(Figure::from_name("8"), Some(Figure::Fig8));
+    /// assert_eq!(Figure::from_name("faults"), Some(Figure::Faults));
+    /// assert_eq!(Figure::from_name("9"), None);
+    /// ```
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "faults" => Some(Figure::Faults),
+            n => n.parse().ok().and_then(Self::from_number),
         }
     }
 }
+
+/// The fault rates of [`Figure::Faults`]: 0 to 10 % in steps of 2 %.
+pub const FAULT_RATES: [f64; 6] = [0.0, 0.02, 0.04, 0.06, 0.08, 0.1];
+
+/// The fault budgets `afala` runs under in [`Figure::Faults`].
+pub const FAULT_BUDGETS: [u32; 3] = [0, 1, 2];
 
 /// One point of a sweep: an instance configuration, its panel and x value.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -90,6 +131,10 @@ pub struct SweepSpec {
     /// when not the defaults).
     #[serde(flatten)]
     pub afala: AfalaSettings,
+    /// The fault budgets `afala` runs under, one series each (empty: the
+    /// one of `afala`; left out of a partial file when empty).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub budgets: Vec<u32>,
 }
 
 impl SweepSpec {
@@ -127,6 +172,7 @@ impl SweepSpec {
                     points,
                     triangles: vec![TriangleChoice::Random, TriangleChoice::Special],
                     afala: AfalaSettings::default(),
+                    budgets: Vec::new(),
                 }
             }
             Figure::Fig6 => {
@@ -144,6 +190,7 @@ impl SweepSpec {
                     points,
                     triangles: special,
                     afala: AfalaSettings::default(),
+                    budgets: Vec::new(),
                 }
             }
             Figure::Fig7 => {
@@ -159,6 +206,7 @@ impl SweepSpec {
                     points,
                     triangles: special,
                     afala: AfalaSettings::default(),
+                    budgets: Vec::new(),
                 }
             }
             Figure::Fig8 => {
@@ -176,8 +224,64 @@ impl SweepSpec {
                     points,
                     triangles: special,
                     afala: AfalaSettings::default(),
+                    budgets: Vec::new(),
                 }
             }
+            Figure::Faults => Self::fault_grid(),
+        }
+    }
+
+    /// The grid of [`Figure::Faults`]: n = 100 in 100 × 100, δ = ε = 1, the
+    /// special triangle; panels r ∈ {20, 30} × three fault kinds (link loss
+    /// read as out of range, link loss read as unknown, long outliers by
+    /// U[3, r/2]), x the fault rate ([`FAULT_RATES`]).
+    fn fault_grid() -> Self {
+        let mut points = Vec::new();
+        for r in [20.0, 30.0] {
+            let kinds = [
+                (
+                    "loss, absent out_of_range",
+                    AbsentReading::OutOfRange,
+                    false,
+                ),
+                ("loss, absent unknown", AbsentReading::Unknown, false),
+                ("long outliers", AbsentReading::OutOfRange, true),
+            ];
+            for (kind, absent, outliers) in kinds {
+                for rate in FAULT_RATES {
+                    let mut config = InstanceConfig::new(100, r, 1.0);
+                    config.absent = absent;
+                    config.faults = if outliers {
+                        FaultModel {
+                            outliers: rate,
+                            outlier_magnitude: [3.0, r / 2.0],
+                            ..FaultModel::default()
+                        }
+                    } else {
+                        FaultModel {
+                            link_loss: rate,
+                            ..FaultModel::default()
+                        }
+                    };
+                    points.push(SweepPoint {
+                        index: points.len(),
+                        panel: format!("r = {r}, {kind}"),
+                        x: rate,
+                        config,
+                    });
+                }
+            }
+        }
+        Self {
+            figure: Figure::Faults,
+            title: "Faults (n = 100, δ = ε = 1, special triangle; afala under budgets 0, 1, 2)"
+                .into(),
+            x_name: "rate".into(),
+            x_label: "fault rate (in-range links lost, or readings made outliers)".into(),
+            points,
+            triangles: vec![TriangleChoice::Special],
+            afala: AfalaSettings::default(),
+            budgets: FAULT_BUDGETS.to_vec(),
         }
     }
 
@@ -261,5 +365,21 @@ mod tests {
         assert!((f8.points[10].config.eps() - 2.2).abs() < 1e-12);
         assert_eq!(SweepSpec::paper(Figure::Fig7).points.len(), 7);
         assert_eq!(SweepSpec::paper(Figure::Fig5).triangles.len(), 2);
+        assert!(f6.budgets.is_empty());
+    }
+
+    #[test]
+    fn the_fault_grid_nests_its_rates_per_panel() {
+        let f = SweepSpec::paper(Figure::Faults);
+        assert_eq!(f.points.len(), 2 * 3 * FAULT_RATES.len());
+        assert_eq!(f.panels().len(), 6);
+        assert_eq!(f.budgets, FAULT_BUDGETS);
+        let unknown = f.point("r = 20, loss, absent unknown", 0.04).unwrap();
+        assert_eq!(unknown.config.absent, AbsentReading::Unknown);
+        assert_eq!(unknown.config.faults.link_loss, 0.04);
+        let long = f.point("r = 30, long outliers", 0.1).unwrap();
+        assert_eq!(long.config.faults.outlier_magnitude, [3.0, 15.0]);
+        assert_eq!(long.config.faults.link_loss, 0.0);
+        assert!(f.points.iter().all(|p| p.config.eps() == 1.0));
     }
 }
