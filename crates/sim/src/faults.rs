@@ -178,7 +178,6 @@ impl FaultModel {
         rng: &mut impl Rng,
     ) -> Result<Vec<Fault>, SimError> {
         self.validate()?;
-        let [lo, hi] = self.outlier_magnitude;
         let mut faults = Vec::new();
         edges.retain_mut(|e| {
             let (u_loss, u_out, u_mag, u_sign): (f64, f64, f64, f64) =
@@ -195,19 +194,79 @@ impl FaultModel {
                 return false;
             }
             if u_out < self.outliers {
-                let m = lo + (hi - lo) * u_mag;
-                let long = match self.outlier_sign {
-                    OutlierSign::Long => true,
-                    OutlierSign::Short => false,
-                    OutlierSign::Both => u_sign < 0.5,
-                };
-                let reading = if long { t + m } else { (t - m).max(0.0) };
+                let reading = self.outlier(t, u_mag, u_sign);
                 e.distance = reading;
                 faults.push(fault(FaultKind::Outlier { reading }));
             }
             true
         });
         Ok(faults)
+    }
+
+    /// Makes exactly `count` distinct links of `edges` outliers (all of
+    /// them when there are fewer), with this model's sign and magnitude
+    /// (its rates are not read): a fault count within a declared budget,
+    /// where [`FaultModel::inject`] gives a rate. Returns the faults in the
+    /// order drawn.
+    ///
+    /// ```
+    /// use afala_sim::faults::{FaultModel, OutlierSign};
+    /// use afala_core::network::Edge;
+    /// use rand::SeedableRng;
+    /// let model = FaultModel { outlier_sign: OutlierSign::Both, ..FaultModel::default() };
+    /// let mut edges: Vec<Edge> = (1..40).map(|b| Edge { a: 0, b, distance: 5.0 }).collect();
+    /// let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+    /// let faults = model.inject_count(2, &mut edges, |_, _| 5.0, &mut rng)?;
+    /// assert_eq!(faults.len(), 2);
+    /// assert_eq!(edges.iter().filter(|e| e.distance != 5.0).count(), 2);
+    /// # Ok::<(), afala_sim::SimError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// See [`FaultModel::validate`].
+    pub fn inject_count(
+        &self,
+        count: usize,
+        edges: &mut [Edge],
+        truth: impl Fn(NodeId, NodeId) -> f64,
+        rng: &mut impl Rng,
+    ) -> Result<Vec<Fault>, SimError> {
+        self.validate()?;
+        let mut order: Vec<usize> = (0..edges.len()).collect();
+        // A partial Fisher–Yates shuffle: the first `count` are distinct.
+        let count = count.min(edges.len());
+        for k in 0..count {
+            let j = rng.random_range(k..order.len());
+            order.swap(k, j);
+        }
+        let mut faults = Vec::with_capacity(count);
+        for &k in &order[..count] {
+            let e = &mut edges[k];
+            let t = truth(e.a, e.b);
+            let reading = self.outlier(t, rng.random(), rng.random());
+            e.distance = reading;
+            faults.push(Fault {
+                a: e.a,
+                b: e.b,
+                truth: t,
+                kind: FaultKind::Outlier { reading },
+            });
+        }
+        Ok(faults)
+    }
+
+    /// The outlier reading of a link of true length `t` from the uniform
+    /// draws `u_mag` (magnitude) and `u_sign` (sign, for
+    /// [`OutlierSign::Both`]); a short reading is clamped at 0.
+    fn outlier(&self, t: f64, u_mag: f64, u_sign: f64) -> f64 {
+        let [lo, hi] = self.outlier_magnitude;
+        let m = lo + (hi - lo) * u_mag;
+        let long = match self.outlier_sign {
+            OutlierSign::Long => true,
+            OutlierSign::Short => false,
+            OutlierSign::Both => u_sign < 0.5,
+        };
+        if long { t + m } else { (t - m).max(0.0) }
     }
 }
 
@@ -278,6 +337,32 @@ mod tests {
             }
         }
         assert_eq!(signs, [true, true], "both signs drawn");
+    }
+
+    #[test]
+    fn a_count_faults_exactly_that_many_distinct_links() {
+        let model = FaultModel {
+            outlier_sign: OutlierSign::Short,
+            outlier_magnitude: [3.0, 4.0],
+            ..FaultModel::default()
+        };
+        let mut edges = links();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+        let faults = model
+            .inject_count(7, &mut edges, |_, _| 10.0, &mut rng)
+            .unwrap();
+        let mut pairs: Vec<_> = faults.iter().map(|f| (f.a, f.b)).collect();
+        pairs.sort_unstable();
+        pairs.dedup();
+        assert_eq!(pairs.len(), 7);
+        let changed: Vec<_> = edges.iter().filter(|e| e.distance != 10.0).collect();
+        assert_eq!(changed.len(), 7);
+        assert!(changed.iter().all(|e| (6.0..=7.0).contains(&e.distance)));
+        let mut few = links()[..3].to_vec();
+        let all = model
+            .inject_count(5, &mut few, |_, _| 10.0, &mut rng)
+            .unwrap();
+        assert_eq!(all.len(), 3);
     }
 
     #[test]

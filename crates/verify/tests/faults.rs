@@ -8,44 +8,30 @@ use std::collections::HashSet;
 
 use afala_core::bi_boundary::BiBoundary;
 use afala_core::localizer::{Localization, Localizer, LocalizerOptions, Refinement};
-use afala_core::network::{Edge, Network};
+use afala_core::network::Network;
 use afala_core::provenance::decision_readings;
 use afala_core::{InitialTriangle, Point, TriangleChoice};
+use afala_sim::faults::{FaultModel, OutlierSign};
+use afala_verify::fault_harness::{Outliers, outlier_network};
 use afala_verify::netgen::{ErrorModel, NetParams};
-use rand::{RngExt, SeedableRng};
-use rand_chacha::ChaCha8Rng;
 
 /// A network of `n` nodes in 100 × 100 (range `r`, errors within ε = 1)
 /// with `count` readings beyond their bound: long or short by 3 to r/2
-/// (never below 0). The truth, the network, the faulty pairs.
+/// (a short one clamped at 0). The truth, the network, the faulty pairs.
 fn with_outliers(
     n: usize,
     r: f64,
     count: usize,
     seed: u64,
 ) -> (Vec<Point>, Network, Vec<[usize; 2]>) {
-    let t = NetParams::in_square(n, 100.0, r, 1.0, ErrorModel::ClippedNormal, seed)
-        .generate()
-        .unwrap();
-    let mut edges: Vec<Edge> = t.network.edges().collect();
-    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0xBAD);
-    let mut bad = Vec::new();
-    while bad.len() < count.min(edges.len()) {
-        let k = rng.random_range(0..edges.len());
-        let pair = [edges[k].a, edges[k].b];
-        if bad.contains(&pair) {
-            continue;
-        }
-        let off = rng.random_range(3.0..=r / 2.0);
-        let d = edges[k].distance;
-        edges[k].distance = if rng.random_bool(0.5) || d - off < 0.0 {
-            d + off
-        } else {
-            d - off
-        };
-        bad.push(pair);
-    }
-    (t.positions, Network::new(n, 1.0, &edges).unwrap(), bad)
+    let params = NetParams::in_square(n, 100.0, r, 1.0, ErrorModel::ClippedNormal, seed);
+    let model = FaultModel {
+        outlier_sign: OutlierSign::Both,
+        outlier_magnitude: [3.0, r / 2.0],
+        ..FaultModel::default()
+    };
+    let net = outlier_network(&params, &model, Outliers::Count(count), seed).unwrap();
+    (net.positions, net.network, net.outliers)
 }
 
 fn localize(net: &Network, faults: u32, seed: u64, r: f64) -> Localization {
