@@ -341,7 +341,7 @@ mod tests {
     fn the_fault_figure_runs_afala_once_per_budget() {
         let mut spec = SweepSpec::paper(Figure::Faults);
         spec.points
-            .retain(|p| p.panel == "r = 30, long outliers" && p.x == 0.1);
+            .retain(|p| p.panel == "r = 30 | outliers-long" && p.x == 0.1);
         let methods = [MethodKind::Afala, MethodKind::Tla];
         let rows = run(&spec, &methods, 2, 1, &|| {}).unwrap();
         let series: Vec<(MethodKind, u32)> = rows.iter().map(|r| (r.method, r.faults)).collect();

@@ -233,8 +233,9 @@ impl SweepSpec {
 
     /// The grid of [`Figure::Faults`]: n = 100 in 100 × 100, δ = ε = 1, the
     /// special triangle; panels r ∈ {20, 30} × three fault kinds (link loss
-    /// read as out of range, link loss read as unknown, long outliers by
-    /// U[3, r/2]), x the fault rate ([`FAULT_RATES`]).
+    /// read as out of range, `loss-out_of_range`; link loss read as
+    /// unknown, `loss-unknown`; long outliers by U[3, r/2],
+    /// `outliers-long`), x the fault rate ([`FAULT_RATES`]).
     fn fault_grid() -> Self {
         let mut points = Vec::new();
         for r in [20.0, 30.0] {
@@ -265,7 +266,8 @@ impl SweepSpec {
                     };
                     points.push(SweepPoint {
                         index: points.len(),
-                        panel: format!("r = {r}, {kind}"),
+                        // No comma: the CSV cell is the label without spaces.
+                        panel: format!("r = {r} | {kind}"),
                         x: rate,
                         config,
                     });
@@ -374,10 +376,11 @@ mod tests {
         assert_eq!(f.points.len(), 2 * 3 * FAULT_RATES.len());
         assert_eq!(f.panels().len(), 6);
         assert_eq!(f.budgets, FAULT_BUDGETS);
-        let unknown = f.point("r = 20, loss, absent unknown", 0.04).unwrap();
+        assert!(f.panels().iter().all(|p| !p.contains(',')));
+        let unknown = f.point("r = 20 | loss-unknown", 0.04).unwrap();
         assert_eq!(unknown.config.absent, AbsentReading::Unknown);
         assert_eq!(unknown.config.faults.link_loss, 0.04);
-        let long = f.point("r = 30, long outliers", 0.1).unwrap();
+        let long = f.point("r = 30 | outliers-long", 0.1).unwrap();
         assert_eq!(long.config.faults.outlier_magnitude, [3.0, 15.0]);
         assert_eq!(long.config.faults.link_loss, 0.0);
         assert!(f.points.iter().all(|p| p.config.eps() == 1.0));
