@@ -269,7 +269,8 @@ impl<C: Criterion, E: Estimator> Localizer<C, E> {
         out.stats.skipped_decidable = skipped;
         if !(violations.is_empty() && pipeline.violations.is_empty()) {
             violations.extend(pipeline.violations.iter().cloned());
-            out.suspects = suspects::explain(&violations);
+            out.suspects =
+                suspects::explain(&violations, |r| suspects::residual(net, &out.estimates, r));
         }
         out
     }

@@ -160,9 +160,20 @@ fn longest_link(net: &Network, v: NodeId) -> Option<[NodeId; 2]> {
 }
 
 /// A small set of readings meeting every violation (greedy: the reading
-/// in the most unmet ones first, ties to the smaller pair), each with the
-/// reason of the first violation it met; sorted by pair.
-pub(super) fn explain(violations: &[Violation]) -> Vec<Suspect> {
+/// in the most unmet ones first; among those, the one whose reading
+/// disagrees most with the estimates, `residual`; then the smaller pair),
+/// each with the reason of the first violation it met; sorted by pair.
+///
+/// The residual only orders readings that explain as many violations: a
+/// violation names readings one of which must be wrong, and which of them
+/// is chosen changes no soundness argument (what rests on any suspect is
+/// re-decided). A long outlier on a link met by one measured triangle
+/// ties with its two honest sides; the solve, pulled by the honest
+/// majority of the readings, misses it by most.
+pub(super) fn explain(
+    violations: &[Violation],
+    residual: impl Fn([NodeId; 2]) -> f64,
+) -> Vec<Suspect> {
     let mut met = vec![false; violations.len()];
     let mut out = Vec::new();
     loop {
@@ -175,10 +186,12 @@ pub(super) fn explain(violations: &[Violation]) -> Vec<Suspect> {
                 counts.entry(r).or_insert((0, k)).0 += 1;
             }
         }
-        let Some((&[a, b], &(_, first))) = counts
-            .iter()
-            .max_by(|x, y| x.1.0.cmp(&y.1.0).then(y.0.cmp(x.0)))
-        else {
+        let Some((&[a, b], &(_, first))) = counts.iter().max_by(|x, y| {
+            x.1.0
+                .cmp(&y.1.0)
+                .then(residual(*x.0).total_cmp(&residual(*y.0)))
+                .then(y.0.cmp(x.0))
+        }) else {
             break;
         };
         for (k, v) in violations.iter().enumerate() {
@@ -194,6 +207,23 @@ pub(super) fn explain(violations: &[Violation]) -> Vec<Suspect> {
     }
     out.sort_unstable();
     out
+}
+
+/// How far the reading of a–b is from the distance of the estimates of a
+/// and b (0 when either is not estimated or the pair is not measured).
+pub(super) fn residual(
+    net: &Network,
+    estimates: &[Option<crate::Point>],
+    [a, b]: [NodeId; 2],
+) -> f64 {
+    match (
+        estimates.get(a).copied().flatten(),
+        estimates.get(b).copied().flatten(),
+        net.distance(a, b),
+    ) {
+        (Some(x), Some(y), Some(d)) => (crate::point::dist(x, y) - d).abs(),
+        _ => 0.0,
+    }
 }
 
 /// The readings of `net` between nodes of a decision (the reference, the
@@ -254,7 +284,7 @@ mod tests {
         let net = Network::new(4, 0.1, &edges).unwrap();
         let violations = network_violations(&net);
         assert_eq!(violations.len(), 2);
-        let suspects = explain(&violations);
+        let suspects = explain(&violations, |_| 0.0);
         assert_eq!(
             suspects,
             vec![Suspect {
@@ -263,6 +293,23 @@ mod tests {
                 why: SuspectWhy::TriangleInequality
             }]
         );
-        assert!(explain(&[]).is_empty());
+        assert!(explain(&[], |_| 0.0).is_empty());
+    }
+
+    #[test]
+    fn a_tie_goes_to_the_reading_the_estimates_miss_most() {
+        let t = |r: [NodeId; 2]| Violation {
+            readings: vec![[0, 1], [0, 2], r],
+            why: SuspectWhy::TriangleInequality,
+        };
+        let one = [t([1, 2])];
+        let by_pair = explain(&one, |_| 0.0);
+        assert_eq!((by_pair[0].a, by_pair[0].b), (0, 1));
+        let by_residual = explain(&one, |r| if r == [1, 2] { 4.0 } else { 0.5 });
+        assert_eq!((by_residual[0].a, by_residual[0].b), (1, 2));
+        // A reading in more violations wins whatever the residuals.
+        let two = [t([1, 2]), t([1, 3])];
+        let shared = explain(&two, |r| if r == [1, 2] { 9.0 } else { 0.0 });
+        assert_eq!((shared[0].a, shared[0].b), (0, 1));
     }
 }
