@@ -148,7 +148,12 @@ pub fn run(args: Args) -> Result<ExitCode, String> {
                 .into(),
         );
     }
-    let mut spec = SweepSpec::paper(figure).with_faults(faults, args.faults.absent);
+    let mut spec = SweepSpec::paper(figure);
+    if !own_faults {
+        // The fault figure's points carry their own models: these flags
+        // (refused above) would overwrite them with the defaults.
+        spec = spec.with_faults(faults, args.faults.absent);
+    }
     spec.afala = args.afala;
     let methods = if !args.methods.is_empty() {
         args.methods.clone()

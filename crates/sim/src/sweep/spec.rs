@@ -240,13 +240,9 @@ impl SweepSpec {
         let mut points = Vec::new();
         for r in [20.0, 30.0] {
             let kinds = [
-                (
-                    "loss, absent out_of_range",
-                    AbsentReading::OutOfRange,
-                    false,
-                ),
-                ("loss, absent unknown", AbsentReading::Unknown, false),
-                ("long outliers", AbsentReading::OutOfRange, true),
+                ("loss-out_of_range", AbsentReading::OutOfRange, false),
+                ("loss-unknown", AbsentReading::Unknown, false),
+                ("outliers-long", AbsentReading::OutOfRange, true),
             ];
             for (kind, absent, outliers) in kinds {
                 for rate in FAULT_RATES {
