@@ -9,7 +9,7 @@ use std::collections::HashSet;
 use afala_core::bi_boundary::BiBoundary;
 use afala_core::localizer::{Localization, Localizer, LocalizerOptions, Refinement};
 use afala_core::network::Network;
-use afala_core::provenance::decision_readings;
+use afala_core::provenance::{Theorem, decision_readings};
 use afala_core::{InitialTriangle, Point, TriangleChoice};
 use afala_sim::faults::{FaultModel, OutlierSign};
 use afala_verify::fault_harness::{Outliers, outlier_network};
@@ -106,7 +106,13 @@ fn a_budget_of_zero_is_the_default() {
 #[test]
 fn an_outlier_that_makes_a_decision_inconsistent_is_a_suspect() {
     let mut inconsistent = 0;
-    for seed in 1..=2 * networks() {
+    // Most single outliers are never met by a decision that comes out
+    // inconsistent: look on until some are (or give up), so the test
+    // cannot pass without checking the property.
+    for seed in 1..=50 * networks() {
+        if seed > 2 * networks() && inconsistent >= 2 {
+            break;
+        }
         let (_, net, bad) = with_outliers(80, 30.0, 1, seed);
         let out = localize(&net, 0, seed, 30.0);
         let suspects: HashSet<[usize; 2]> = out.suspects.iter().map(|s| [s.a, s.b]).collect();
@@ -125,11 +131,20 @@ fn an_outlier_that_makes_a_decision_inconsistent_is_a_suspect() {
         );
         for i in 0..net.len() {
             if let Some(p) = out.provenance(i) {
-                let read = decision_readings(&net, p.reference, i).unwrap();
-                assert!(
-                    read.iter().all(|r| !suspects.contains(r)),
-                    "seed {seed}, {i}"
-                );
+                // A reference with an unmeasured side is a joint or patch
+                // decision (implied intervals), decided again with every
+                // suspect banned whenever there is one.
+                match decision_readings(&net, p.reference, i) {
+                    Some(read) => assert!(
+                        read.iter().all(|r| !suspects.contains(r)),
+                        "seed {seed}, {i}"
+                    ),
+                    None => assert!(
+                        matches!(p.theorem, Theorem::Three | Theorem::Four),
+                        "seed {seed}, {i}: {:?} without its readings",
+                        p.theorem
+                    ),
+                }
             }
         }
     }
