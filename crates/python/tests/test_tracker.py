@@ -31,7 +31,9 @@ def trajectory(seed, n=40, side=60.0, radius=25.0, eps=0.5, step=0.2, epochs=6, 
         keep = rng.uniform(0, 1, len(pairs)) >= (loss if k else 0.0)
         pairs = pairs[keep]
         true = np.hypot(*(pts[pairs[:, 0]] - pts[pairs[:, 1]]).T)
-        dist = true + rng.uniform(-eps, eps, len(true))
+        # A reading is a length: two nodes closer than eps may read 0, never
+        # below it (the clamp keeps the reading within its bound).
+        dist = np.maximum(true + rng.uniform(-eps, eps, len(true)), 0.0)
         out.append((pts.copy(), pairs, dist))
     return out
 
@@ -122,6 +124,8 @@ def test_bad_input_raises_value_error():
         tracker.update(pairs1, dist1, motion=-1.0)
     with pytest.raises(ValueError, match="epoch"):
         tracker.update(pairs1, dist1, motion=0.2, epoch=0)
+    with pytest.raises(ValueError, match=">= 0"):
+        tracker.update(pairs1, np.where(np.arange(len(dist1)) == 0, -0.2, dist1), motion=0.2)
     # A reading far outside the carried interval: the pair is named.
     a, b = (int(v) for v in pairs[0])
     with pytest.raises(ValueError, match=f"{a}.*{b}"):
